@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.16)
+project(gravcomp VERSION 0.1.0 DESCRIPTION "Gravity and base-acceleration compensation for serial arms" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+if(PROJECT_IS_TOP_LEVEL OR CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
+
+option(GRAVCOMP_BUILD_APPS "Build gravcomp-eval and the apps" ON)
+option(GRAVCOMP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GRAVCOMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif()
+find_package(urdfdom REQUIRED)
+
+add_subdirectory(lib)
+if(GRAVCOMP_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(GRAVCOMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+# --- the installed CMake package: find_package(gravcomp CONFIG REQUIRED) --------------------------
+include(CMakePackageConfigHelpers)
+set(GRAVCOMP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gravcomp)
+install(EXPORT gravcompTargets NAMESPACE gravcomp:: DESTINATION ${GRAVCOMP_CMAKE_DIR})
+configure_package_config_file(cmake/gravcompConfig.cmake.in ${PROJECT_BINARY_DIR}/gravcompConfig.cmake
+                              INSTALL_DESTINATION ${GRAVCOMP_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/gravcompConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/gravcompConfig.cmake ${PROJECT_BINARY_DIR}/gravcompConfigVersion.cmake
+        DESTINATION ${GRAVCOMP_CMAKE_DIR})
+install(DIRECTORY urdf/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gravcomp/urdf FILES_MATCHING PATTERN "*.urdf")

@@ -1,0 +1,4 @@
+add_executable(gravcomp-eval main.cpp arguments.cpp)
+target_link_libraries(gravcomp-eval PRIVATE gravcomp::gravcomp gravcomp::urdf)
+target_compile_options(gravcomp-eval PRIVATE -Wall -Wextra)
+install(TARGETS gravcomp-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,52 @@
+#include "arguments.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace gravcomp::eval {
+
+std::map<std::string, std::string> parseOptions(int argc, char** argv, const std::vector<std::string>& known) {
+  std::map<std::string, std::string> options;
+  for (int i = 1; i < argc; ++i) {
+    std::string word = argv[i];
+    if (word.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + word + "'");
+    word = word.substr(2);
+    std::string value;
+    const std::size_t equals = word.find('=');
+    if (equals != std::string::npos) {
+      value = word.substr(equals + 1);
+      word = word.substr(0, equals);
+    } else if (word != "help") {
+      if (i + 1 >= argc) throw UsageError("option --" + word + " needs a value");
+      value = argv[++i];
+    }
+    if (std::find(known.begin(), known.end(), word) == known.end()) throw UsageError("unknown option --" + word);
+    if (options.count(word)) throw UsageError("option --" + word + " is given twice");
+    options[word] = value;
+  }
+  return options;
+}
+
+std::vector<double> parseNumbers(const std::string& option, const std::string& text, std::size_t count) {
+  std::vector<double> numbers;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    errno = 0;
+    const double value = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || errno == ERANGE || !std::isfinite(value))
+      throw UsageError("--" + option + ": '" + item + "' is not a finite number (expected a comma-separated list)");
+    numbers.push_back(value);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (count > 0 && numbers.size() != count)
+    throw UsageError("--" + option + " needs " + std::to_string(count) + " numbers, got " + std::to_string(numbers.size()));
+  return numbers;
+}
+
+}  // namespace gravcomp::eval

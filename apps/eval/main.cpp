@@ -1,0 +1,117 @@
+// gravcomp-eval: compensation torques for one pose of a robot, as JSON.
+//
+//   gravcomp-eval (--urdf FILE [--tip LINK] | --model raven-left|raven-right) --q v1,v2,...
+//                 (--gravity gx,gy,gz | --accel fx,fy,fz [--sensor-rpy r,p,y])
+//
+// Prints {"tau": [...], "joints": [...]}; exit 2 with a one-line message on bad input.
+
+#include <cstdio>
+#include <iostream>
+
+#include "arguments.hpp"
+#include "gravcomp/gravcomp.hpp"
+#include "gravcomp/urdf.hpp"
+
+namespace {
+
+using gravcomp::eval::UsageError;
+
+const char* kUsage =
+    "usage: gravcomp-eval (--urdf FILE [--tip LINK] | --model raven-left|raven-right) --q v1,v2,...\n"
+    "                     (--gravity gx,gy,gz | --accel fx,fy,fz [--sensor-rpy r,p,y])\n"
+    "  --q          joint positions, root to tip (rad, m)\n"
+    "  --gravity    apparent gravity in the base frame (m/s^2; level Earth: 0,0,-9.81)\n"
+    "  --accel      accelerometer specific force in the sensor frame (level, at rest: 0,0,9.81)\n"
+    "  --sensor-rpy sensor mounting roll,pitch,yaw relative to the base (rad, URDF convention)\n"
+    "prints {\"tau\": [...], \"joints\": [...]}: compensation torques (N m) / forces (N)\n";
+
+gravcomp::ChainSpec loadSpec(const std::map<std::string, std::string>& options) {
+  if (options.count("urdf") == options.count("model")) throw UsageError("give exactly one of --urdf FILE or --model NAME");
+  if (options.count("model")) {
+    if (options.count("tip")) throw UsageError("--tip goes with --urdf, not --model");
+    const std::string& name = options.at("model");
+    if (name == "raven-left") return gravcomp::raven::spec(gravcomp::raven::Arm::Left);
+    if (name == "raven-right") return gravcomp::raven::spec(gravcomp::raven::Arm::Right);
+    throw UsageError("unknown model '" + name + "' (known: raven-left, raven-right)");
+  }
+  gravcomp::UrdfOptions urdf_options;
+  if (options.count("tip")) urdf_options.tip = options.at("tip");
+  return gravcomp::specFromUrdfFile(options.at("urdf"), urdf_options);
+}
+
+Eigen::Vector3d baseGravity(const std::map<std::string, std::string>& options) {
+  if (options.count("gravity") == options.count("accel")) throw UsageError("give exactly one of --gravity or --accel");
+  if (options.count("gravity")) {
+    if (options.count("sensor-rpy")) throw UsageError("--sensor-rpy goes with --accel, not --gravity");
+    const auto g = gravcomp::eval::parseNumbers("gravity", options.at("gravity"), 3);
+    return Eigen::Vector3d(g[0], g[1], g[2]);
+  }
+  const auto f = gravcomp::eval::parseNumbers("accel", options.at("accel"), 3);
+  Eigen::Matrix3d rotation_base_sensor = Eigen::Matrix3d::Identity();
+  if (options.count("sensor-rpy")) {
+    const auto rpy = gravcomp::eval::parseNumbers("sensor-rpy", options.at("sensor-rpy"), 3);
+    rotation_base_sensor = gravcomp::rotationFromRpy(rpy[0], rpy[1], rpy[2]);
+  }
+  return gravcomp::apparentGravity<double>(Eigen::Vector3d(f[0], f[1], f[2]), rotation_base_sensor);
+}
+
+void printJson(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const Eigen::VectorXd& tau) {
+  std::printf("{\"tau\": [");
+  for (int i = 0; i < chain.size(); ++i) std::printf("%s%.17g", i ? ", " : "", tau[i]);
+  std::printf("], \"joints\": [");
+  for (int i = 0; i < chain.size(); ++i) {
+    std::printf("%s\"", i ? ", " : "");
+    for (char c : chain.jointNames()[static_cast<std::size_t>(i)]) {
+      if (c == '"' || c == '\\') std::putchar('\\');
+      std::putchar(c);
+    }
+    std::putchar('"');
+  }
+  std::printf("]}\n");
+}
+
+int run(int argc, char** argv) {
+  const auto options = gravcomp::eval::parseOptions(argc, argv, {"urdf", "tip", "model", "q", "gravity", "accel", "sensor-rpy", "help"});
+  if (options.count("help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const gravcomp::ChainSpec spec = loadSpec(options);
+  for (const std::string& warning : spec.warnings) std::cerr << "gravcomp-eval: warning: " << warning << "\n";
+  const gravcomp::Chain<double, gravcomp::Dynamic> chain(spec);
+  if (!options.count("q")) throw UsageError("--q is required (" + std::to_string(chain.size()) + " joint positions)");
+  const auto q_values = gravcomp::eval::parseNumbers("q", options.at("q"));
+  if (static_cast<int>(q_values.size()) != chain.size())
+    throw UsageError("--q has " + std::to_string(q_values.size()) + " values but the chain has " +
+                     std::to_string(chain.size()) + " joints");
+  const Eigen::Vector3d gravity = baseGravity(options);
+
+  const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(q_values.data(), chain.size());
+  for (int i = 0; i < chain.size(); ++i) {
+    if (q[i] < chain.lowerLimits()[i] || q[i] > chain.upperLimits()[i])
+      std::cerr << "gravcomp-eval: warning: joint '" << chain.jointNames()[static_cast<std::size_t>(i)] << "' at " << q[i]
+                << " is outside its limits [" << chain.lowerLimits()[i] << ", " << chain.upperLimits()[i]
+                << "]; computed anyway\n";
+  }
+  gravcomp::Workspace<double, gravcomp::Dynamic> workspace(chain);
+  Eigen::VectorXd tau(chain.size());
+  const gravcomp::Status status = gravcomp::compensation(chain, workspace, q, gravity, tau);
+  if (status != gravcomp::Status::Ok) throw UsageError(std::string("cannot compute: ") + gravcomp::toString(status));
+  printJson(chain, tau);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "gravcomp-eval: " << e.what() << "\n";
+  } catch (const gravcomp::Error& e) {
+    std::cerr << "gravcomp-eval: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "gravcomp-eval: " << e.what() << "\n";
+  }
+  return 2;
+}

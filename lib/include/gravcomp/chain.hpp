@@ -1,0 +1,157 @@
+#pragma once
+// Chain<Scalar, N>: a validated serial chain compiled for fast computation.
+//
+// Internally every joint gets a "joint frame" J_i: the user's link frame L_i turned by a constant
+// rotation so that z_Ji is the joint axis (a modified-DH-like form: fixed placement, then RotZ(q)
+// or TransZ(q)). Link frames in the user's convention are recovered with linkRotation().
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "gravcomp/chain_spec.hpp"
+#include "gravcomp/types.hpp"
+
+namespace gravcomp {
+
+template <typename Scalar, int N>
+class Chain {
+  static_assert(N == Dynamic || N > 0, "N is a positive link count or gravcomp::Dynamic");
+
+ public:
+  using JointVec = JointVector<Scalar, N>;
+  using Vec3 = Vector3<Scalar>;
+  using Mat3 = Matrix3<Scalar>;
+  using JointRef = Eigen::Ref<JointVec>;             ///< a writable joint vector of size n
+  using ConstJointRef = Eigen::Ref<const JointVec>;  ///< a read-only joint vector of size n
+  using Isometry = Eigen::Transform<Scalar, 3, Eigen::Isometry>;
+  using Jacobian = Eigen::Matrix<Scalar, 6, N>;      ///< rows: linear (m/unit), then angular
+
+  /// Compiles a spec. Throws ModelError when the spec is not physical (see validate()) or,
+  /// for a fixed N, when its joint count differs from N.
+  explicit Chain(const ChainSpec& spec);
+
+  int size() const noexcept { return n_; }
+  const std::vector<std::string>& jointNames() const noexcept { return joint_names_; }
+  const std::vector<std::string>& linkNames() const noexcept { return link_names_; }
+  const std::string& baseName() const noexcept { return base_name_; }
+  const JointVec& lowerLimits() const noexcept { return lower_; }
+  const JointVec& upperLimits() const noexcept { return upper_; }
+  JointType jointType(int i) const noexcept { return type_[i]; }
+
+  /// Sets the payload carried by link i (mass in kg, centre of mass in link i's own frame, m).
+  /// Replaces any payload already there; mass 0 removes it. Allocation-free, for tool changes at
+  /// run time. BadIndex / BadValue (negative or non-finite) leave the chain unchanged.
+  Status setPayload(int link, Scalar mass, const Vec3& com_in_link) noexcept;
+  Status clearPayload(int link) noexcept { return setPayload(link, Scalar(0), Vec3::Zero()); }
+  Scalar payloadMass(int link) const noexcept { return payload_mass_[link]; }
+
+  // --- compiled data, in joint frames J_i (z = joint axis); used by the algorithms ---------------
+  /// Fixed rotation and origin of J_i in J_{i-1} (J_0 = the base frame) at q_i = 0.
+  const Mat3& fixedRotation(int i) const noexcept { return fixed_rotation_[i]; }
+  const Vec3& fixedPosition(int i) const noexcept { return fixed_position_[i]; }
+  /// Mass of link i including its payload (kg), and its first moment m*c in J_i (kg m).
+  Scalar mass(int i) const noexcept { return mass_[i]; }
+  const Vec3& firstMoment(int i) const noexcept { return first_moment_[i]; }
+  /// Link i's own rotational inertia about its own COM (payload excluded), J_i axes; and its own mass/COM.
+  const Mat3& linkInertia(int i) const noexcept { return link_inertia_[i]; }
+  Scalar linkMass(int i) const noexcept { return link_mass_[i]; }
+  const Vec3& linkCom(int i) const noexcept { return link_com_[i]; }
+  /// Payload COM in J_i (m).
+  const Vec3& payloadCom(int i) const noexcept { return payload_com_[i]; }
+  /// Rotation from the user's link frame L_i to J_i: v_J = linkRotation(i) * v_L.
+  const Mat3& linkRotation(int i) const noexcept { return link_rotation_[i]; }
+  /// Tool point in J_{n-1} (m).
+  const Vec3& toolPointJoint() const noexcept { return tool_point_; }
+
+ private:
+  void refreshLink(int i) noexcept;
+
+  int n_ = 0;
+  std::string base_name_;
+  std::vector<std::string> joint_names_, link_names_;
+  JointVec lower_, upper_;
+  detail::PerJoint<JointType, N> type_{};
+  detail::PerJoint<Mat3, N> fixed_rotation_{}, link_rotation_{}, link_inertia_{};
+  detail::PerJoint<Vec3, N> fixed_position_{}, first_moment_{}, link_com_{}, payload_com_{};
+  detail::PerJoint<Scalar, N> mass_{}, link_mass_{}, payload_mass_{};
+  Vec3 tool_point_ = Vec3::Zero();
+};
+
+/// The rotation R with R * axis = z for a unit axis (identity for +z, exact for +-x, +-y, -z).
+Eigen::Matrix3d rotationTakingAxisToZ(const Eigen::Vector3d& unit_axis);
+
+/// Throws ModelError "the URDF/spec has M joints but this model is fixed at N" when they differ.
+void checkJointCount(int expected, int found);
+
+// ------------------------------------------------------------------------------------------------
+
+template <typename Scalar, int N>
+Chain<Scalar, N>::Chain(const ChainSpec& spec) {
+  validate(spec);
+  n_ = static_cast<int>(spec.joints.size());
+  if constexpr (N != Dynamic) checkJointCount(N, n_);
+  detail::sizePerJoint<JointType, N>(type_, n_);
+  detail::sizePerJoint<Mat3, N>(fixed_rotation_, n_);
+  detail::sizePerJoint<Mat3, N>(link_rotation_, n_);
+  detail::sizePerJoint<Mat3, N>(link_inertia_, n_);
+  detail::sizePerJoint<Vec3, N>(fixed_position_, n_);
+  detail::sizePerJoint<Vec3, N>(first_moment_, n_);
+  detail::sizePerJoint<Vec3, N>(link_com_, n_);
+  detail::sizePerJoint<Vec3, N>(payload_com_, n_);
+  detail::sizePerJoint<Scalar, N>(mass_, n_);
+  detail::sizePerJoint<Scalar, N>(link_mass_, n_);
+  detail::sizePerJoint<Scalar, N>(payload_mass_, n_);
+  lower_.resize(n_);
+  upper_.resize(n_);
+  base_name_ = spec.base_name;
+
+  Eigen::Matrix3d parent_link_rotation = Eigen::Matrix3d::Identity();  // L_{i-1} -> J_{i-1}
+  for (int i = 0; i < n_; ++i) {
+    const JointSpec& js = spec.joints[static_cast<std::size_t>(i)];
+    const Eigen::Matrix3d to_joint = rotationTakingAxisToZ(js.axis.normalized());  // L_i -> J_i
+    type_[i] = js.type;
+    fixed_rotation_[i] = (parent_link_rotation * js.rotation * to_joint.transpose()).cast<Scalar>();
+    fixed_position_[i] = (parent_link_rotation * js.position).cast<Scalar>();
+    link_rotation_[i] = to_joint.cast<Scalar>();
+    link_mass_[i] = static_cast<Scalar>(js.link.mass);
+    link_com_[i] = (to_joint * js.link.com).cast<Scalar>();
+    link_inertia_[i] = (to_joint * js.link.inertia * to_joint.transpose()).cast<Scalar>();
+    payload_mass_[i] = Scalar(0);
+    payload_com_[i] = Vec3::Zero();
+    refreshLink(i);
+    lower_[i] = static_cast<Scalar>(js.lower);
+    upper_[i] = static_cast<Scalar>(js.upper);
+    joint_names_.push_back(js.name);
+    link_names_.push_back(js.link_name);
+    parent_link_rotation = to_joint;
+  }
+  tool_point_ = (parent_link_rotation * spec.tool_point).cast<Scalar>();
+}
+
+template <typename Scalar, int N>
+Status Chain<Scalar, N>::setPayload(int link, Scalar mass, const Vec3& com_in_link) noexcept {
+  if (link < 0 || link >= n_) return Status::BadIndex;
+  if (!std::isfinite(mass) || mass < Scalar(0) || !com_in_link.allFinite()) return Status::BadValue;
+  payload_mass_[link] = mass;
+  payload_com_[link] = link_rotation_[link] * com_in_link;
+  refreshLink(link);
+  return Status::Ok;
+}
+
+template <typename Scalar, int N>
+void Chain<Scalar, N>::refreshLink(int i) noexcept {
+  mass_[i] = link_mass_[i] + payload_mass_[i];
+  first_moment_[i] = link_mass_[i] * link_com_[i] + payload_mass_[i] * payload_com_[i];
+}
+
+// The common link counts are compiled into libgravcomp; other N build from this header.
+extern template class Chain<double, 3>;
+extern template class Chain<double, 6>;
+extern template class Chain<double, 7>;
+extern template class Chain<double, Dynamic>;
+
+}  // namespace gravcomp

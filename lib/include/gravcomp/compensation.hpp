@@ -1,0 +1,158 @@
+#pragma once
+// Gravity compensation G(q, g_B) in O(N) (seed §2.1, DESIGN §2).
+//
+// Sign conventions, used everywhere in gravcomp:
+//  * g_B is the APPARENT gravity in the base frame B, m/s^2: what a plumb line feels. On a level,
+//    resting base with z up, g_B = (0, 0, -9.81). An accelerometer reads the specific force
+//    f = a - g, so g_B = R_BS * (-f_S) (see sensor.hpp).
+//  * The output G is the COMPENSATION: the joint torque (N m, revolute) or force (N, prismatic) the
+//    actuator must apply, in the joint's positive sense, to hold the pose against g_B. It is the
+//    opposite of the gravity load: G_i = -z_i . (h_i x g_i) (revolute), G_i = -z_i . (M_i g_i)
+//    (prismatic), with h_i the first moment of the links distal to joint i about its axis.
+//  * Exact for a base that translates with any acceleration (g_B = -f); not for a rotating base.
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "gravcomp/chain.hpp"
+#include "gravcomp/workspace.hpp"
+
+namespace gravcomp {
+
+/// tau = G(q, g_B). noexcept and allocation-free. On a size mismatch or a non-finite input, tau
+/// (if it has the right size) is zeroed and the status says why.
+template <typename Scalar, int N>
+Status compensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
+                    const typename Chain<Scalar, N>::ConstJointRef& q,
+                    const typename Chain<Scalar, N>::Vec3& gravity_base,
+                    typename Chain<Scalar, N>::JointRef tau) noexcept;
+
+/// The same, from link poses the caller already has (seed §2.4): poses[i] = X_B_Li, the pose of
+/// link i's own frame (URDF link frame, or DH frame i) in the base frame.
+template <typename Scalar, int N>
+Status compensationFromPoses(const Chain<Scalar, N>& chain,
+                             const detail::PerJoint<typename Chain<Scalar, N>::Isometry, N>& poses,
+                             const typename Chain<Scalar, N>::Vec3& gravity_base,
+                             typename Chain<Scalar, N>::JointRef tau) noexcept;
+
+/// Convenience for a fixed N: no workspace to keep, still allocation-free.
+template <typename Scalar, int N>
+JointVector<Scalar, N> compensation(const Chain<Scalar, N>& chain,
+                                    const typename Chain<Scalar, N>::ConstJointRef& q,
+                                    const typename Chain<Scalar, N>::Vec3& gravity_base) {
+  Workspace<Scalar, N> ws(chain);
+  JointVector<Scalar, N> tau(chain.size());
+  compensation(chain, ws, q, gravity_base, tau);
+  return tau;
+}
+
+// ------------------------------------------------------------------------------------------------
+
+namespace detail {
+// Caches cos/sin of each joint and carries the apparent gravity into every joint frame.
+template <typename Scalar, int N>
+void gravityIntoJointFrames(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
+                            const Eigen::Ref<const JointVector<Scalar, N>>& q,
+                            const Vector3<Scalar>& gravity_base) noexcept {
+  Vector3<Scalar> g = gravity_base;
+  for (int i = 0; i < chain.size(); ++i) {
+    const Vector3<Scalar> g_fixed = chain.fixedRotation(i).transpose() * g;
+    ws.q[i] = q[i];
+    if (chain.jointType(i) == JointType::Revolute) {
+      const Scalar c = std::cos(q[i]), s = std::sin(q[i]);
+      ws.cos_q[i] = c;
+      ws.sin_q[i] = s;
+      g = Vector3<Scalar>(c * g_fixed.x() + s * g_fixed.y(), c * g_fixed.y() - s * g_fixed.x(), g_fixed.z());
+    } else {
+      ws.cos_q[i] = Scalar(1);
+      ws.sin_q[i] = Scalar(0);
+      g = g_fixed;
+    }
+    ws.gravity[i] = g;
+  }
+}
+}  // namespace detail
+
+template <typename Scalar, int N>
+Status compensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
+                    const typename Chain<Scalar, N>::ConstJointRef& q,
+                    const typename Chain<Scalar, N>::Vec3& gravity_base,
+                    typename Chain<Scalar, N>::JointRef tau) noexcept {
+  if (!detail::sizesMatch(chain, ws, q.size(), tau.size())) {
+    if (tau.size() == chain.size()) tau.setZero();
+    return Status::SizeMismatch;
+  }
+  if (!q.allFinite() || !gravity_base.allFinite()) {
+    tau.setZero();
+    return Status::NonFiniteInput;
+  }
+  detail::gravityIntoJointFrames(chain, ws, q, gravity_base);
+
+  // Backward pass: distal mass M and first moment h, carried from J_{i+1} into J_i.
+  Vector3<Scalar> h = Vector3<Scalar>::Zero();
+  Scalar distal_mass = Scalar(0);
+  Matrix3<Scalar> rotation;
+  Vector3<Scalar> position;
+  for (int i = chain.size() - 1; i >= 0; --i) {
+    if (i + 1 < chain.size()) {
+      detail::jointPlacement(chain, ws, i + 1, rotation, position);
+      h = rotation * h + distal_mass * position;
+    }
+    h += chain.firstMoment(i);
+    distal_mass += chain.mass(i);
+    const Vector3<Scalar>& g = ws.gravity[i];
+    const Scalar load = chain.jointType(i) == JointType::Revolute ? h.x() * g.y() - h.y() * g.x()
+                                                                 : distal_mass * g.z();
+    tau[i] = -load;
+  }
+  return Status::Ok;
+}
+
+template <typename Scalar, int N>
+Status compensationFromPoses(const Chain<Scalar, N>& chain,
+                             const detail::PerJoint<typename Chain<Scalar, N>::Isometry, N>& poses,
+                             const typename Chain<Scalar, N>::Vec3& gravity_base,
+                             typename Chain<Scalar, N>::JointRef tau) noexcept {
+  const int n = chain.size();
+  if (static_cast<int>(poses.size()) != n || tau.size() != n) {
+    if (tau.size() == n) tau.setZero();
+    return Status::SizeMismatch;
+  }
+  bool finite = gravity_base.allFinite();
+  for (int i = 0; i < n; ++i) finite = finite && poses[i].matrix().allFinite();
+  if (!finite) {
+    tau.setZero();
+    return Status::NonFiniteInput;
+  }
+  // Everything in the base frame: H = sum m_j r_j and M = sum m_j over the distal links.
+  Vector3<Scalar> first_moment = Vector3<Scalar>::Zero();
+  Scalar distal_mass = Scalar(0);
+  for (int i = n - 1; i >= 0; --i) {
+    const Matrix3<Scalar> rotation_joint = poses[i].linear() * chain.linkRotation(i).transpose();
+    const Vector3<Scalar>& origin = poses[i].translation();
+    first_moment += rotation_joint * chain.firstMoment(i) + chain.mass(i) * origin;
+    distal_mass += chain.mass(i);
+    const Vector3<Scalar> axis = rotation_joint.col(2);
+    const Scalar load = chain.jointType(i) == JointType::Revolute
+                            ? axis.dot((first_moment - distal_mass * origin).cross(gravity_base))
+                            : distal_mass * axis.dot(gravity_base);
+    tau[i] = -load;
+  }
+  return Status::Ok;
+}
+
+#define GRAVCOMP_EXTERN_COMPENSATION(N)                                                           \
+  extern template Status compensation<double, N>(                                                \
+      const Chain<double, N>&, Workspace<double, N>&, const Chain<double, N>::ConstJointRef&,     \
+      const Chain<double, N>::Vec3&, Chain<double, N>::JointRef) noexcept;                        \
+  extern template Status compensationFromPoses<double, N>(                                       \
+      const Chain<double, N>&, const detail::PerJoint<Chain<double, N>::Isometry, N>&,            \
+      const Chain<double, N>::Vec3&, Chain<double, N>::JointRef) noexcept;
+GRAVCOMP_EXTERN_COMPENSATION(3)
+GRAVCOMP_EXTERN_COMPENSATION(6)
+GRAVCOMP_EXTERN_COMPENSATION(7)
+GRAVCOMP_EXTERN_COMPENSATION(Dynamic)
+#undef GRAVCOMP_EXTERN_COMPENSATION
+
+}  // namespace gravcomp

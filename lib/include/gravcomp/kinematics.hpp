@@ -1,0 +1,93 @@
+#pragma once
+// Forward kinematics a controller can reuse: link poses, the tool point and its Jacobian, all in
+// the base frame B. Call forwardKinematics() once per tick, then read what you need.
+
+#include <cmath>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "gravcomp/chain.hpp"
+#include "gravcomp/workspace.hpp"
+
+namespace gravcomp {
+
+/// Fills ws.rotation / ws.position with the joint frames' poses in B (and the cos/sin cache).
+template <typename Scalar, int N>
+Status forwardKinematics(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
+                         const typename Chain<Scalar, N>::ConstJointRef& q) noexcept {
+  if (!detail::sizesMatch(chain, ws, q.size(), q.size())) return Status::SizeMismatch;
+  if (!q.allFinite()) return Status::NonFiniteInput;
+  Matrix3<Scalar> parent_rotation = Matrix3<Scalar>::Identity(), rotation;
+  Vector3<Scalar> parent_position = Vector3<Scalar>::Zero(), position;
+  for (int i = 0; i < chain.size(); ++i) {
+    ws.q[i] = q[i];
+    const bool revolute = chain.jointType(i) == JointType::Revolute;
+    ws.cos_q[i] = revolute ? std::cos(q[i]) : Scalar(1);
+    ws.sin_q[i] = revolute ? std::sin(q[i]) : Scalar(0);
+    detail::jointPlacement(chain, ws, i, rotation, position);
+    ws.position[i] = parent_position + parent_rotation * position;
+    ws.rotation[i] = parent_rotation * rotation;
+    parent_rotation = ws.rotation[i];
+    parent_position = ws.position[i];
+  }
+  return Status::Ok;
+}
+
+/// X_B_Li: link i's own frame (URDF link frame / DH frame i) in B. Needs forwardKinematics().
+template <typename Scalar, int N>
+typename Chain<Scalar, N>::Isometry linkPose(const Chain<Scalar, N>& chain,
+                                             const Workspace<Scalar, N>& ws, int i) noexcept {
+  typename Chain<Scalar, N>::Isometry pose = Chain<Scalar, N>::Isometry::Identity();
+  pose.linear() = ws.rotation[i] * chain.linkRotation(i);
+  pose.translation() = ws.position[i];
+  return pose;
+}
+
+/// All link poses, e.g. for compensationFromPoses(). Needs forwardKinematics().
+template <typename Scalar, int N>
+void linkPoses(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws,
+               detail::PerJoint<typename Chain<Scalar, N>::Isometry, N>& poses) noexcept {
+  for (int i = 0; i < chain.size() && i < static_cast<int>(poses.size()); ++i)
+    poses[i] = linkPose(chain, ws, i);
+}
+
+/// The tool point in B (m). Needs forwardKinematics().
+template <typename Scalar, int N>
+Vector3<Scalar> toolPosition(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws) noexcept {
+  const int last = chain.size() - 1;
+  return ws.position[last] + ws.rotation[last] * chain.toolPointJoint();
+}
+
+/// Geometric Jacobian of the tool point in B: rows 0-2 linear velocity (m/s per rad/s or m/s),
+/// rows 3-5 angular velocity. Needs forwardKinematics(); jacobian must be 6 x n.
+template <typename Scalar, int N>
+Status toolJacobian(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws,
+                    typename Chain<Scalar, N>::Jacobian& jacobian) noexcept {
+  if (jacobian.cols() != chain.size()) return Status::SizeMismatch;
+  const Vector3<Scalar> tool = toolPosition(chain, ws);
+  for (int i = 0; i < chain.size(); ++i) {
+    const Vector3<Scalar> axis = ws.rotation[i].col(2);
+    if (chain.jointType(i) == JointType::Revolute) {
+      jacobian.template block<3, 1>(0, i) = axis.cross(tool - ws.position[i]);
+      jacobian.template block<3, 1>(3, i) = axis;
+    } else {
+      jacobian.template block<3, 1>(0, i) = axis;
+      jacobian.template block<3, 1>(3, i).setZero();
+    }
+  }
+  return Status::Ok;
+}
+
+#define GRAVCOMP_EXTERN_KINEMATICS(N)                                                              \
+  extern template Status forwardKinematics<double, N>(                                            \
+      const Chain<double, N>&, Workspace<double, N>&, const Chain<double, N>::ConstJointRef&) noexcept; \
+  extern template Status toolJacobian<double, N>(const Chain<double, N>&, const Workspace<double, N>&, \
+                                                 Chain<double, N>::Jacobian&) noexcept;
+GRAVCOMP_EXTERN_KINEMATICS(3)
+GRAVCOMP_EXTERN_KINEMATICS(6)
+GRAVCOMP_EXTERN_KINEMATICS(7)
+GRAVCOMP_EXTERN_KINEMATICS(Dynamic)
+#undef GRAVCOMP_EXTERN_KINEMATICS
+
+}  // namespace gravcomp

@@ -1,0 +1,43 @@
+#pragma once
+// RAVEN II positioning arms (seed Tables 2.1-2.3, DESIGN §3), built in.
+//
+// Joint coordinates are the RAVEN software's J: shoulder J1 (rad), elbow J2 (rad), insertion d3 (m).
+// The base frame is B: origin at the remote centre of motion (RCM), z up when the robot is level,
+// so level gravity is g_B = (0, 0, -9.81). The tool point lies at d4 = -0.47 m along z3.
+
+#include <Eigen/Core>
+
+#include "gravcomp/chain.hpp"
+#include "gravcomp/chain_spec.hpp"
+
+namespace gravcomp::raven {
+
+enum class Arm { Left, Right };  ///< left = gold, right = green
+
+/// Where the centres of mass come from: the seed's Table 2.3 (default) or the RAVEN software's
+/// constants (which differ in the third decimal, and for the right arm's link 2 in the sign of x).
+enum class ComSource { Seed, Software };
+
+inline constexpr int kJoints = 3;
+inline constexpr double kToolOffset = -0.47;  ///< d4, m along z3
+
+/// The arm as a ChainSpec (DH frames as link frames; base frame B).
+ChainSpec spec(Arm arm, ComSource com_source = ComSource::Seed);
+/// The arm compiled, ready for compensation().
+Chain<double, kJoints> chain(Arm arm, ComSource com_source = ComSource::Seed);
+
+/// Home pose in J: 30 deg, 90 deg, 0.40 m.
+Eigen::Vector3d home();
+
+/// Rotation R_0B that takes vectors from B to the arm's DH frame 0 (v_0 = R_0B v_B).
+Eigen::Matrix3d rotationFrame0FromBase(Arm arm);
+
+inline constexpr double kGearboxRatio = 12.25;  ///< Maxon GP42, motor rotor : gearbox output
+
+/// T for motor rotor angles m = T q: transmission ratios with the software's cable coupling.
+Eigen::Matrix3d motorTransmission();
+/// The software's gravity mapping (getMotorTorqueFromJointTorque): diagonal capstan ratios only,
+/// from joint to gearbox output, so its motor torques are at the gearbox output shaft.
+Eigen::Matrix3d softwareDiagonalTransmission();
+
+}  // namespace gravcomp::raven

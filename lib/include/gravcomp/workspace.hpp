@@ -1,0 +1,66 @@
+#pragma once
+// Workspace<Scalar, N>: the scratch memory of the per-tick algorithms. Build one per chain at
+// start-up (for Dynamic this is the only allocation); the algorithms then never allocate.
+
+#include <Eigen/Core>
+
+#include "gravcomp/chain.hpp"
+#include "gravcomp/types.hpp"
+
+namespace gravcomp {
+
+template <typename Scalar, int N>
+struct Workspace {
+  using Vec3 = Vector3<Scalar>;
+  using Mat3 = Matrix3<Scalar>;
+
+  Workspace() = default;  // for a fixed N; a Dynamic workspace needs its chain
+  explicit Workspace(const Chain<Scalar, N>& chain) { resize(chain.size()); }
+
+  void resize(int n) {
+    n_ = n;
+    detail::sizePerJoint<Scalar, N>(cos_q, n);
+    detail::sizePerJoint<Scalar, N>(sin_q, n);
+    detail::sizePerJoint<Scalar, N>(q, n);
+    detail::sizePerJoint<Vec3, N>(gravity, n);
+    detail::sizePerJoint<Mat3, N>(rotation, n);
+    detail::sizePerJoint<Vec3, N>(position, n);
+  }
+  int size() const noexcept { return N == Dynamic ? n_ : N; }
+
+  // Filled by the algorithms; readable by the caller afterwards.
+  detail::PerJoint<Scalar, N> cos_q{}, sin_q{}, q{};   ///< per joint: cos, sin (revolute), value
+  detail::PerJoint<Vec3, N> gravity{};                  ///< apparent gravity in joint frame J_i
+  detail::PerJoint<Mat3, N> rotation{};                 ///< R_B_Ji after forwardKinematics()
+  detail::PerJoint<Vec3, N> position{};                 ///< p_B_Ji (m) after forwardKinematics()
+
+ private:
+  int n_ = N == Dynamic ? 0 : N;
+};
+
+namespace detail {
+template <typename Scalar, int N>
+bool sizesMatch(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws, Eigen::Index a,
+                Eigen::Index b) noexcept {
+  return ws.size() == chain.size() && a == chain.size() && b == chain.size();
+}
+
+// Placement of J_i in J_{i-1} for the joint values cached in the workspace.
+template <typename Scalar, int N>
+void jointPlacement(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws, int i,
+                    Matrix3<Scalar>& rotation, Vector3<Scalar>& position) noexcept {
+  const Matrix3<Scalar>& fixed = chain.fixedRotation(i);
+  if (chain.jointType(i) == JointType::Revolute) {
+    const Scalar c = ws.cos_q[i], s = ws.sin_q[i];
+    rotation.col(0) = c * fixed.col(0) + s * fixed.col(1);
+    rotation.col(1) = c * fixed.col(1) - s * fixed.col(0);
+    rotation.col(2) = fixed.col(2);
+    position = chain.fixedPosition(i);
+  } else {
+    rotation = fixed;
+    position = chain.fixedPosition(i) + fixed.col(2) * ws.q[i];
+  }
+}
+}  // namespace detail
+
+}  // namespace gravcomp
