@@ -1,1 +1,18 @@
-# filled in below
+# Installs the build tree, then configures, builds and runs examples/consumer against it.
+add_test(NAME packaging.installed_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${PROJECT_BINARY_DIR}/packaging-test
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_consumer.cmake)
+set_tests_properties(packaging.installed_consumer PROPERTIES TIMEOUT 300)
+
+# The core header pulls in only Eigen and the standard library.
+get_target_property(EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME packaging.core_header_is_eigen_only
+  COMMAND ${CMAKE_COMMAND}
+    -DCXX=${CMAKE_CXX_COMPILER}
+    -DINCLUDES=${PROJECT_SOURCE_DIR}/lib/include|${EIGEN_INCLUDES}
+    -DHEADER=gravcomp/gravcomp.hpp
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/header_dependencies.cmake)

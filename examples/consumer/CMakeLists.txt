@@ -1,0 +1,12 @@
+# A project of your own that links an installed libgravcomp:
+#   cmake -S examples/consumer -B build-consumer -DCMAKE_PREFIX_PATH=/where/gravcomp/is/installed
+cmake_minimum_required(VERSION 3.16)
+project(gravcomp_consumer LANGUAGES CXX)
+
+find_package(gravcomp 0.1 CONFIG REQUIRED)
+
+add_executable(hold_raven hold_raven.cpp)           # the core alone: Eigen, nothing else
+target_link_libraries(hold_raven PRIVATE gravcomp::gravcomp)
+
+add_executable(hold_urdf hold_urdf.cpp)             # plus the URDF loader
+target_link_libraries(hold_urdf PRIVATE gravcomp::urdf)
