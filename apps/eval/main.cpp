@@ -2,6 +2,7 @@
 //
 //   gravcomp-eval (--urdf FILE [--tip LINK] | --model raven-left|raven-right) --q v1,v2,...
 //                 (--gravity gx,gy,gz | --accel fx,fy,fz [--sensor-rpy r,p,y])
+//                 [--omega wx,wy,wz --alpha ax,ay,az --sensor-pos x,y,z]   (rotating base)
 //
 // Prints {"tau": [...], "joints": [...]}; exit 2 with a one-line message on bad input.
 
@@ -23,6 +24,8 @@ const char* kUsage =
     "  --gravity    apparent gravity in the base frame (m/s^2; level Earth: 0,0,-9.81)\n"
     "  --accel      accelerometer specific force in the sensor frame (level, at rest: 0,0,9.81)\n"
     "  --sensor-rpy sensor mounting roll,pitch,yaw relative to the base (rad, URDF convention)\n"
+    "  --omega, --alpha, --sensor-pos  base angular rate (rad/s), its derivative (rad/s^2) and the\n"
+    "               accelerometer's position (m), all in the base frame: the exact rotating-base term\n"
     "prints {\"tau\": [...], \"joints\": [...]}: compensation torques (N m) / forces (N)\n";
 
 gravcomp::ChainSpec loadSpec(const std::map<std::string, std::string>& options) {
@@ -55,6 +58,23 @@ Eigen::Vector3d baseGravity(const std::map<std::string, std::string>& options) {
   return gravcomp::apparentGravity<double>(Eigen::Vector3d(f[0], f[1], f[2]), rotation_base_sensor);
 }
 
+Eigen::Vector3d vectorOption(const std::map<std::string, std::string>& options, const std::string& name) {
+  if (!options.count(name)) return Eigen::Vector3d::Zero();
+  const auto v = gravcomp::eval::parseNumbers(name, options.at(name), 3);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+// The rotating-base inputs: the specific force is the sensor's, i.e. minus the apparent gravity.
+gravcomp::BaseMotionState<double> baseMotion(const std::map<std::string, std::string>& options,
+                                             const Eigen::Vector3d& gravity_base) {
+  gravcomp::BaseMotionState<double> base;
+  base.specific_force = -gravity_base;
+  base.sensor_position = vectorOption(options, "sensor-pos");
+  base.angular_velocity = vectorOption(options, "omega");
+  base.angular_acceleration = vectorOption(options, "alpha");
+  return base;
+}
+
 void printJson(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const Eigen::VectorXd& tau) {
   std::printf("{\"tau\": [");
   for (int i = 0; i < chain.size(); ++i) std::printf("%s%.17g", i ? ", " : "", tau[i]);
@@ -71,7 +91,7 @@ void printJson(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const Ei
 }
 
 int run(int argc, char** argv) {
-  const auto options = gravcomp::eval::parseOptions(argc, argv, {"urdf", "tip", "model", "q", "gravity", "accel", "sensor-rpy", "help"});
+  const auto options = gravcomp::eval::parseOptions(argc, argv, {"urdf", "tip", "model", "q", "gravity", "accel", "sensor-rpy", "omega", "alpha", "sensor-pos", "help"});
   if (options.count("help")) {
     std::cout << kUsage;
     return 0;
@@ -85,6 +105,7 @@ int run(int argc, char** argv) {
     throw UsageError("--q has " + std::to_string(q_values.size()) + " values but the chain has " +
                      std::to_string(chain.size()) + " joints");
   const Eigen::Vector3d gravity = baseGravity(options);
+  const bool rotating = options.count("omega") || options.count("alpha") || options.count("sensor-pos");
 
   const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(q_values.data(), chain.size());
   for (int i = 0; i < chain.size(); ++i) {
@@ -95,7 +116,9 @@ int run(int argc, char** argv) {
   }
   gravcomp::Workspace<double, gravcomp::Dynamic> workspace(chain);
   Eigen::VectorXd tau(chain.size());
-  const gravcomp::Status status = gravcomp::compensation(chain, workspace, q, gravity, tau);
+  const gravcomp::Status status = rotating
+      ? gravcomp::exactCompensation(chain, workspace, q, baseMotion(options, gravity), tau)
+      : gravcomp::compensation(chain, workspace, q, gravity, tau);
   if (status != gravcomp::Status::Ok) throw UsageError(std::string("cannot compute: ") + gravcomp::toString(status));
   printJson(chain, tau);
   return 0;

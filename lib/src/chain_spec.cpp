@@ -62,6 +62,8 @@ void validate(const ChainSpec& spec) {
   if (spec.joints.empty()) throw ModelError("the chain has no movable joints");
   for (std::size_t i = 0; i < spec.joints.size(); ++i) {
     const JointSpec& joint = spec.joints[i];
+    if (joint.type != JointType::Revolute && joint.type != JointType::Prismatic)
+      fail(joint, i, "unsupported joint type (revolute or prismatic only)");
     if (!joint.rotation.allFinite() || !joint.position.allFinite())
       fail(joint, i, "placement holds a non-finite number");
     const double orthogonality = (joint.rotation.transpose() * joint.rotation - Eigen::Matrix3d::Identity())

@@ -2,6 +2,7 @@
 
 #include "gravcomp/compensation.hpp"
 #include "gravcomp/kinematics.hpp"
+#include "gravcomp/rotating_base.hpp"
 
 namespace gravcomp {
 
@@ -20,7 +21,10 @@ template class Chain<double, Dynamic>;
   template Status forwardKinematics<double, N>(const Chain<double, N>&, Workspace<double, N>&,   \
                                                const Chain<double, N>::ConstJointRef&) noexcept;  \
   template Status toolJacobian<double, N>(const Chain<double, N>&, const Workspace<double, N>&,   \
-                                          Chain<double, N>::Jacobian&) noexcept;
+                                          Chain<double, N>::Jacobian&) noexcept;                  \
+  template Status exactCompensation<double, N>(const Chain<double, N>&, Workspace<double, N>&,   \
+                                               const Chain<double, N>::ConstJointRef&,            \
+                                               const BaseMotionState<double>&, Chain<double, N>::JointRef) noexcept;
 GRAVCOMP_INSTANTIATE(3)
 GRAVCOMP_INSTANTIATE(6)
 GRAVCOMP_INSTANTIATE(7)

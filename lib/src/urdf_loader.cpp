@@ -4,50 +4,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include <Eigen/Geometry>
-#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
+
+#include "urdf_parse.hpp"
 
 namespace gravcomp {
 namespace {
 
 using Pose = Eigen::Isometry3d;
-
-// Keeps the first error urdfdom reports instead of letting it print to the console.
-class CapturingOutput : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
-  }
-  std::string first_error;
-};
-
-std::string oneLine(std::string text) {
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
-}
-
-urdf::ModelInterfaceSharedPtr parseQuietly(const std::string& xml, const std::string& source) {
-  CapturingOutput capture;
-  console_bridge::useOutputHandler(&capture);
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    capture.first_error = e.what();
-  }
-  console_bridge::restorePreviousOutputHandler();
-  if (!model)
-    throw UrdfError("URDF " + source + " is not valid: " +
-                    (capture.first_error.empty() ? std::string("urdfdom could not parse it") : oneLine(capture.first_error)));
-  return model;
-}
 
 Pose toPose(const urdf::Pose& pose) {
   Pose out = Pose::Identity();
@@ -278,17 +247,12 @@ class ChainBuilder {
 }  // namespace
 
 ChainSpec specFromUrdfString(const std::string& xml, const UrdfOptions& options, const std::string& source) {
-  const urdf::ModelInterfaceSharedPtr model = parseQuietly(xml, source);
+  const urdf::ModelInterfaceSharedPtr model = detail::parseUrdfQuietly(xml, source);
   return ChainBuilder(*model, source).build(options);
 }
 
 ChainSpec specFromUrdfFile(const std::string& path, const UrdfOptions& options) {
-  std::ifstream file(path);
-  if (!file) throw UrdfError("URDF '" + path + "' cannot be read (missing file or no permission)");
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (text.str().empty()) throw UrdfError("URDF '" + path + "' is empty");
-  return specFromUrdfString(text.str(), options, "'" + path + "'");
+  return specFromUrdfString(detail::readUrdfFile(path), options, "'" + path + "'");
 }
 
 }  // namespace gravcomp

@@ -56,6 +56,10 @@ class Chain {
   /// Mass of link i including its payload (kg), and its first moment m*c in J_i (kg m).
   Scalar mass(int i) const noexcept { return mass_[i]; }
   const Vec3& firstMoment(int i) const noexcept { return first_moment_[i]; }
+  /// Link i with its payload as one rigid body, in J_i: centre of mass (m) and rotational inertia
+  /// about that centre (kg m^2; the payload is a point mass).
+  const Vec3& centerOfMass(int i) const noexcept { return com_[i]; }
+  const Mat3& inertia(int i) const noexcept { return inertia_[i]; }
   /// Link i's own rotational inertia about its own COM (payload excluded), J_i axes; and its own mass/COM.
   const Mat3& linkInertia(int i) const noexcept { return link_inertia_[i]; }
   Scalar linkMass(int i) const noexcept { return link_mass_[i]; }
@@ -75,8 +79,8 @@ class Chain {
   std::vector<std::string> joint_names_, link_names_;
   JointVec lower_, upper_;
   detail::PerJoint<JointType, N> type_{};
-  detail::PerJoint<Mat3, N> fixed_rotation_{}, link_rotation_{}, link_inertia_{};
-  detail::PerJoint<Vec3, N> fixed_position_{}, first_moment_{}, link_com_{}, payload_com_{};
+  detail::PerJoint<Mat3, N> fixed_rotation_{}, link_rotation_{}, link_inertia_{}, inertia_{};
+  detail::PerJoint<Vec3, N> fixed_position_{}, first_moment_{}, link_com_{}, payload_com_{}, com_{};
   detail::PerJoint<Scalar, N> mass_{}, link_mass_{}, payload_mass_{};
   Vec3 tool_point_ = Vec3::Zero();
 };
@@ -98,6 +102,8 @@ Chain<Scalar, N>::Chain(const ChainSpec& spec) {
   detail::sizePerJoint<Mat3, N>(fixed_rotation_, n_);
   detail::sizePerJoint<Mat3, N>(link_rotation_, n_);
   detail::sizePerJoint<Mat3, N>(link_inertia_, n_);
+  detail::sizePerJoint<Mat3, N>(inertia_, n_);
+  detail::sizePerJoint<Vec3, N>(com_, n_);
   detail::sizePerJoint<Vec3, N>(fixed_position_, n_);
   detail::sizePerJoint<Vec3, N>(first_moment_, n_);
   detail::sizePerJoint<Vec3, N>(link_com_, n_);
@@ -146,6 +152,13 @@ template <typename Scalar, int N>
 void Chain<Scalar, N>::refreshLink(int i) noexcept {
   mass_[i] = link_mass_[i] + payload_mass_[i];
   first_moment_[i] = link_mass_[i] * link_com_[i] + payload_mass_[i] * payload_com_[i];
+  com_[i] = mass_[i] > Scalar(0) ? Vec3(first_moment_[i] / mass_[i]) : link_com_[i];
+  // Parallel-axis theorem: both parts' inertia about the combined centre of mass.
+  const auto shifted = [](Scalar m, const Vec3& d) -> Mat3 {
+    return m * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+  };
+  inertia_[i] = link_inertia_[i] + shifted(link_mass_[i], link_com_[i] - com_[i]) +
+                shifted(payload_mass_[i], payload_com_[i] - com_[i]);
 }
 
 // The common link counts are compiled into libgravcomp; other N build from this header.

@@ -25,14 +25,17 @@ struct Workspace {
     detail::sizePerJoint<Vec3, N>(gravity, n);
     detail::sizePerJoint<Mat3, N>(rotation, n);
     detail::sizePerJoint<Vec3, N>(position, n);
+    detail::sizePerJoint<Vec3, N>(angular_velocity, n);
+    detail::sizePerJoint<Vec3, N>(angular_acceleration, n);
   }
   int size() const noexcept { return N == Dynamic ? n_ : N; }
 
   // Filled by the algorithms; readable by the caller afterwards.
   detail::PerJoint<Scalar, N> cos_q{}, sin_q{}, q{};   ///< per joint: cos, sin (revolute), value
-  detail::PerJoint<Vec3, N> gravity{};                  ///< apparent gravity in joint frame J_i
+  detail::PerJoint<Vec3, N> gravity{};                  ///< apparent gravity (or specific force) in J_i
   detail::PerJoint<Mat3, N> rotation{};                 ///< R_B_Ji after forwardKinematics()
   detail::PerJoint<Vec3, N> position{};                 ///< p_B_Ji (m) after forwardKinematics()
+  detail::PerJoint<Vec3, N> angular_velocity{}, angular_acceleration{};  ///< base w, alpha in J_i
 
  private:
   int n_ = N == Dynamic ? 0 : N;

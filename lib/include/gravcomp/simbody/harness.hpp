@@ -1,0 +1,79 @@
+#pragma once
+// The Simbody validation harness (target gravcomp::simbody): any URDF chain as a Simbody multibody
+// on a base with a prescribed motion, as ground truth for libgravcomp.
+//
+// The multibody is built by this harness's own code straight from the URDF (urdfdom): Pin and
+// Slider mobilizers for the joints, Weld for fixed joints, each link's full mass properties. It
+// does not use libgravcomp's model, so the two are independent. Simbody's headers stay inside
+// the .cpp files (Debian's Simbody is built without NDEBUG; see DESIGN §4).
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "gravcomp/simbody/base_motion.hpp"
+
+namespace gravcomp::sim {
+
+/// A URDF Simbody cannot represent here, or a bad harness parameter.
+class HarnessError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct HarnessOptions {
+  std::string tip;           ///< the chain's end link; empty: the only movable branch (as gravcomp::urdf)
+  double gravity = 9.81;     ///< m/s^2, along Ground's -z
+};
+
+/// Where a sensor sits on the base: its origin and axes expressed in the base frame B.
+struct SensorMount {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();      ///< m
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< R_BS
+};
+
+/// What an ideal accelerometer and gyro at a SensorMount read, in the sensor frame.
+struct SensorReading {
+  Eigen::Vector3d specific_force;        ///< a - g, m/s^2
+  Eigen::Vector3d angular_velocity;      ///< rad/s
+  Eigen::Vector3d angular_acceleration;  ///< rad/s^2, the gyro's derivative
+};
+
+/// The base's pose and twist in Ground.
+struct BaseState {
+  Eigen::Isometry3d pose;                 ///< X_GB
+  Eigen::Vector3d linear_velocity;        ///< of B's origin, Ground frame, m/s
+  Eigen::Vector3d angular_velocity;       ///< Ground frame, rad/s
+  Eigen::Vector3d linear_acceleration;    ///< of B's origin, Ground frame, m/s^2
+  Eigen::Vector3d angular_acceleration;   ///< Ground frame, rad/s^2
+};
+
+class SimbodyArm {
+ public:
+  /// Throws HarnessError (bad URDF, unsupported joint, non-physical mass or inertia, bad gravity).
+  SimbodyArm(const std::string& urdf_path, const BaseMotion& motion, const HarnessOptions& options = {});
+  ~SimbodyArm();
+  SimbodyArm(SimbodyArm&&) noexcept;
+  SimbodyArm& operator=(SimbodyArm&&) noexcept;
+
+  int jointCount() const;
+  const std::vector<std::string>& jointNames() const;  ///< root to tip
+  const BaseMotion& motion() const;
+
+  /// Generalized forces (N m, N) the joints must apply at time t to hold positions q with the
+  /// arm at rest relative to the base: Simbody's inverse dynamics with qdot = qddot = 0.
+  Eigen::VectorXd holdTorque(double t, const Eigen::VectorXd& q);
+  /// An ideal accelerometer and gyro at `mount` at time t.
+  SensorReading sensor(double t, const SensorMount& mount);
+  BaseState base(double t);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gravcomp::sim

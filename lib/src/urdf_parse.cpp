@@ -1,0 +1,57 @@
+#include "urdf_parse.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "gravcomp/urdf.hpp"
+
+namespace gravcomp::detail {
+namespace {
+
+// Keeps the first error urdfdom reports instead of letting it print to the console.
+class CapturingOutput : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+  }
+  std::string first_error;
+};
+
+std::string oneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+urdf::ModelInterfaceSharedPtr parseUrdfQuietly(const std::string& xml, const std::string& source) {
+  CapturingOutput capture;
+  console_bridge::useOutputHandler(&capture);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    capture.first_error = e.what();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model)
+    throw UrdfError("URDF " + source + " is not valid: " +
+                    (capture.first_error.empty() ? std::string("urdfdom could not parse it") : oneLine(capture.first_error)));
+  return model;
+}
+
+std::string readUrdfFile(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw UrdfError("URDF '" + path + "' cannot be read (missing file or no permission)");
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (text.str().empty()) throw UrdfError("URDF '" + path + "' is empty");
+  return text.str();
+}
+
+}  // namespace gravcomp::detail

@@ -1,0 +1,18 @@
+#pragma once
+// Private to the library: urdfdom's parser with its console output captured. Used by the URDF
+// loader and the Simbody harness, which interpret the model each in their own way.
+
+#include <string>
+
+#include <urdf_parser/urdf_parser.h>
+
+namespace gravcomp::detail {
+
+/// Parses a URDF document; throws gravcomp::UrdfError with urdfdom's first error on one line.
+/// `source` names the document in the message.
+urdf::ModelInterfaceSharedPtr parseUrdfQuietly(const std::string& xml, const std::string& source);
+
+/// Reads a whole file; throws gravcomp::UrdfError when it is missing or empty.
+std::string readUrdfFile(const std::string& path);
+
+}  // namespace gravcomp::detail
