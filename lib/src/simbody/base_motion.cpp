@@ -246,6 +246,12 @@ bool BaseMotion::rotates() const {
   return false;
 }
 
+bool BaseMotion::turns() const {
+  for (const RotationStage& s : rotations)
+    if (!s.angle.isConstant()) return true;
+  return false;
+}
+
 BaseMotion& BaseMotion::operator+=(const BaseMotion& other) {
   for (int k = 0; k < 3; ++k) translation[k] += other.translation[k];
   rotations.insert(rotations.end(), other.rotations.begin(), other.rotations.end());

@@ -97,12 +97,13 @@ double Signal::value(double t) const { return evaluate(t, 0); }
 double Signal::rate(double t) const { return evaluate(t, 1); }
 double Signal::acceleration(double t) const { return evaluate(t, 2); }
 
-bool Signal::hasNoAcceleration() const {
+bool Signal::isConstant() const {
   for (const Term& term : terms_) {
+    if (term.kind == Term::Kind::Polynomial && term.c1 != 0.0) return false;
     if (term.kind == Term::Kind::Sine && term.amplitude != 0.0 && term.omega != 0.0) return false;
     if (term.kind == Term::Kind::Segments)
       for (const auto& segment : term.segments)
-        if (segment.second != 0.0) return false;
+        if (segment.second != 0.0 && segment.first > 0.0) return false;
   }
   return true;
 }

@@ -47,8 +47,11 @@ struct BaseMotion {
   std::vector<RotationStage> rotations;
   std::string description;            ///< the specs it was made from
 
-  /// True when some stage's angle is not identically zero (the base turns at some time).
+  /// True when some stage's angle is not identically zero (a tilt, or turning).
   bool rotates() const;
+  /// True when some stage's angle changes with time: the base has an angular rate or
+  /// acceleration at some time, so DG alone is not exact.
+  bool turns() const;
   BaseMotion& operator+=(const BaseMotion& other);
 };
 

@@ -27,8 +27,8 @@ class Signal {
   double rate(double t) const;          ///< d/dt
   double acceleration(double t) const;  ///< d^2/dt^2
   bool isZero() const { return terms_.empty(); }
-  /// True when the second derivative is zero at all times (a constant or a ramp).
-  bool hasNoAcceleration() const;
+  /// True when the signal never changes (its rate is zero at all times).
+  bool isConstant() const;
 
  private:
   struct Term {
