@@ -34,7 +34,9 @@ std::vector<double> parseNumbers(const std::string& option, const std::string& t
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::size_t first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
+    item = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
     char* end = nullptr;
     errno = 0;
     const double value = std::strtod(item.c_str(), &end);

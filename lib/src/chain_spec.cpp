@@ -16,6 +16,7 @@ const char* toString(Status status) noexcept {
     case Status::Ok: return "ok";
     case Status::SizeMismatch: return "size mismatch";
     case Status::NonFiniteInput: return "non-finite input";
+    case Status::NonFiniteResult: return "non-finite result (inputs too large)";
     case Status::BadIndex: return "bad index";
     case Status::BadValue: return "bad value";
   }

@@ -106,7 +106,7 @@ Status compensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
                                                                  : distal_mass * g.z();
     tau[i] = -load;
   }
-  return Status::Ok;
+  return detail::checkResult(tau);
 }
 
 template <typename Scalar, int N>
@@ -139,7 +139,7 @@ Status compensationFromPoses(const Chain<Scalar, N>& chain,
                             : distal_mass * axis.dot(gravity_base);
     tau[i] = -load;
   }
-  return Status::Ok;
+  return detail::checkResult(tau);
 }
 
 #define GRAVCOMP_EXTERN_COMPENSATION(N)                                                           \

@@ -85,7 +85,7 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
     moment += com.cross(link_force) + inertia * alphai + wi.cross(inertia * wi);
     tau[i] = chain.jointType(i) == JointType::Revolute ? moment.z() : force.z();
   }
-  return Status::Ok;
+  return detail::checkResult(tau);
 }
 
 #define GRAVCOMP_EXTERN_ROTATING(N)                                                             \

@@ -20,6 +20,7 @@ enum class Status {
   Ok,
   SizeMismatch,      ///< a vector's length differs from the chain's joint count
   NonFiniteInput,    ///< q, gravity or another input holds NaN or infinity
+  NonFiniteResult,   ///< finite inputs so large that the result overflowed
   BadIndex,          ///< a link index outside 0..n-1
   BadValue,          ///< a parameter that is not physical (e.g. a negative payload mass)
 };

@@ -9,7 +9,8 @@
 //    ChainSpec::warnings;
 //  * the root link is the base frame B; its mass does not matter;
 //  * a link without <inertial> has zero mass.
-// Floating, planar and mimic joints on the chain are errors, as are unphysical masses and inertias.
+// Floating and planar joints anywhere in the tree, mimic joints on the chain, unparsable or
+// unphysical masses and inertias are errors.
 
 #include <string>
 

@@ -42,6 +42,14 @@ struct Workspace {
 };
 
 namespace detail {
+// Finite inputs can still overflow (e.g. gravity near DBL_MAX): never hand out inf or NaN as Ok.
+template <typename Vector>
+Status checkResult(Vector& tau) noexcept {
+  if (tau.allFinite()) return Status::Ok;
+  tau.setZero();
+  return Status::NonFiniteResult;
+}
+
 template <typename Scalar, int N>
 bool sizesMatch(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws, Eigen::Index a,
                 Eigen::Index b) noexcept {

@@ -56,6 +56,13 @@ bool isMovable(const urdf::Joint& joint) {
          joint.type == urdf::Joint::PRISMATIC;
 }
 
+// Simbody's exception texts span several lines; messages here are one line.
+std::string firstWords(const std::exception& e) {
+  std::string text = e.what();
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text.substr(0, 300);
+}
+
 int movableJointsAbove(urdf::LinkConstSharedPtr link) {
   int count = 0;
   for (; link && link->parent_joint; link = link->getParent()) count += isMovable(*link->parent_joint) ? 1 : 0;
@@ -108,7 +115,7 @@ struct SimbodyArm::Impl {
       const SimTK::Inertia about_origin = SimTK::Inertia(about_com).shiftFromMassCenter(frame.p(), in.mass);
       return SimTK::MassProperties(in.mass, frame.p(), about_origin);
     } catch (const std::exception& e) {
-      fail("Simbody rejects the inertia of link '" + link.name + "' (" + std::string(e.what()).substr(0, 200) + ")");
+      fail("Simbody rejects the inertia of link '" + link.name + "' (" + firstWords(e) + ")");
     }
   }
 
@@ -143,8 +150,6 @@ struct SimbodyArm::Impl {
     for (std::size_t c = 0; c < link.child_links.size(); ++c) {
       const urdf::Link& child = *link.child_links[c];
       const urdf::Joint& joint = *link.child_joints[c];
-      if (joint.type == urdf::Joint::FLOATING || joint.type == urdf::Joint::PLANAR || joint.type == urdf::Joint::UNKNOWN)
-        fail("joint '" + joint.name + "' is floating, planar or of unknown type; the harness needs a fixed-base chain");
       const SimTK::Body::Rigid body(massProperties(child));
       const SimTK::Transform origin = toSimTK(joint.parent_to_joint_origin_transform);
       SimTK::MobilizedBody mobod;
@@ -181,6 +186,9 @@ struct SimbodyArm::Impl {
     }
     const urdf::LinkConstSharedPtr root = model->getRoot();
     if (!root) fail("it has no root link");
+    for (const auto& [name, joint] : model->joints_)
+      if (joint->type == urdf::Joint::FLOATING || joint->type == urdf::Joint::PLANAR || joint->type == urdf::Joint::UNKNOWN)
+        fail("joint '" + name + "' is floating, planar or of unknown type; the harness needs a fixed-base chain");
     buildBase();
     const std::set<std::string> on_path = chainJoints(*model, options.tip);
     std::map<std::string, SimTK::MobilizedBody> chain_bodies;
@@ -204,7 +212,7 @@ struct SimbodyArm::Impl {
       // even for massless links, and the residual at the chain's mobilities is the hold torque.
       for (auto& mobod : chain) mobod.lockAt(state, 0.0, SimTK::Motion::Velocity);
     } catch (const std::exception& e) {
-      fail(std::string("Simbody cannot build it: ") + std::string(e.what()).substr(0, 300));
+      fail(std::string("Simbody cannot build it: ") + firstWords(e));
     }
   }
 
