@@ -164,3 +164,23 @@ TEST(HarnessVsLibrary, RavenDhArmsMatchSimbodyFromTheirUrdf) {
   }
 }
 }  // namespace
+
+namespace {
+TEST(HarnessVsLibrary, SimbodyGravityForcesEqualTheHoldTorqueAtRest) {
+  gravcomp::testing::RandomUrdfGenerator generator(31337);
+  const std::string path = gravcomp::testing::RandomUrdfGenerator::write(generator.make(9), ::testing::TempDir() + "/gravity9.urdf");
+  SimbodyArm truth(path, gravcomp::sim::parseMotion("still"));
+  const DynChain chain(gravcomp::specFromUrdfFile(path));
+  Eigen::VectorXd tau(9), ours(9);
+  gravcomp::Workspace<double, gravcomp::Dynamic> workspace(chain);
+  for (int k = 0; k < 5; ++k) {
+    const Eigen::VectorXd q = Eigen::VectorXd::Random(9);
+    truth.gravityCompensation(0.0, q, tau);
+    EXPECT_TRUE(agree(tau, truth.holdTorque(0.0, q), "J^T gravity vs inverse dynamics"));
+    gravcomp::compensation(chain, workspace, q, gravcomp::levelGravity(), ours);
+    EXPECT_TRUE(agree(ours, tau, "gravcomp vs Simbody J^T gravity"));
+  }
+  Eigen::VectorXd wrong(3);
+  EXPECT_THROW(truth.gravityCompensation(0.0, Eigen::VectorXd::Zero(9), wrong), gravcomp::sim::HarnessError);
+}
+}  // namespace

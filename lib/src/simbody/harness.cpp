@@ -82,6 +82,7 @@ struct SimbodyArm::Impl {
   std::vector<SimTK::MobilizedBody> chain;
   std::vector<std::string> names;
   SimTK::State state;
+  SimTK::Vector generalized;  // reused by gravityCompensation()
   double gravity_magnitude = 9.81;
 
   [[noreturn]] void fail(const std::string& what) const { throw HarnessError("harness: URDF " + source + ": " + what); }
@@ -252,6 +253,20 @@ Eigen::VectorXd SimbodyArm::holdTorque(double t, const Eigen::VectorXd& q) {
   Eigen::VectorXd tau(jointCount());
   for (int i = 0; i < jointCount(); ++i) tau[i] = residual[impl_->chain[static_cast<std::size_t>(i)].getFirstUIndex(s)];
   return tau;
+}
+
+void SimbodyArm::gravityCompensation(double t, const Eigen::VectorXd& q, Eigen::VectorXd& tau) {
+  if (q.size() != jointCount() || tau.size() != jointCount())
+    throw HarnessError("harness: gravityCompensation needs " + std::to_string(jointCount()) + " joint positions and torques");
+  SimTK::State& s = impl_->state;
+  for (int i = 0; i < jointCount(); ++i) impl_->chain[static_cast<std::size_t>(i)].setOneQ(s, 0, q[i]);
+  s.setTime(t);
+  impl_->system.realize(s, SimTK::Stage::Time);
+  impl_->system.prescribe(s);
+  impl_->system.realize(s, SimTK::Stage::Position);
+  impl_->matter.multiplyBySystemJacobianTranspose(s, impl_->gravity.getBodyForces(s), impl_->generalized);
+  for (int i = 0; i < jointCount(); ++i)
+    tau[i] = -impl_->generalized[impl_->chain[static_cast<std::size_t>(i)].getFirstUIndex(s)];
 }
 
 SensorReading SimbodyArm::sensor(double t, const SensorMount& mount) {

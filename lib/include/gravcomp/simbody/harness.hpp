@@ -67,6 +67,11 @@ class SimbodyArm {
   /// Generalized forces (N m, N) the joints must apply at time t to hold positions q with the
   /// arm at rest relative to the base: Simbody's inverse dynamics with qdot = qddot = 0.
   Eigen::VectorXd holdTorque(double t, const Eigen::VectorXd& q);
+  /// Simbody's own gravity compensation at time t: minus the generalized forces of gravity
+  /// (J^T of the gravity body forces after realize(Position)) at the chain's mobilities. Equals
+  /// holdTorque() when the base is at rest. `tau` must have jointCount() entries; used by the
+  /// benchmarks, so it avoids allocating where Simbody lets it.
+  void gravityCompensation(double t, const Eigen::VectorXd& q, Eigen::VectorXd& tau);
   /// An ideal accelerometer and gyro at `mount` at time t.
   SensorReading sensor(double t, const SensorMount& mount);
   BaseState base(double t);
