@@ -31,12 +31,15 @@ find_package(Simbody REQUIRED)
 add_library(gravcomp_simbody
   src/simbody/signal.cpp
   src/simbody/base_motion.cpp
-  src/simbody/harness.cpp)
+  src/simbody/harness.cpp
+  src/simbody/plant.cpp
+  src/simbody/simbody_model.cpp)
 add_library(gravcomp::simbody ALIAS gravcomp_simbody)
 set_target_properties(gravcomp_simbody PROPERTIES EXPORT_NAME simbody)
 target_link_libraries(gravcomp_simbody PUBLIC gravcomp PRIVATE gravcomp_urdf ${Simbody_LIBRARIES} urdfdom::urdfdom_model)
 target_include_directories(gravcomp_simbody PRIVATE ${Simbody_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 # Debian's Simbody is built without NDEBUG and its State layout depends on it (DESIGN §4).
-set_source_files_properties(src/simbody/harness.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
+set_source_files_properties(src/simbody/harness.cpp src/simbody/plant.cpp src/simbody/simbody_model.cpp
+                            PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 target_compile_options(gravcomp_simbody PRIVATE -Wall -Wextra)
 install(TARGETS gravcomp_simbody EXPORT gravcompTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,60 @@
+#pragma once
+// SimbodyPlant: the harness's robot as a dynamic system to control — free joints driven by
+// commanded torques, each motor's rotor inertia reflected through its transmission, optional
+// joint friction and torque saturation, on the same prescribed moving base.
+//
+// Rotor inertia: a rotor body per motor on a Pin on the base, tied to the joints by
+// Simbody's CoordinateCoupler as m = T q (the transmission, cable coupling included); without it
+// the RAVEN's own high gains cannot run (DESIGN §3).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gravcomp/simbody/base_motion.hpp"
+#include "gravcomp/simbody/harness.hpp"
+
+namespace gravcomp::sim {
+
+struct PlantOptions {
+  std::string tip;               ///< as HarnessOptions
+  double gravity = 9.81;         ///< m/s^2 along Ground's -z
+  Eigen::MatrixXd transmission;  ///< T (motors x joints): rotor angle m = T q; empty: no rotors
+  Eigen::VectorXd rotor_inertia; ///< kg m^2 per motor, about its axis
+  Eigen::VectorXd viscous;       ///< per joint: N m s/rad or N s/m (empty: none)
+  Eigen::VectorXd coulomb;       ///< per joint: N m or N, smoothed below 1e-3 rad/s (empty: none)
+  Eigen::VectorXd max_torque;    ///< per joint: |command| is clipped to it (empty: no limit)
+  double accuracy = 1e-6;        ///< integrator accuracy (Runge-Kutta-Merson, error controlled)
+};
+
+class SimbodyPlant {
+ public:
+  /// Throws HarnessError for a bad URDF or a bad option (sizes, negative inertia or friction).
+  SimbodyPlant(const std::string& urdf_path, const BaseMotion& motion, const PlantOptions& options = {});
+  ~SimbodyPlant();
+
+  int jointCount() const;
+  const std::vector<std::string>& jointNames() const;
+
+  /// Sets time, joint positions and velocities (rotors follow through T).
+  void reset(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot);
+  /// Applies `command` (joint space, N m or N; clipped to max_torque) for dt seconds.
+  void step(const Eigen::VectorXd& command, double dt);
+
+  double time() const;
+  const Eigen::VectorXd& positions() const;
+  const Eigen::VectorXd& velocities() const;
+  const Eigen::VectorXd& appliedTorque() const;  ///< the command after saturation
+  bool saturated() const;                        ///< whether the last command was clipped
+
+  SensorReading sensor(const SensorMount& mount) const;  ///< at the current time
+  BaseState base() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gravcomp::sim

@@ -1,0 +1,57 @@
+#pragma once
+// Private to the harness: a URDF tree as a Simbody multibody on a prescribed moving base, built
+// by this code straight from urdfdom. SimbodyArm (ground truth) and SimbodyPlant (dynamics)
+// both start from it. Include only from files compiled without NDEBUG (DESIGN §4).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Simbody.h>
+
+#include "gravcomp/simbody/base_motion.hpp"
+#include "gravcomp/simbody/harness.hpp"
+
+namespace urdf {
+class Link;
+class ModelInterface;
+}
+
+namespace gravcomp::sim::detail {
+
+SimTK::Vec3 toSimTK(const Eigen::Vector3d& v);
+Eigen::Vector3d toEigen(const SimTK::Vec3& v);
+Eigen::Matrix3d toEigen(const SimTK::Rotation& r);
+/// Simbody's exception texts span several lines; messages here are one line.
+std::string firstWords(const std::exception& e);
+
+struct SimbodyModel {
+  std::string source;
+  BaseMotion motion;
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::Force::Gravity gravity;
+  SimTK::MobilizedBody base;
+  std::vector<SimTK::MobilizedBody> chain;  ///< root to tip
+  std::vector<bool> slides;                 ///< per chain joint: prismatic
+  std::vector<std::string> names;           ///< chain joint names
+  double gravity_magnitude = 9.81;
+
+  /// Builds the base, the tree and gravity (not yet realized). Throws HarnessError.
+  void build(const std::string& urdf_path, const BaseMotion& base_motion, const std::string& tip, double gravity);
+
+  [[noreturn]] void fail(const std::string& what) const;
+  /// The sensor readings and base state at the realized (Acceleration) state.
+  SensorReading sensor(const SimTK::State& s, const SensorMount& mount) const;
+  BaseState baseState(const SimTK::State& s) const;
+
+ private:
+  void buildBase();
+  SimTK::MassProperties massProperties(const urdf::Link& link) const;
+  std::vector<std::string> chainJoints(const urdf::ModelInterface& model, const std::string& tip_name) const;
+  void addChildren(const urdf::Link& link, SimTK::MobilizedBody& parent, const std::vector<std::string>& on_path);
+};
+
+}  // namespace gravcomp::sim::detail
