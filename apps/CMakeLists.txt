@@ -1,2 +1,8 @@
+find_package(Threads REQUIRED)
+add_subdirectory(common)
+add_subdirectory(hub)
+add_subdirectory(logtools)
 add_subdirectory(eval)
 add_subdirectory(validate)
+add_subdirectory(controller)
+add_subdirectory(plant)

@@ -7,7 +7,8 @@
 
 namespace gravcomp::eval {
 
-std::map<std::string, std::string> parseOptions(int argc, char** argv, const std::vector<std::string>& known) {
+std::map<std::string, std::string> parseOptions(int argc, char** argv, const std::vector<std::string>& known,
+                                                const std::vector<std::string>& flags) {
   std::map<std::string, std::string> options;
   for (int i = 1; i < argc; ++i) {
     std::string word = argv[i];
@@ -18,7 +19,7 @@ std::map<std::string, std::string> parseOptions(int argc, char** argv, const std
     if (equals != std::string::npos) {
       value = word.substr(equals + 1);
       word = word.substr(0, equals);
-    } else if (word != "help") {
+    } else if (word != "help" && std::find(flags.begin(), flags.end(), word) == flags.end()) {
       if (i + 1 >= argc) throw UsageError("option --" + word + " needs a value");
       value = argv[++i];
     }

@@ -16,7 +16,9 @@ class UsageError : public std::runtime_error {
 
 /// Options by name (without "--"). Throws UsageError on a stray word, a repeated or unknown
 /// option, or a missing value.
-std::map<std::string, std::string> parseOptions(int argc, char** argv, const std::vector<std::string>& known);
+/// Options in `flags` (and "help") take no value.
+std::map<std::string, std::string> parseOptions(int argc, char** argv, const std::vector<std::string>& known,
+                                                const std::vector<std::string>& flags = {});
 
 /// A comma-separated list of finite numbers; `count` > 0 demands exactly that many.
 std::vector<double> parseNumbers(const std::string& option, const std::string& text, std::size_t count = 0);

@@ -1,0 +1,74 @@
+#pragma once
+// The control law, one tick at a time: PD in joint space plus a gravity term — none (PD), static
+// gravity (PD+SG), dynamic gravity from the accelerometer (PD+DG, or DG alone), or the exact
+// rotating-base term (PD+exact). All terms are computed every tick, whichever is applied (seed §4.2).
+//
+// tick() works on the generated LCM message types directly and never allocates, throws or locks.
+
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "gravcomp/chain.hpp"
+#include "gravcomp/workspace.hpp"
+#include "gravcomp_lcm/lcmt_accelerometer.hpp"
+#include "gravcomp_lcm/lcmt_controller_status.hpp"
+#include "gravcomp_lcm/lcmt_gyro.hpp"
+#include "gravcomp_lcm/lcmt_joint_state.hpp"
+#include "gravcomp_lcm/lcmt_torque_command.hpp"
+#include "sensor_estimators.hpp"
+#include "targets.hpp"
+
+namespace gravcomp::controller {
+
+enum class Mode : std::int8_t { PD = 0, PD_SG = 1, PD_DG = 2, DG = 3, PD_EXACT = 4 };
+/// "pd", "pd+sg", "pd+dg", "dg", "pd+exact"; throws std::runtime_error on anything else.
+Mode parseMode(const std::string& name);
+const char* modeName(Mode mode);
+
+struct ControllerConfig {
+  Mode mode = Mode::PD_DG;
+  Eigen::MatrixXd kp, kd;        ///< joint space, n x n: N m/rad (N/m) and N m s/rad (N s/m)
+  Eigen::VectorXd max_torque;    ///< per joint; empty: no clipping
+  AccelerometerConfig accel;
+  GyroConfig gyro;
+  TargetConfig target;
+};
+
+class Controller {
+ public:
+  /// May allocate and throw (bad sizes, non-finite gains).
+  Controller(const Chain<double, Dynamic>& chain, const ControllerConfig& config);
+
+  void onAccelerometer(const gravcomp_lcm::lcmt_accelerometer& reading) noexcept;
+  void onGyro(const gravcomp_lcm::lcmt_gyro& reading) noexcept;
+  /// A joint state could not be decoded at all.
+  void onMalformedState() noexcept { ++rejected_size_; flag_next_ |= gravcomp_lcm::lcmt_controller_status::FLAG_REJECTED_SIZE; }
+
+  /// One control step for a joint state. Returns false (and fills only the status) when the
+  /// state is rejected: wrong joint count or non-finite values. now_utime: controller clock.
+  bool tick(const gravcomp_lcm::lcmt_joint_state& state, std::int64_t now_utime,
+            gravcomp_lcm::lcmt_torque_command& command, gravcomp_lcm::lcmt_controller_status& status) noexcept;
+  /// No joint state for `gap_us`: a status that says so (no command).
+  void reportGap(std::int64_t now_utime, std::int64_t gap_us, gravcomp_lcm::lcmt_controller_status& status) noexcept;
+
+  const TargetGenerator& target() const noexcept { return target_; }
+  int ticks() const noexcept { return ticks_; }
+
+ private:
+  void fillCommon(std::int64_t now_utime, gravcomp_lcm::lcmt_controller_status& status) noexcept;
+
+  const Chain<double, Dynamic>& chain_;
+  ControllerConfig config_;
+  Workspace<double, Dynamic> workspace_;
+  GravityEstimator gravity_;
+  GyroEstimator gyro_;
+  TargetGenerator target_;
+  Eigen::VectorXd q_, qdot_, q_desired_, error_, pd_, sg_, dg_, exact_, total_;
+  std::int64_t start_utime_ = -1, last_state_utime_ = -1, longest_gap_ = 0;
+  std::int32_t rejected_nan_ = 0, rejected_range_ = 0, rejected_size_ = 0, flag_next_ = 0;
+  int ticks_ = 0;
+};
+
+}  // namespace gravcomp::controller

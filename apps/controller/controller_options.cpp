@@ -1,0 +1,178 @@
+#include "controller_options.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "arguments.hpp"
+#include "gravcomp/raven.hpp"
+#include "gravcomp/sensor.hpp"
+#include "gravcomp/urdf.hpp"
+#include "lcm_common.hpp"
+
+#ifndef GRAVCOMP_DEFAULT_URDF
+#define GRAVCOMP_DEFAULT_URDF "urdf/raven_left.urdf"
+#endif
+
+namespace gravcomp::controller {
+namespace {
+using eval::parseNumbers;
+using eval::UsageError;
+using Options = std::map<std::string, std::string>;
+
+const char* kUsage =
+    "usage: gravcomp-controller [--urdf FILE] [--tip LINK] [--lcm-url URL] [--mode pd|pd+sg|pd+dg|dg|pd+exact]\n"
+    "  gains:   [--kp v,...] [--kd v,...]  joint space, n (diagonal) or n*n values; RAVEN default: the\n"
+    "           software's motor-space gains KP 0.3,0.3,0.15 KD 0.008,0.008,0.012 through the transmission\n"
+    "           [--gains FILE]  lines 'kp v ...' and 'kd v ...'\n"
+    "  target:  [--target hold|cartesian|joint-sine|waypoints] [--home q,...] [--period S] [--cycles N]\n"
+    "           [--amplitude M] (cartesian, default 0.078) [--sine-amp a,...] [--waypoints FILE] (lines t q1 ..)\n"
+    "  sensor:  [--sensor-pos x,y,z] [--sensor-rpy r,p,y] [--accel-range M/S2] [--stale-after S] [--ramp-time S]\n"
+    "           [--lowpass-hz HZ] (latency 1/(2 pi HZ)) [--level-gravity G]\n"
+    "  other:   [--max-torque v,...] [--gap-limit S] [--duration S] [--settle S]\n";
+
+Eigen::MatrixXd gainMatrix(const std::string& name, const std::vector<double>& values, int n) {
+  if (static_cast<int>(values.size()) == n) return Eigen::Map<const Eigen::VectorXd>(values.data(), n).asDiagonal();
+  if (static_cast<int>(values.size()) == n * n) return Eigen::Map<const Eigen::MatrixXd>(values.data(), n, n).transpose();
+  throw UsageError("--" + name + " needs " + std::to_string(n) + " (diagonal) or " + std::to_string(n * n) + " values");
+}
+
+Eigen::Vector3d vector3(const Options& o, const std::string& name, const Eigen::Vector3d& fallback) {
+  if (!o.count(name)) return fallback;
+  const auto v = parseNumbers(name, o.at(name), 3);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+double positive(const Options& o, const std::string& name, double fallback, bool allow_zero = false) {
+  if (!o.count(name)) return fallback;
+  const double v = parseNumbers(name, o.at(name), 1)[0];
+  if (v < 0 || (!allow_zero && v == 0)) throw UsageError("--" + name + " must be " + (allow_zero ? "non-negative" : "positive"));
+  return v;
+}
+
+std::vector<std::string> readLines(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw UsageError("cannot read '" + path + "'");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(file, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first != std::string::npos && line[first] != '#') lines.push_back(line.substr(first));
+  }
+  return lines;
+}
+
+std::string spacesToCommas(std::string text) {
+  std::string out;
+  bool pending = false;
+  for (char c : text) {
+    if (c == ' ' || c == '\t' || c == '\r' || c == ',') {
+      pending = !out.empty();
+    } else {
+      if (pending) out += ',';
+      out += c;
+      pending = false;
+    }
+  }
+  return out;
+}
+}  // namespace
+
+const char* controllerUsage() { return kUsage; }
+
+void ravenJointGains(Eigen::MatrixXd& kp, Eigen::MatrixXd& kd) {
+  const Eigen::Matrix3d rotor = raven::motorTransmission();
+  const Eigen::Matrix3d output = rotor / raven::kGearboxRatio;  // joint -> gearbox output angle
+  kp = output.transpose() * Eigen::Vector3d(0.3, 0.3, 0.15).asDiagonal() * rotor;
+  kd = output.transpose() * Eigen::Vector3d(0.008, 0.008, 0.012).asDiagonal() * rotor;
+}
+
+ControllerOptions parseControllerOptions(int argc, char** argv) {
+  const Options o = eval::parseOptions(argc, argv,
+      {"urdf", "tip", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
+       "waypoints", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
+       "max-torque", "gap-limit", "duration", "settle", "help"});
+  ControllerOptions out;
+  if (o.count("help")) {
+    out.help = true;
+    return out;
+  }
+  out.lcm_url = o.count("lcm-url") ? o.at("lcm-url") : apps::DEFAULT_LCM_URL;
+  UrdfOptions urdf;
+  if (o.count("tip")) urdf.tip = o.at("tip");
+  out.chain = std::make_shared<Chain<double, Dynamic>>(loadUrdf<double, Dynamic>(o.count("urdf") ? o.at("urdf") : GRAVCOMP_DEFAULT_URDF, urdf));
+  const auto& chain = *out.chain;
+  const int n = chain.size();
+  const bool raven = n == 3 && chain.baseName().rfind("raven_", 0) == 0;
+  ControllerConfig& c = out.config;
+  c.mode = parseMode(o.count("mode") ? o.at("mode") : "pd+dg");
+
+  if (raven) ravenJointGains(c.kp, c.kd);
+  else {
+    c.kp = Eigen::MatrixXd::Identity(n, n) * 100.0;
+    c.kd = Eigen::MatrixXd::Identity(n, n) * 5.0;
+  }
+  if (o.count("gains")) {
+    for (const std::string& line : readLines(o.at("gains"))) {
+      const std::string key = line.substr(0, line.find_first_of(" \t"));
+      const std::string rest = spacesToCommas(line.substr(key.size()));
+      if (key == "kp") c.kp = gainMatrix("kp", parseNumbers("kp", rest), n);
+      else if (key == "kd") c.kd = gainMatrix("kd", parseNumbers("kd", rest), n);
+      else throw UsageError("gains file: unknown line '" + key + "' (kp or kd)");
+    }
+  }
+  if (o.count("kp")) c.kp = gainMatrix("kp", parseNumbers("kp", o.at("kp")), n);
+  if (o.count("kd")) c.kd = gainMatrix("kd", parseNumbers("kd", o.at("kd")), n);
+  if (o.count("max-torque")) {
+    const auto v = parseNumbers("max-torque", o.at("max-torque"), static_cast<std::size_t>(n));
+    c.max_torque = Eigen::Map<const Eigen::VectorXd>(v.data(), n);
+  }
+
+  TargetConfig& t = c.target;
+  if (o.count("home")) {
+    const auto v = parseNumbers("home", o.at("home"), static_cast<std::size_t>(n));
+    t.home = Eigen::Map<const Eigen::VectorXd>(v.data(), n);
+  } else if (raven) {
+    t.home = raven::home();
+  } else {
+    t.home = Eigen::VectorXd::Zero(n).cwiseMax(chain.lowerLimits()).cwiseMin(chain.upperLimits());
+  }
+  const std::string target = o.count("target") ? o.at("target") : "hold";
+  if (target == "hold") t.kind = TargetConfig::Kind::Hold;
+  else if (target == "cartesian") t.kind = TargetConfig::Kind::Cartesian;
+  else if (target == "joint-sine") t.kind = TargetConfig::Kind::JointSine;
+  else if (target == "waypoints") t.kind = TargetConfig::Kind::JointWaypoints;
+  else throw UsageError("unknown target '" + target + "' (hold, cartesian, joint-sine, waypoints)");
+  t.period = positive(o, "period", 4.0);
+  t.cycles = static_cast<int>(positive(o, "cycles", 2.0));
+  t.amplitude = positive(o, "amplitude", 0.078);
+  if (t.kind == TargetConfig::Kind::JointSine) {
+    const auto v = parseNumbers("sine-amp", o.count("sine-amp") ? o.at("sine-amp") : std::string(), static_cast<std::size_t>(n));
+    t.sine_amplitude = Eigen::Map<const Eigen::VectorXd>(v.data(), n);
+  }
+  if (t.kind == TargetConfig::Kind::JointWaypoints) {
+    if (!o.count("waypoints")) throw UsageError("--target waypoints needs --waypoints FILE");
+    for (const std::string& line : readLines(o.at("waypoints"))) {
+      const auto v = parseNumbers("waypoints", spacesToCommas(line));
+      t.waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+    }
+  }
+
+  AccelerometerConfig& a = c.accel;
+  a.position = vector3(o, "sensor-pos", Eigen::Vector3d::Zero());
+  const Eigen::Vector3d rpy = vector3(o, "sensor-rpy", Eigen::Vector3d::Zero());
+  a.rotation_base_sensor = rotationFromRpy(rpy[0], rpy[1], rpy[2]);
+  a.range = positive(o, "accel-range", 2.0 * 9.81);
+  a.stale_after = positive(o, "stale-after", 0.1);
+  a.ramp_time = positive(o, "ramp-time", 1.0, true);
+  a.lowpass_hz = positive(o, "lowpass-hz", 0.0, true);
+  a.level_gravity = positive(o, "level-gravity", 9.81);
+  c.gyro.rotation_base_sensor = a.rotation_base_sensor;
+  c.gyro.stale_after = a.stale_after;
+
+  out.gap_limit = positive(o, "gap-limit", 0.05);
+  out.duration = positive(o, "duration", 0.0, true);
+  out.settle = positive(o, "settle", 0.0, true);
+  return out;
+}
+
+}  // namespace gravcomp::controller

@@ -1,0 +1,31 @@
+#pragma once
+// gravcomp-controller's command line: the robot, the mode, the gains, the target and the sensor
+// handling. RAVEN II arms get the RAVEN software's motor-space gains by default (DESIGN §3).
+
+#include <memory>
+#include <string>
+
+#include "controller.hpp"
+#include "gravcomp/chain.hpp"
+
+namespace gravcomp::controller {
+
+struct ControllerOptions {
+  bool help = false;
+  std::string lcm_url;
+  std::shared_ptr<Chain<double, Dynamic>> chain;
+  ControllerConfig config;
+  double duration = 0.0;    ///< s of wall time; 0: until SIGINT / SIGTERM
+  double gap_limit = 0.05;  ///< s without a joint state before a plant gap is reported
+  double settle = 0.0;      ///< s of plant time before the summary's metrics start
+};
+
+/// Throws gravcomp::eval::UsageError or std::runtime_error with a one-line message.
+ControllerOptions parseControllerOptions(int argc, char** argv);
+const char* controllerUsage();
+
+/// The RAVEN software's gains (motor space: torque at the gearbox output per rad of rotor),
+/// mapped to joint space through the cable-coupled transmission: K = T_out^T KP T_rotor.
+void ravenJointGains(Eigen::MatrixXd& kp, Eigen::MatrixXd& kd);
+
+}  // namespace gravcomp::controller

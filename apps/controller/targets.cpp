@@ -1,0 +1,128 @@
+#include "targets.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/LU>
+
+#include "gravcomp/kinematics.hpp"
+
+namespace gravcomp::controller {
+
+TargetGenerator::TargetGenerator(const Chain<double, Dynamic>& chain, const TargetConfig& config)
+    : chain_(chain), config_(config), workspace_(chain), jacobian_(6, chain.size()), ik_q_(config.home), step_(chain.size()) {
+  const int n = chain.size();
+  if (config_.home.size() != n || !config_.home.allFinite())
+    throw std::runtime_error("the home pose needs " + std::to_string(n) + " finite joint positions");
+  if (!(config_.period > 0)) throw std::runtime_error("the trajectory period must be positive");
+  if (config_.kind == TargetConfig::Kind::JointSine && config_.sine_amplitude.size() != n)
+    throw std::runtime_error("the joint sine needs " + std::to_string(n) + " amplitudes");
+  if (config_.kind == TargetConfig::Kind::JointWaypoints) {
+    if (config_.waypoints.size() < 2) throw std::runtime_error("a joint trajectory needs at least two waypoints");
+    for (std::size_t k = 0; k < config_.waypoints.size(); ++k) {
+      if (config_.waypoints[k].size() != n + 1) throw std::runtime_error("each waypoint needs a time and " + std::to_string(n) + " joint positions");
+      if (k > 0 && !(config_.waypoints[k][0] > config_.waypoints[k - 1][0])) throw std::runtime_error("waypoint times must increase");
+    }
+  }
+  forwardKinematics(chain_, workspace_, config_.home);
+  home_tool_ = toolPosition(chain_, workspace_);
+  tool_target_ = home_tool_;
+  if (config_.kind == TargetConfig::Kind::Cartesian) {
+    // The largest amplitude up to the wanted one whose whole path stays inside the limits.
+    double lo = 0.0, hi = config_.amplitude;
+    if (pathFits(hi)) lo = hi;
+    else
+      for (int k = 0; k < 20; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (pathFits(mid) ? lo : hi) = mid;
+      }
+    amplitude_ = lo;
+    ik_q_ = config_.home;
+  }
+}
+
+double TargetGenerator::duration() const noexcept {
+  switch (config_.kind) {
+    case TargetConfig::Kind::Hold: return 0.0;
+    case TargetConfig::Kind::JointWaypoints: return config_.waypoints.back()[0];
+    case TargetConfig::Kind::JointSine: return config_.period;
+    case TargetConfig::Kind::Cartesian: return 3.0 * config_.cycles * config_.period;
+  }
+  return 0.0;
+}
+
+Eigen::Vector3d TargetGenerator::cartesianPoint(double t, double amplitude) const noexcept {
+  const double leg = config_.cycles * config_.period;
+  Eigen::Vector3d point = home_tool_;
+  if (t < 0 || t >= 3 * leg) return point;
+  const int axis = static_cast<int>(t / leg);
+  point[axis] += amplitude * std::sin(2.0 * M_PI * (t - axis * leg) / config_.period);
+  return point;
+}
+
+double TargetGenerator::solveIk(const Eigen::Vector3d& point, Eigen::Ref<Eigen::VectorXd> q, int iterations) noexcept {
+  double distance = 0.0;
+  for (int k = 0; k < iterations; ++k) {
+    forwardKinematics(chain_, workspace_, q);
+    const Eigen::Vector3d error = point - toolPosition(chain_, workspace_);
+    distance = error.norm();
+    if (distance < 1e-9) break;
+    toolJacobian(chain_, workspace_, jacobian_);
+    // dq = J^T (J J^T + lambda^2 I)^-1 e, J the 3 x n position rows.
+    const auto j = jacobian_.topRows<3>();
+    const Eigen::Matrix3d jjt = j * j.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d y = jjt.inverse() * error;
+    step_.noalias() = j.transpose() * y;
+    q += step_;
+    q = q.cwiseMax(chain_.lowerLimits()).cwiseMin(chain_.upperLimits());
+  }
+  return distance;
+}
+
+bool TargetGenerator::pathFits(double amplitude) {
+  Eigen::VectorXd q = config_.home;
+  const double total = 3.0 * config_.cycles * config_.period, dt = config_.period / 200.0;
+  for (double t = 0; t < total; t += dt) {
+    if (solveIk(cartesianPoint(t, amplitude), q, 20) > 1e-5) return false;
+    // Touching a limit exactly means the solver was clamped there.
+    if (((q - chain_.lowerLimits()).array() <= 0).any() || ((chain_.upperLimits() - q).array() <= 0).any()) return false;
+  }
+  return true;
+}
+
+void TargetGenerator::at(double t, Eigen::Ref<Eigen::VectorXd> q_desired) noexcept {
+  ik_limited_ = false;
+  switch (config_.kind) {
+    case TargetConfig::Kind::Hold:
+      q_desired = config_.home;
+      return;
+    case TargetConfig::Kind::JointSine:
+      for (Eigen::Index i = 0; i < q_desired.size(); ++i)
+        q_desired[i] = config_.home[i] + config_.sine_amplitude[i] * std::sin(2.0 * M_PI * t / config_.period);
+      return;
+    case TargetConfig::Kind::JointWaypoints: {
+      const auto& w = config_.waypoints;
+      if (t <= w.front()[0]) {
+        q_desired = w.front().tail(q_desired.size());
+        return;
+      }
+      for (std::size_t k = 1; k < w.size(); ++k) {
+        if (t <= w[k][0]) {
+          const double s = (t - w[k - 1][0]) / (w[k][0] - w[k - 1][0]);
+          q_desired = (1.0 - s) * w[k - 1].tail(q_desired.size()) + s * w[k].tail(q_desired.size());
+          return;
+        }
+      }
+      q_desired = w.back().tail(q_desired.size());
+      return;
+    }
+    case TargetConfig::Kind::Cartesian:
+      tool_target_ = cartesianPoint(t, amplitude_);
+      ik_limited_ = solveIk(tool_target_, ik_q_, 3) > 1e-4;
+      q_desired = ik_q_;
+      return;
+  }
+}
+
+}  // namespace gravcomp::controller

@@ -1,0 +1,56 @@
+#pragma once
+// Where the arm should be at each tick: hold a pose, follow a joint-space trajectory, or move the
+// tool point along the seed's Cartesian test (§4.4: sinusoids along each base axis in turn,
+// period 4 s, two cycles each, from home) through inverse kinematics on the library's Jacobian.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gravcomp/chain.hpp"
+#include "gravcomp/workspace.hpp"
+
+namespace gravcomp::controller {
+
+struct TargetConfig {
+  enum class Kind { Hold, JointWaypoints, JointSine, Cartesian } kind = Kind::Hold;
+  Eigen::VectorXd home;                  ///< rad / m: held pose, start of every trajectory
+  std::vector<Eigen::VectorXd> waypoints;  ///< JointWaypoints: rows of (t, q...), linear in between
+  Eigen::VectorXd sine_amplitude;        ///< JointSine: per joint
+  double period = 4.0;                   ///< s (JointSine, Cartesian)
+  int cycles = 2;                        ///< Cartesian: cycles along each axis
+  double amplitude = 0.078;              ///< m, Cartesian: wanted; reduced to stay inside the limits
+};
+
+class TargetGenerator {
+ public:
+  /// May allocate; checks the Cartesian path against the joint limits and lowers the amplitude
+  /// until it fits (see usedAmplitude()). Throws std::runtime_error on a bad configuration.
+  TargetGenerator(const Chain<double, Dynamic>& chain, const TargetConfig& config);
+
+  /// Desired joint positions at t seconds into the run. noexcept, allocation-free.
+  void at(double t, Eigen::Ref<Eigen::VectorXd> q_desired) noexcept;
+  const Eigen::Vector3d& toolTarget() const noexcept { return tool_target_; }
+  bool ikLimited() const noexcept { return ik_limited_; }
+  double usedAmplitude() const noexcept { return amplitude_; }
+  /// Total duration of the trajectory (s); 0 for Hold.
+  double duration() const noexcept;
+
+ private:
+  Eigen::Vector3d cartesianPoint(double t, double amplitude) const noexcept;
+  /// Damped least-squares steps from `q` toward `point`; returns the remaining distance (m).
+  double solveIk(const Eigen::Vector3d& point, Eigen::Ref<Eigen::VectorXd> q, int iterations) noexcept;
+  bool pathFits(double amplitude);
+
+  const Chain<double, Dynamic>& chain_;
+  TargetConfig config_;
+  Workspace<double, Dynamic> workspace_;
+  Chain<double, Dynamic>::Jacobian jacobian_;
+  Eigen::VectorXd ik_q_, step_;
+  Eigen::Vector3d home_tool_ = Eigen::Vector3d::Zero(), tool_target_ = Eigen::Vector3d::Zero();
+  double amplitude_ = 0.0;
+  bool ik_limited_ = false;
+};
+
+}  // namespace gravcomp::controller

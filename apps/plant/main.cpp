@@ -1,0 +1,207 @@
+// gravcomp-plant: the harness's Simbody robot on a moving base, integrated at 1 kHz, over LCM.
+//
+// Each tick it publishes the joint state (utime = simulation time), and at their rates the
+// accelerometer and gyro (noise, clipped to the range) and the truth (base motion, Simbody's hold
+// torque); then it applies the latest torque command for one step. Real time: paced by the wall
+// clock. Lockstep: waits for the command that answers this tick's state — deterministic.
+
+#include <poll.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <thread>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "arguments.hpp"
+#include "channels.hpp"
+#include "gravcomp/simbody/harness.hpp"
+#include "gravcomp/simbody/plant.hpp"
+#include "gravcomp/raven.hpp"
+#include "gravcomp_lcm/lcmt_accelerometer.hpp"
+#include "gravcomp_lcm/lcmt_gyro.hpp"
+#include "gravcomp_lcm/lcmt_joint_state.hpp"
+#include "gravcomp_lcm/lcmt_plant_truth.hpp"
+#include "gravcomp_lcm/lcmt_robot_description.hpp"
+#include "gravcomp_lcm/lcmt_torque_command.hpp"
+#include "lcm_common.hpp"
+#include "plant_options.hpp"
+
+namespace {
+
+using namespace gravcomp;
+using Clock = std::chrono::steady_clock;
+
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+
+struct CommandInbox {
+  gravcomp_lcm::lcmt_torque_command latest{};
+  bool have = false;
+  long received = 0, rejected = 0;
+  int joints = 0;
+};
+
+void onCommand(const lcm_recv_buf_t* buffer, const char*, void* user) {
+  auto& inbox = *static_cast<CommandInbox*>(user);
+  gravcomp_lcm::lcmt_torque_command command;
+  if (command.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) != static_cast<int>(buffer->data_size) ||
+      command.num_joints != inbox.joints) {
+    ++inbox.rejected;
+    return;
+  }
+  inbox.latest = command;
+  inbox.have = true;
+  ++inbox.received;
+}
+
+// Handles LCM traffic for up to `seconds` (sub-millisecond: ppoll on LCM's socket), returning
+// early once `done()` holds.
+template <typename Done>
+void handleFor(lcm_t* lcm, double seconds, Done done) {
+  const int fd = lcm_get_fileno(lcm);
+  const auto until = Clock::now() + std::chrono::duration<double>(std::max(0.0, seconds));
+  do {
+    const double left = std::chrono::duration<double>(until - Clock::now()).count();
+    timespec wait{static_cast<time_t>(std::max(0.0, left)), static_cast<long>(std::fmod(std::max(0.0, left), 1.0) * 1e9)};
+    pollfd p{fd, POLLIN, 0};
+    if (ppoll(&p, 1, &wait, nullptr) > 0) lcm_handle(lcm);
+  } while (Clock::now() < until && !g_stop && !done());
+}
+
+template <typename Message>
+void send(lcm::LCM& lcm, const char* channel, const Message& message) {
+  lcm.publish(channel, &message);
+}
+
+int run(int argc, char** argv) {
+  plant::PlantAppOptions o = plant::parsePlantOptions(argc, argv);
+  if (o.help) {
+    std::cout << plant::plantUsage();
+    return 0;
+  }
+  sim::SimbodyPlant robot(o.urdf, o.motion, o.plant);
+  sim::HarnessOptions truth_options;
+  truth_options.tip = o.plant.tip;
+  truth_options.gravity = o.plant.gravity;
+  sim::SimbodyArm truth(o.urdf, o.motion, truth_options);
+  const int n = robot.jointCount();
+  if (n > gravcomp_lcm::lcmt_joint_state::MAX_JOINTS) throw std::runtime_error("more joints than the messages carry");
+  if (o.q0.size() == 0) o.q0 = o.urdf.find("raven_") != std::string::npos && n == 3 ? Eigen::VectorXd(raven::home()) : Eigen::VectorXd::Zero(n);
+  if (o.q0.size() != n) throw eval::UsageError("--q0 needs " + std::to_string(n) + " values");
+  robot.reset(0.0, o.q0, Eigen::VectorXd::Zero(n));
+
+  auto lcm = apps::openLcm(o.lcm_url);
+  CommandInbox inbox;
+  inbox.joints = n;
+  lcm_subscribe(lcm->getUnderlyingLCM(), channels::GRAVCOMP_COMMAND, onCommand, &inbox);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+
+  const double dt = 1.0 / o.rate;
+  const long accel_every = std::max(1L, std::lround(o.rate / o.accel_rate));
+  const long truth_every = std::max(1L, std::lround(o.rate / o.truth_rate));
+  const long description_every = std::max(1L, std::lround(o.rate));
+  std::mt19937 rng(o.seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+
+  gravcomp_lcm::lcmt_robot_description description;
+  description.robot_name = o.urdf;
+  description.base_frame = "base";
+  description.num_joints = n;
+  description.joint_names = robot.jointNames();
+
+  std::printf("gravcomp-plant: %s, %d joints, %s, motion '%s', lcm %s\n", o.urdf.c_str(), n, o.lockstep ? "lockstep" : "real time",
+              o.motion.description.c_str(), o.lcm_url.c_str());
+  std::fflush(stdout);
+  const auto started = Clock::now();
+  long ticks = 0, missed = 0;
+  Eigen::VectorXd command = Eigen::VectorXd::Zero(n);
+  while (!g_stop && (o.duration <= 0 || robot.time() < o.duration - 0.5 * dt)) {
+    const double t = robot.time();
+    const auto utime = static_cast<std::int64_t>(std::llround(t * 1e6));
+    if (ticks % description_every == 0) {
+      description.utime = utime;
+      send(*lcm, channels::GRAVCOMP_DESCRIPTION, description);
+    }
+    if (ticks % accel_every == 0) {
+      const sim::SensorReading reading = robot.sensor(o.sensor);
+      gravcomp_lcm::lcmt_accelerometer accel{};
+      accel.utime = utime;
+      for (int k = 0; k < 3; ++k)
+        accel.specific_force[k] = std::clamp(reading.specific_force[k] + o.accel_noise * unit(rng), -o.accel_range, o.accel_range);
+      accel.magnitude = std::sqrt(accel.specific_force[0] * accel.specific_force[0] + accel.specific_force[1] * accel.specific_force[1] +
+                                  accel.specific_force[2] * accel.specific_force[2]);
+      send(*lcm, channels::GRAVCOMP_ACCEL, accel);
+      gravcomp_lcm::lcmt_gyro gyro{};
+      gyro.utime = utime;
+      for (int k = 0; k < 3; ++k) gyro.angular_velocity[k] = reading.angular_velocity[k] + o.gyro_noise * unit(rng);
+      send(*lcm, channels::GRAVCOMP_GYRO, gyro);
+    }
+    if (ticks % truth_every == 0) {
+      const sim::BaseState base = robot.base();
+      gravcomp_lcm::lcmt_plant_truth message{};
+      message.utime = utime;
+      const Eigen::Quaterniond orientation(base.pose.linear());
+      const double quaternion[4] = {orientation.w(), orientation.x(), orientation.y(), orientation.z()};
+      for (int k = 0; k < 3; ++k) {
+        message.base_position[k] = base.pose.translation()[k];
+        message.base_linear_velocity[k] = base.linear_velocity[k];
+        message.base_angular_velocity[k] = base.angular_velocity[k];
+      }
+      for (int k = 0; k < 4; ++k) message.base_orientation[k] = quaternion[k];
+      message.num_joints = n;
+      const Eigen::VectorXd hold = truth.holdTorque(t, robot.positions());
+      for (int i = 0; i < n; ++i) message.hold_torque[i] = hold[i];
+      send(*lcm, channels::GRAVCOMP_TRUTH, message);
+    }
+    gravcomp_lcm::lcmt_joint_state state{};
+    state.utime = utime;
+    state.num_joints = n;
+    for (int i = 0; i < n; ++i) {
+      state.position[i] = robot.positions()[i];
+      state.velocity[i] = robot.velocities()[i];
+      state.torque[i] = robot.appliedTorque()[i];
+    }
+    send(*lcm, channels::GRAVCOMP_JOINT_STATE, state);
+
+    if (o.lockstep) {
+      const auto waiting = Clock::now();
+      const auto answered = [&] { return inbox.have && inbox.latest.state_utime == utime; };
+      while (!g_stop && !answered()) {
+        handleFor(lcm->getUnderlyingLCM(), 0.05, answered);
+        if (o.wait_limit > 0 && std::chrono::duration<double>(Clock::now() - waiting).count() > o.wait_limit)
+          throw std::runtime_error("no command for t = " + std::to_string(t) + " s within " + std::to_string(o.wait_limit) + " s");
+      }
+    } else {
+      const auto deadline = started + std::chrono::duration<double>((ticks + 1) * dt);
+      handleFor(lcm->getUnderlyingLCM(), std::chrono::duration<double>(deadline - Clock::now()).count(), [] { return false; });
+      if (!(inbox.have && inbox.latest.state_utime == utime)) ++missed;
+    }
+    if (g_stop) break;
+    if (inbox.have)
+      for (int i = 0; i < n; ++i) command[i] = inbox.latest.torque[i];
+    robot.step(command, dt);
+    ++ticks;
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - started).count();
+  std::printf("gravcomp-plant: %.3f s simulated in %.3f s, %ld ticks, %ld commands (%ld rejected), %ld ticks without a fresh command\n",
+              robot.time(), wall, ticks, inbox.received, inbox.rejected, missed);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "gravcomp-plant: " << e.what() << "\n";
+  }
+  return 2;
+}

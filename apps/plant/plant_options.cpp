@@ -1,0 +1,107 @@
+#include "plant_options.hpp"
+
+#include "arguments.hpp"
+#include "gravcomp/raven.hpp"
+#include "gravcomp/sensor.hpp"
+#include "lcm_common.hpp"
+
+namespace gravcomp::plant {
+namespace {
+using eval::parseNumbers;
+using eval::UsageError;
+using Options = std::map<std::string, std::string>;
+
+const char* kUsage =
+    "usage: gravcomp-plant [--urdf FILE] [--tip LINK] [--lcm-url URL] [--realtime | --lockstep]\n"
+    "       [--motion 'SPEC; SPEC...'] [--scenario FILE]   base motions (see base_motion.hpp), default still\n"
+    "       [--duration S] [--rate HZ] [--accel-rate HZ] [--accel-noise M/S2] [--accel-range M/S2]\n"
+    "       [--gyro-noise RAD/S] [--truth-rate HZ] [--sensor-pos x,y,z] [--sensor-rpy r,p,y] [--seed N]\n"
+    "       [--rotor-inertia v,...] (RAVEN default 1.3e-5 kg m^2 per motor through its transmission)\n"
+    "       [--no-rotors] [--viscous v,...] [--coulomb v,...] [--max-torque v,...] [--q0 q,...]\n"
+    "       [--accuracy A] [--wait-limit S]\n";
+
+double number(const Options& o, const std::string& name, double fallback, bool positive_only) {
+  if (!o.count(name)) return fallback;
+  const double v = parseNumbers(name, o.at(name), 1)[0];
+  if (v < 0 || (positive_only && v == 0)) throw UsageError("--" + name + " must be " + (positive_only ? "positive" : "non-negative"));
+  return v;
+}
+
+Eigen::VectorXd list(const Options& o, const std::string& name) {
+  if (!o.count(name)) return {};
+  const auto v = parseNumbers(name, o.at(name));
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+std::vector<std::string> splitSpecs(const std::string& text) {
+  std::vector<std::string> specs;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(';', start), text.size());
+    const std::string spec = text.substr(start, end - start);
+    if (spec.find_first_not_of(" \t") != std::string::npos) specs.push_back(spec);
+    start = end + 1;
+  }
+  return specs;
+}
+}  // namespace
+
+const char* plantUsage() { return kUsage; }
+
+PlantAppOptions parsePlantOptions(int argc, char** argv) {
+  const Options o = eval::parseOptions(argc, argv,
+      {"urdf", "tip", "lcm-url", "realtime", "lockstep", "motion", "scenario", "duration", "rate", "accel-rate",
+       "accel-noise", "accel-range", "gyro-noise", "truth-rate", "sensor-pos", "sensor-rpy", "seed", "rotor-inertia",
+       "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "help"},
+      {"realtime", "lockstep", "no-rotors"});
+  PlantAppOptions out;
+  if (o.count("help")) {
+    out.help = true;
+    return out;
+  }
+  out.urdf = o.count("urdf") ? o.at("urdf") : GRAVCOMP_DEFAULT_URDF;
+  out.lcm_url = o.count("lcm-url") ? o.at("lcm-url") : apps::DEFAULT_LCM_URL;
+  if (o.count("realtime") && o.count("lockstep")) throw UsageError("give one of --realtime or --lockstep");
+  out.lockstep = o.count("lockstep") > 0;
+  out.motion = sim::parseMotions(splitSpecs(o.count("motion") ? o.at("motion") : "still"));
+  if (o.count("scenario")) out.motion += sim::loadScenario(o.at("scenario"));
+  out.duration = number(o, "duration", 0.0, false);
+  out.rate = number(o, "rate", 1000.0, true);
+  out.accel_rate = number(o, "accel-rate", 100.0, true);
+  out.accel_noise = number(o, "accel-noise", 0.0, false);
+  out.accel_range = number(o, "accel-range", 2.0 * 9.81, true);
+  out.gyro_noise = number(o, "gyro-noise", 0.0, false);
+  out.truth_rate = number(o, "truth-rate", 100.0, true);
+  out.wait_limit = number(o, "wait-limit", 0.0, false);
+  out.seed = static_cast<unsigned>(number(o, "seed", 1.0, false));
+  if (o.count("sensor-pos")) {
+    const auto v = parseNumbers("sensor-pos", o.at("sensor-pos"), 3);
+    out.sensor.position = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  if (o.count("sensor-rpy")) {
+    const auto v = parseNumbers("sensor-rpy", o.at("sensor-rpy"), 3);
+    out.sensor.rotation = rotationFromRpy(v[0], v[1], v[2]);
+  }
+  if (o.count("tip")) out.plant.tip = o.at("tip");
+  out.plant.viscous = list(o, "viscous");
+  out.plant.coulomb = list(o, "coulomb");
+  out.plant.max_torque = list(o, "max-torque");
+  out.plant.accuracy = number(o, "accuracy", 1e-6, true);
+  out.q0 = list(o, "q0");
+  // Rotor inertia: RAVEN arms by default through their coupled transmission; another robot
+  // through an identity transmission when --rotor-inertia is given.
+  const bool raven = out.urdf.find("raven_") != std::string::npos;
+  if (!o.count("no-rotors")) {
+    Eigen::VectorXd inertia = list(o, "rotor-inertia");
+    if (raven) {
+      if (inertia.size() == 0) inertia = Eigen::Vector3d::Constant(1.3e-5);
+      out.plant.transmission = raven::motorTransmission();
+    } else if (inertia.size()) {
+      out.plant.transmission = Eigen::MatrixXd::Identity(inertia.size(), inertia.size());
+    }
+    out.plant.rotor_inertia = inertia;
+  }
+  return out;
+}
+
+}  // namespace gravcomp::plant

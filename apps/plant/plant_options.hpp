@@ -1,0 +1,36 @@
+#pragma once
+// gravcomp-plant's command line.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "gravcomp/simbody/base_motion.hpp"
+#include "gravcomp/simbody/harness.hpp"
+#include "gravcomp/simbody/plant.hpp"
+
+namespace gravcomp::plant {
+
+struct PlantAppOptions {
+  bool help = false;
+  std::string urdf, lcm_url;
+  sim::BaseMotion motion;
+  sim::PlantOptions plant;
+  bool lockstep = false;
+  double duration = 0.0;      ///< s of simulated time; 0: until SIGINT / SIGTERM
+  double rate = 1000.0;       ///< Hz: joint states and plant steps
+  double accel_rate = 100.0;  ///< Hz (the seed's BMA180)
+  double accel_noise = 0.0;   ///< m/s^2, standard deviation per axis
+  double accel_range = 2.0 * 9.81;  ///< m/s^2 per axis: the sensor clips beyond it
+  double gyro_noise = 0.0;    ///< rad/s
+  double truth_rate = 100.0;  ///< Hz
+  double wait_limit = 0.0;    ///< lockstep: s of wall time to wait for a command before giving up; 0: forever
+  unsigned seed = 1;
+  sim::SensorMount sensor;
+  Eigen::VectorXd q0;         ///< empty: the RAVEN home, or zeros within the limits
+};
+
+PlantAppOptions parsePlantOptions(int argc, char** argv);
+const char* plantUsage();
+
+}  // namespace gravcomp::plant
