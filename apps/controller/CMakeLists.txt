@@ -1,5 +1,5 @@
 # The control law as a library (tests and benchmarks use it), and the app around it.
-add_library(gravcomp_controller_core STATIC controller.cpp sensor_estimators.cpp targets.cpp run_summary.cpp)
+add_library(gravcomp_controller_core STATIC controller.cpp gains.cpp sensor_estimators.cpp targets.cpp run_summary.cpp)
 target_include_directories(gravcomp_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gravcomp_controller_core PUBLIC gravcomp::gravcomp gravcomp::lcmtypes)
 target_compile_options(gravcomp_controller_core PRIVATE -Wall -Wextra)

@@ -79,13 +79,6 @@ std::string spacesToCommas(std::string text) {
 
 const char* controllerUsage() { return kUsage; }
 
-void ravenJointGains(Eigen::MatrixXd& kp, Eigen::MatrixXd& kd) {
-  const Eigen::Matrix3d rotor = raven::motorTransmission();
-  const Eigen::Matrix3d output = rotor / raven::kGearboxRatio;  // joint -> gearbox output angle
-  kp = output.transpose() * Eigen::Vector3d(0.3, 0.3, 0.15).asDiagonal() * rotor;
-  kd = output.transpose() * Eigen::Vector3d(0.008, 0.008, 0.012).asDiagonal() * rotor;
-}
-
 ControllerOptions parseControllerOptions(int argc, char** argv) {
   const Options o = eval::parseOptions(argc, argv,
       {"urdf", "tip", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",

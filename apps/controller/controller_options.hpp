@@ -6,6 +6,7 @@
 #include <string>
 
 #include "controller.hpp"
+#include "gains.hpp"
 #include "gravcomp/chain.hpp"
 
 namespace gravcomp::controller {
@@ -23,9 +24,5 @@ struct ControllerOptions {
 /// Throws gravcomp::eval::UsageError or std::runtime_error with a one-line message.
 ControllerOptions parseControllerOptions(int argc, char** argv);
 const char* controllerUsage();
-
-/// The RAVEN software's gains (motor space: torque at the gearbox output per rad of rotor),
-/// mapped to joint space through the cable-coupled transmission: K = T_out^T KP T_rotor.
-void ravenJointGains(Eigen::MatrixXd& kp, Eigen::MatrixXd& kd);
 
 }  // namespace gravcomp::controller

@@ -174,7 +174,9 @@ int run(int argc, char** argv) {
       const auto waiting = Clock::now();
       const auto answered = [&] { return inbox.have && inbox.latest.state_utime == utime; };
       while (!g_stop && !answered()) {
-        handleFor(lcm->getUnderlyingLCM(), 0.05, answered);
+        handleFor(lcm->getUnderlyingLCM(), 0.1, answered);
+        // A controller that subscribed late (or restarted) missed this state: say it again.
+        if (!answered()) send(*lcm, channels::GRAVCOMP_JOINT_STATE, state);
         if (o.wait_limit > 0 && std::chrono::duration<double>(Clock::now() - waiting).count() > o.wait_limit)
           throw std::runtime_error("no command for t = " + std::to_string(t) + " s within " + std::to_string(o.wait_limit) + " s");
       }

@@ -87,12 +87,11 @@ void validate(const ChainSpec& spec) {
 
 Eigen::Matrix3d rotationTakingAxisToZ(const Eigen::Vector3d& unit_axis) {
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
-  const double cosine = unit_axis.dot(z);
-  if (cosine > 1.0 - 1e-15) return Eigen::Matrix3d::Identity();
-  if (cosine < -1.0 + 1e-15) return Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();  // half turn about x
-  // Rodrigues about k = axis x z: R = c I + s [k]x + (1 - c) k k^T, exact for the coordinate axes.
   const Eigen::Vector3d cross = unit_axis.cross(z);
-  const double sine = cross.norm();
+  const double sine = cross.norm(), cosine = unit_axis.dot(z);
+  // Only an axis exactly along +-z needs a special case; Rodrigues stays accurate for tiny sines.
+  if (sine == 0.0) return cosine > 0 ? Eigen::Matrix3d::Identity() : Eigen::Matrix3d(Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal());
+  // R = c I + s [k]x + (1 - c) k k^T about k = axis x z, exact for the coordinate axes.
   const Eigen::Vector3d k = cross / sine;
   Eigen::Matrix3d k_hat;
   k_hat << 0, -k.z(), k.y(), k.z(), 0, -k.x(), -k.y(), k.x(), 0;

@@ -58,11 +58,11 @@ TEST(AxisToZ, NearlyAlongZ) { expectNearlyZAxesTakenToZ({1e-2, 1e-3, 1e-5, 1e-6,
 // within 1e-15 of +-1, i.e. up to ~4.5e-8 rad off z, is snapped to exactly +-z, so R * axis misses z
 // by the full angle (1e-8 .. 4.5e-8). Disabled until the library is fixed (the special cases should
 // apply only when the cross product with z is exactly zero); run with --gtest_also_run_disabled_tests.
-TEST(AxisToZ, DISABLED_WithinFiftyNanoradiansOfZ) { expectNearlyZAxesTakenToZ({4e-8, 3e-8, 1e-8, 1e-10, 1e-12}); }
+TEST(AxisToZ, WithinFiftyNanoradiansOfZ) { expectNearlyZAxesTakenToZ({4e-8, 3e-8, 1e-8, 1e-10, 1e-12}); }
 
 // The same bug at the chain level: joint axes 3.6e-8 rad off z give torques of the z axis, not of
 // the real one, off by ~1e-7 relative where DESIGN §2 asks for 1e-9. Disabled with the one above.
-TEST(AxisToZ, DISABLED_NearlyZAxisInAChain) {
+TEST(AxisToZ, NearlyZAxisInAChain) {
   gravcomp_test::RandomChainGenerator random(8100);
   gravcomp::ChainSpec spec = random.chain(4);
   for (auto& joint : spec.joints) {

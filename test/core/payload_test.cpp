@@ -2,9 +2,14 @@
 // MassProperties (total mass, combined COM) with the chain rebuilt; errors leave the chain alone;
 // a new payload replaces the old one and clearPayload() restores the bare arm.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
 
 #include <gtest/gtest.h>
 
@@ -79,6 +84,57 @@ TEST(Payload, OnAMasslessLink) {
   EXPECT_TRUE(gravcomp_test::torquesAgree(compensate(chain, q, g), compensate(merged, q, g), 1e-12));
   ASSERT_EQ(chain.clearPayload(2), Status::Ok);
   EXPECT_EQ(compensate(chain, q, g), Eigen::VectorXd::Zero(4));
+}
+
+/// Six point masses m/6 at c +- a_k e_k along the principal axes reproduce a link's mass, COM and
+/// rotational inertia (a_k^2 = 3 S_kk / m from the second moments S_kk = (tr I / 2) - I_kk).
+std::vector<std::pair<double, Eigen::Vector3d>> pointMasses(const gravcomp::MassProperties& link) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(link.inertia);
+  const Eigen::Vector3d moments = eigen.eigenvalues();
+  std::vector<std::pair<double, Eigen::Vector3d>> points;
+  for (int k = 0; k < 3; ++k) {
+    const double second = std::max(0.0, 0.5 * moments.sum() - moments[k]);
+    const Eigen::Vector3d offset = std::sqrt(3.0 * second / link.mass) * eigen.eigenvectors().col(k);
+    points.emplace_back(link.mass / 6, link.com + offset);
+    points.emplace_back(link.mass / 6, link.com - offset);
+  }
+  return points;
+}
+
+// The link-plus-payload body (centerOfMass(), inertia()) against the same body summed as point masses.
+TEST(Payload, CombinedBodyMatchesPointMassSum) {
+  for (std::uint64_t seed = 1900; seed < 1910; ++seed) {
+    SCOPED_TRACE(::testing::Message() << "seed " << seed);
+    RandomChainGenerator random(seed);
+    gravcomp_test::RandomChainOptions options;
+    options.massless_fraction = 0.0;
+    const gravcomp::ChainSpec spec = random.chain(3, options);
+    Chain<double, Dynamic> chain(spec);
+    const int link = random.integer(0, 2);
+    const double mass = random.uniform(0.1, 2.0);
+    const Eigen::Vector3d com = random.vector(0.4);
+    ASSERT_EQ(chain.setPayload(link, mass, com), Status::Ok);
+
+    auto points = pointMasses(spec.joints[static_cast<std::size_t>(link)].link);
+    points.emplace_back(mass, com);
+    double total = 0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (const auto& [m, r] : points) {
+      total += m;
+      moment += m * r;
+    }
+    const Eigen::Vector3d center = moment / total;
+    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+    for (const auto& [m, r] : points) {
+      const Eigen::Vector3d d = r - center;
+      inertia += m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    }
+    // The chain keeps them in its joint frame J_i; linkRotation(i) takes link-frame vectors there.
+    const Eigen::Matrix3d r_jl = chain.linkRotation(link);
+    EXPECT_NEAR(chain.mass(link), total, 1e-12);
+    EXPECT_TRUE(gravcomp_test::matricesAgree(r_jl.transpose() * chain.centerOfMass(link), center, 1e-12));
+    EXPECT_TRUE(gravcomp_test::matricesAgree(r_jl.transpose() * chain.inertia(link) * r_jl, inertia, 1e-12));
+  }
 }
 
 TEST(Payload, ReplacedNotAccumulated) {

@@ -115,9 +115,32 @@ TEST(TickErrors, FromPosesBadInput) {
   EXPECT_EQ(tau, Eigen::VectorXd::Zero(4));
 }
 
+// Finite inputs whose result overflows (2 kg x 1e308 m/s^2) must not come out as Ok with inf.
+TEST(TickErrors, OverflowingResult) {
+  for (gravcomp::JointType type : {gravcomp::JointType::Revolute, gravcomp::JointType::Prismatic}) {
+    gravcomp::ChainSpec one;
+    gravcomp::JointSpec joint;
+    joint.type = type;
+    joint.link.mass = 2.0;
+    joint.link.com = Eigen::Vector3d(1.0, 0.0, 0.0);
+    one.joints.push_back(joint);
+    const Chain<double, Dynamic> chain(one);
+    Workspace<double, Dynamic> ws(chain);
+    const Eigen::Vector3d huge(0.0, -1e308, -1e308);
+    Eigen::VectorXd tau = Eigen::VectorXd::Constant(1, 42.0);
+    EXPECT_EQ(gravcomp::compensation(chain, ws, Eigen::VectorXd::Zero(1), huge, tau), Status::NonFiniteResult);
+    EXPECT_EQ(tau, Eigen::VectorXd::Zero(1));
+    std::vector<Chain<double, Dynamic>::Isometry> poses(1, Chain<double, Dynamic>::Isometry::Identity());
+    tau.setConstant(42.0);
+    EXPECT_EQ(gravcomp::compensationFromPoses(chain, poses, huge, tau), Status::NonFiniteResult);
+    EXPECT_EQ(tau, Eigen::VectorXd::Zero(1));
+  }
+}
+
 TEST(TickErrors, StatusNames) {
   EXPECT_STREQ(gravcomp::toString(Status::Ok), "ok");
-  for (Status s : {Status::SizeMismatch, Status::NonFiniteInput, Status::BadIndex, Status::BadValue}) {
+  for (Status s : {Status::SizeMismatch, Status::NonFiniteInput, Status::NonFiniteResult, Status::BadIndex,
+                   Status::BadValue}) {
     EXPECT_NE(std::string(gravcomp::toString(s)), "");
     EXPECT_NE(std::string(gravcomp::toString(s)), "ok");
   }

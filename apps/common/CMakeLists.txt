@@ -1,0 +1,6 @@
+# Helpers shared by the LCM apps: openLcm(), utimeNow(), channel names (channels.hpp).
+add_library(gravcomp_lcm_common STATIC lcm_common.cpp)
+add_library(gravcomp::lcm_common ALIAS gravcomp_lcm_common)
+target_include_directories(gravcomp_lcm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gravcomp_lcm_common PUBLIC gravcomp::lcmtypes)
+target_compile_options(gravcomp_lcm_common PRIVATE -Wall -Wextra)

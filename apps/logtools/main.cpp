@@ -1,0 +1,463 @@
+// gravcomp-log: checks LCM event logs of the gravcomp apps and turns them into CSV files.
+//
+//   gravcomp-log check LOGFILE        decode every event with its channel's type; exit 1 if any is
+//                                     malformed (or the file is not a clean sequence of events)
+//   gravcomp-log csv LOGFILE OUTDIR   OUTDIR/<CHANNEL>.csv for each known channel (header row;
+//                                     t = seconds since the log's first event)
+//
+// Exit status: 0 fine, 1 malformed events (csv: skipped ones; the files are still written),
+// 2 bad arguments or an unreadable file.
+#include "messages.hpp"
+
+#include "channels.hpp"
+
+#include <lcm/eventlog.h>
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace gravcomp::logtools;
+namespace ch = gravcomp::channels;
+
+// ---- visitors --------------------------------------------------------------------------------------
+
+struct CheckVisitor {
+  std::string problem;
+  int numJoints = 0;
+
+  void fail(const std::string& why) {
+    if (problem.empty()) problem = why;
+  }
+  void finite(const std::string& name, double x) {
+    if (!std::isfinite(x)) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%g", x);
+      fail(name + " is " + buf);
+    }
+  }
+  void integer(const char*, std::int64_t) {}
+  void count(const char* name, std::int32_t n) {
+    if (n < 0 || n > MAX_JOINTS)
+      fail(std::string(name) + " = " + std::to_string(n) + " is outside 0.." + std::to_string(MAX_JOINTS));
+    else
+      numJoints = n;
+  }
+  void real(const char* name, double x) { finite(name, x); }
+  void vec(const char* name, const double* v, int n, const char* const* suffix) {
+    for (int i = 0; i < n; ++i) finite(std::string(name) + "_" + suffix[i], v[i]);
+  }
+  void joints(const char* name, const double* v, std::int32_t n) {
+    const int used = std::clamp<std::int32_t>(n, 0, MAX_JOINTS);
+    for (int i = 0; i < used; ++i) finite(std::string(name) + "_" + std::to_string(i), v[i]);
+  }
+  void text(const char*, const std::string&) {}
+  void texts(const char*, const std::vector<std::string>&) {}
+};
+
+// The widest joint array over a channel decides its CSV columns.
+struct HeaderVisitor {
+  std::ostream& out;
+  int maxJoints;
+  void col(const std::string& name) { out << ',' << name; }
+  void integer(const char* name, std::int64_t) { col(name); }
+  void count(const char* name, std::int32_t) { col(name); }
+  void real(const char* name, double) { col(name); }
+  void vec(const char* name, const double*, int n, const char* const* suffix) {
+    for (int i = 0; i < n; ++i) col(std::string(name) + "_" + suffix[i]);
+  }
+  void joints(const char* name, const double*, std::int32_t) {
+    for (int i = 0; i < maxJoints; ++i) col(std::string(name) + "_" + std::to_string(i));
+  }
+  void text(const char* name, const std::string&) { col(name); }
+  void texts(const char* name, const std::vector<std::string>&) {
+    for (int i = 0; i < maxJoints; ++i) col(std::string(name) + "_" + std::to_string(i));
+  }
+};
+
+struct RowVisitor {
+  std::ostream& out;
+  int maxJoints;
+  void number(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    out << ',' << buf;
+  }
+  void quoted(const std::string& s) {
+    out << ",\"";
+    for (char c : s) {
+      if (c == '"') out << '"';
+      out << c;
+    }
+    out << '"';
+  }
+  void integer(const char*, std::int64_t v) { out << ',' << v; }
+  void count(const char*, std::int32_t v) { out << ',' << v; }
+  void real(const char*, double x) { number(x); }
+  void vec(const char*, const double* v, int n, const char* const*) {
+    for (int i = 0; i < n; ++i) number(v[i]);
+  }
+  void joints(const char*, const double* v, std::int32_t n) {
+    for (int i = 0; i < maxJoints; ++i) {
+      if (i < n)
+        number(v[i]);
+      else
+        out << ',';
+    }
+  }
+  void text(const char*, const std::string& s) { quoted(s); }
+  void texts(const char*, const std::vector<std::string>& v) {
+    for (int i = 0; i < maxJoints; ++i) {
+      if (i < static_cast<int>(v.size()))
+        quoted(v[static_cast<std::size_t>(i)]);
+      else
+        out << ',';
+    }
+  }
+};
+
+// ---- channels ----------------------------------------------------------------------------------------
+
+struct Channel {
+  const char* name;
+  explicit Channel(const char* n) : name(n) {}
+  virtual ~Channel() = default;
+  virtual const char* typeName() const = 0;
+  // "" if the event decodes exactly and its contents are sane; numJoints is set then.
+  virtual std::string check(const void* data, int size, int& numJoints) const = 0;
+  virtual void header(std::ostream& out, int maxJoints) const = 0;
+  virtual void row(std::ostream& out, const void* data, int size, int maxJoints) const = 0;
+};
+
+template <class T>
+struct TypedChannel : Channel {
+  using Channel::Channel;
+  const char* typeName() const override { return T::getTypeName(); }
+  std::string check(const void* data, int size, int& numJoints) const override {
+    T m;
+    std::string why;
+    try {
+      why = decodeExactly(m, data, size);
+    } catch (const std::exception& e) {
+      why = std::string("decoding threw: ") + e.what();
+    }
+    if (!why.empty()) return why;
+    CheckVisitor v;
+    visit(m, v);
+    numJoints = v.numJoints;
+    return v.problem;
+  }
+  void header(std::ostream& out, int maxJoints) const override {
+    T m{};
+    HeaderVisitor v{out, maxJoints};
+    out << 't';
+    visit(m, v);
+    out << '\n';
+  }
+  void row(std::ostream& out, const void* data, int size, int maxJoints) const override {
+    T m;
+    if (!decodeExactly(m, data, size).empty()) return;
+    RowVisitor v{out, maxJoints};
+    visit(m, v);
+  }
+};
+
+std::vector<std::unique_ptr<Channel>> makeChannels() {
+  std::vector<std::unique_ptr<Channel>> c;
+  c.push_back(std::make_unique<TypedChannel<gravcomp_lcm::lcmt_joint_state>>(ch::GRAVCOMP_JOINT_STATE));
+  c.push_back(std::make_unique<TypedChannel<gravcomp_lcm::lcmt_accelerometer>>(ch::GRAVCOMP_ACCEL));
+  c.push_back(std::make_unique<TypedChannel<gravcomp_lcm::lcmt_gyro>>(ch::GRAVCOMP_GYRO));
+  c.push_back(std::make_unique<TypedChannel<gravcomp_lcm::lcmt_torque_command>>(ch::GRAVCOMP_COMMAND));
+  c.push_back(std::make_unique<TypedChannel<gravcomp_lcm::lcmt_controller_status>>(ch::GRAVCOMP_STATUS));
+  c.push_back(std::make_unique<TypedChannel<gravcomp_lcm::lcmt_plant_truth>>(ch::GRAVCOMP_TRUTH));
+  c.push_back(std::make_unique<TypedChannel<gravcomp_lcm::lcmt_robot_description>>(ch::GRAVCOMP_DESCRIPTION));
+  return c;
+}
+
+// ---- reading the log -----------------------------------------------------------------------------------
+
+constexpr std::uint32_t LOG_MAGIC = 0xEDA1DA01u;  // lcm/eventlog.c
+constexpr int HEADER_BYTES = 4 + 8 + 8 + 4 + 4;    // magic, event number, timestamp, lengths
+
+std::uint32_t be32(const unsigned char* p) {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
+}
+
+// Reads the events with LCM's eventlog API, and checks the framing LCM's reader glosses over: every
+// event must start where the previous one ended (LCM silently skips garbage up to the next magic
+// word) and the file must end with a whole event (LCM silently drops a truncated one).
+class LogReader {
+ public:
+  explicit LogReader(const std::string& path) : log_(lcm_eventlog_create(path.c_str(), "r")) {
+    struct stat st {};
+    if (log_ && fstat(fileno(log_->f), &st) == 0) size_ = st.st_size;
+  }
+  ~LogReader() {
+    if (log_) lcm_eventlog_destroy(log_);
+  }
+  LogReader(const LogReader&) = delete;
+  LogReader& operator=(const LogReader&) = delete;
+  bool ok() const { return log_ != nullptr; }
+
+  struct Event {
+    lcm_eventlog_event_t* e = nullptr;
+    ~Event() {
+      if (e) lcm_eventlog_free_event(e);
+    }
+  };
+
+  // Next event, or false at the end. Framing problems land in `problems`.
+  bool next(Event& ev, std::vector<std::string>& problems) {
+    if (ev.e) {
+      lcm_eventlog_free_event(ev.e);
+      ev.e = nullptr;
+    }
+    for (;;) {
+      const off_t pos = ftello(log_->f);
+      if (pos >= size_) return false;
+      unsigned char h[HEADER_BYTES];
+      const std::size_t got = std::fread(h, 1, sizeof h, log_->f);
+      if (got < sizeof h) {
+        problems.push_back("offset " + std::to_string(pos) + ": " + std::to_string(size_ - pos) +
+                           " trailing bytes, not a whole event (truncated log?)");
+        return false;
+      }
+      if (be32(h) != LOG_MAGIC) {
+        const off_t resume = findMagic(pos + 1);
+        problems.push_back("offset " + std::to_string(pos) + ": " +
+                           std::to_string((resume < 0 ? size_ : resume) - pos) + " bytes that are not an event");
+        if (resume < 0) return false;
+        fseeko(log_->f, resume, SEEK_SET);
+        continue;
+      }
+      const auto channelLen = static_cast<std::int32_t>(be32(h + 20));
+      const auto dataLen = static_cast<std::int32_t>(be32(h + 24));
+      if (channelLen <= 0 || channelLen >= 1000 || dataLen < 0 ||
+          pos + HEADER_BYTES + channelLen + dataLen > size_) {
+        problems.push_back("offset " + std::to_string(pos) + ": event header with channel length " +
+                           std::to_string(channelLen) + " and data length " + std::to_string(dataLen) +
+                           " does not fit the file (truncated or corrupt); stopped reading");
+        return false;
+      }
+      const off_t end = pos + HEADER_BYTES + channelLen + dataLen;
+      fseeko(log_->f, pos, SEEK_SET);
+      ev.e = lcm_eventlog_read_next_event(log_);
+      if (!ev.e) {
+        // LCM 1.3.1's reader also insists that another event's magic word (or the end of the file)
+        // follows; the framing checked above is sound, so read this one by hand and go on.
+        problems.push_back("offset " + std::to_string(pos) +
+                           ": LCM's reader refuses this event (it is followed neither by an event nor "
+                           "by the end of the file)");
+        ev.e = readByHand(h, pos, channelLen, dataLen);
+        if (!ev.e) {
+          problems.push_back("offset " + std::to_string(pos) + ": cannot read the event; stopped reading");
+          return false;
+        }
+      }
+      fseeko(log_->f, end, SEEK_SET);  // LCM's reader looks 4 bytes ahead
+      return true;
+    }
+  }
+
+ private:
+  static std::int64_t be64(const unsigned char* p) {
+    return static_cast<std::int64_t>((std::uint64_t{be32(p)} << 32) | be32(p + 4));
+  }
+
+  // The event at `pos`, allocated as LCM's reader does (lcm_eventlog_free_event frees it).
+  lcm_eventlog_event_t* readByHand(const unsigned char* h, off_t pos, std::int32_t channelLen, std::int32_t dataLen) {
+    auto* e = static_cast<lcm_eventlog_event_t*>(std::calloc(1, sizeof(lcm_eventlog_event_t)));
+    if (!e) return nullptr;
+    e->eventnum = be64(h + 4);
+    e->timestamp = be64(h + 12);
+    e->channellen = channelLen;
+    e->datalen = dataLen;
+    e->channel = static_cast<char*>(std::calloc(1, static_cast<std::size_t>(channelLen) + 1));
+    e->data = std::calloc(1, static_cast<std::size_t>(dataLen) + 1);
+    fseeko(log_->f, pos + HEADER_BYTES, SEEK_SET);
+    if (!e->channel || !e->data ||
+        std::fread(e->channel, 1, static_cast<std::size_t>(channelLen), log_->f) != static_cast<std::size_t>(channelLen) ||
+        std::fread(e->data, 1, static_cast<std::size_t>(dataLen), log_->f) != static_cast<std::size_t>(dataLen)) {
+      lcm_eventlog_free_event(e);
+      return nullptr;
+    }
+    return e;
+  }
+
+  off_t findMagic(off_t from) {
+    fseeko(log_->f, from, SEEK_SET);
+    std::uint32_t w = 0;
+    off_t at = from;
+    for (int c; (c = std::fgetc(log_->f)) != EOF; ++at) {
+      w = (w << 8) | static_cast<std::uint32_t>(c);
+      if (at - from >= 3 && w == LOG_MAGIC) return at - 3;
+    }
+    return -1;
+  }
+
+  lcm_eventlog_t* log_;
+  off_t size_ = 0;
+};
+
+// ---- the two modes -------------------------------------------------------------------------------------
+
+struct ChannelStats {
+  std::int64_t events = 0;
+  std::int64_t malformed = 0;
+  int maxJoints = 0;
+};
+
+struct Scan {
+  std::vector<std::unique_ptr<Channel>> channels = makeChannels();
+  std::vector<ChannelStats> stats = std::vector<ChannelStats>(channels.size());
+  std::map<std::string, std::int64_t> unknown;
+  std::vector<std::string> problems;
+  std::int64_t events = 0;
+  std::int64_t malformed = 0;  // events plus framing problems
+  std::int64_t firstTimestamp = 0;
+
+  int find(const char* channel) const {
+    for (std::size_t i = 0; i < channels.size(); ++i)
+      if (std::strcmp(channels[i]->name, channel) == 0) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+bool scan(const std::string& path, Scan& s) {
+  LogReader reader(path);
+  if (!reader.ok()) return false;
+  LogReader::Event ev;
+  while (reader.next(ev, s.problems)) {
+    if (s.events == 0) s.firstTimestamp = ev.e->timestamp;
+    ++s.events;
+    const int k = s.find(ev.e->channel);
+    if (k < 0) {
+      ++s.unknown[ev.e->channel];
+      continue;
+    }
+    ChannelStats& st = s.stats[static_cast<std::size_t>(k)];
+    ++st.events;
+    int joints = 0;
+    const std::string why = s.channels[static_cast<std::size_t>(k)]->check(ev.e->data, ev.e->datalen, joints);
+    if (!why.empty()) {
+      ++st.malformed;
+      s.problems.push_back("event " + std::to_string(ev.e->eventnum) + " on " + ev.e->channel + ": " + why);
+    } else {
+      st.maxJoints = std::max(st.maxJoints, joints);
+    }
+  }
+  s.malformed = static_cast<std::int64_t>(s.problems.size());
+  return true;
+}
+
+void printProblems(const Scan& s, std::FILE* out) {
+  const std::size_t shown = std::min<std::size_t>(s.problems.size(), 20);
+  for (std::size_t i = 0; i < shown; ++i) std::fprintf(out, "  %s\n", s.problems[i].c_str());
+  if (s.problems.size() > shown) std::fprintf(out, "  ... and %zu more\n", s.problems.size() - shown);
+}
+
+int check(const std::string& path) {
+  Scan s;
+  if (!scan(path, s)) {
+    std::fprintf(stderr, "gravcomp-log: cannot open the log %s: %s\n", path.c_str(), std::strerror(errno));
+    return 2;
+  }
+  std::printf("%s: %lld events\n", path.c_str(), static_cast<long long>(s.events));
+  std::printf("  %-22s %-24s %8s %10s\n", "channel", "type", "events", "malformed");
+  for (std::size_t i = 0; i < s.channels.size(); ++i)
+    std::printf("  %-22s %-24s %8lld %10lld\n", s.channels[i]->name, s.channels[i]->typeName(),
+                static_cast<long long>(s.stats[i].events), static_cast<long long>(s.stats[i].malformed));
+  for (const auto& [name, n] : s.unknown)
+    std::printf("  %-22s %-24s %8lld\n", name.c_str(), "(unknown channel)", static_cast<long long>(n));
+  if (s.malformed == 0) {
+    std::printf("OK: every event on a known channel decodes exactly and is sane\n");
+    return 0;
+  }
+  std::printf("MALFORMED: %lld problem(s)\n", static_cast<long long>(s.malformed));
+  printProblems(s, stdout);
+  return 1;
+}
+
+int csv(const std::string& path, const std::string& outDir) {
+  Scan s;
+  if (!scan(path, s)) {
+    std::fprintf(stderr, "gravcomp-log: cannot open the log %s: %s\n", path.c_str(), std::strerror(errno));
+    return 2;
+  }
+  struct stat st {};
+  if (stat(outDir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+    if (mkdir(outDir.c_str(), 0777) != 0) {
+      std::fprintf(stderr, "gravcomp-log: cannot create the directory %s: %s\n", outDir.c_str(), std::strerror(errno));
+      return 2;
+    }
+  }
+  std::vector<std::ofstream> files(s.channels.size());
+  std::vector<std::int64_t> rows(s.channels.size(), 0);
+  for (std::size_t i = 0; i < s.channels.size(); ++i) {
+    const std::string file = outDir + "/" + s.channels[i]->name + ".csv";
+    files[i].open(file);
+    if (!files[i]) {
+      std::fprintf(stderr, "gravcomp-log: cannot write %s\n", file.c_str());
+      return 2;
+    }
+    s.channels[i]->header(files[i], s.stats[i].maxJoints);
+  }
+  LogReader reader(path);
+  LogReader::Event ev;
+  std::vector<std::string> ignored;  // reported by the scan already
+  while (reader.ok() && reader.next(ev, ignored)) {
+    const int k = s.find(ev.e->channel);
+    if (k < 0) continue;
+    const auto i = static_cast<std::size_t>(k);
+    int joints = 0;
+    if (!s.channels[i]->check(ev.e->data, ev.e->datalen, joints).empty()) continue;
+    char t[32];
+    std::snprintf(t, sizeof t, "%.6f", static_cast<double>(ev.e->timestamp - s.firstTimestamp) * 1e-6);
+    files[i] << t;
+    s.channels[i]->row(files[i], ev.e->data, ev.e->datalen, s.stats[i].maxJoints);
+    files[i] << '\n';
+    ++rows[i];
+  }
+  for (std::size_t i = 0; i < s.channels.size(); ++i) {
+    files[i].close();
+    std::printf("%s/%s.csv: %lld rows\n", outDir.c_str(), s.channels[i]->name, static_cast<long long>(rows[i]));
+  }
+  for (const auto& [name, n] : s.unknown)
+    std::printf("skipped %lld events on the unknown channel %s\n", static_cast<long long>(n), name.c_str());
+  if (s.malformed == 0) return 0;
+  std::fprintf(stderr, "gravcomp-log: %lld problem(s) in %s; malformed events were left out:\n",
+               static_cast<long long>(s.malformed), path.c_str());
+  printProblems(s, stderr);
+  return 1;
+}
+
+int usage(std::FILE* out, int status) {
+  std::fprintf(out,
+               "usage: gravcomp-log check LOGFILE\n"
+               "       gravcomp-log csv LOGFILE OUTDIR\n"
+               "check: decode every event of an LCM log with its channel's gravcomp_lcm type; exit 1 if\n"
+               "       any is malformed. csv: one OUTDIR/<CHANNEL>.csv per known channel.\n");
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.size() == 1 && (args[0] == "-h" || args[0] == "--help")) return usage(stdout, 0);
+  if (args.size() == 2 && args[0] == "check") return check(args[1]);
+  if (args.size() == 3 && args[0] == "csv") return csv(args[1], args[2]);
+  return usage(stderr, 2);
+}

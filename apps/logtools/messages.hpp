@@ -1,0 +1,131 @@
+// The gravcomp LCM messages, field by field, for the log tools: one visit() per type lists every
+// field once; checking, CSV headers and CSV rows are visitors.
+#pragma once
+
+#include <gravcomp_lcm/lcmt_accelerometer.hpp>
+#include <gravcomp_lcm/lcmt_controller_status.hpp>
+#include <gravcomp_lcm/lcmt_gyro.hpp>
+#include <gravcomp_lcm/lcmt_joint_state.hpp>
+#include <gravcomp_lcm/lcmt_plant_truth.hpp>
+#include <gravcomp_lcm/lcmt_robot_description.hpp>
+#include <gravcomp_lcm/lcmt_torque_command.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gravcomp::logtools {
+
+inline constexpr int MAX_JOINTS = 16;  // the size of every joint array in the messages
+
+inline const char* const XYZ[] = {"x", "y", "z"};
+inline const char* const WXYZ[] = {"w", "x", "y", "z"};
+
+// A visitor V provides:
+//   integer(name, int64_t)                     a plain integer field
+//   count(name, int32_t)                       num_joints: must be within 0..MAX_JOINTS
+//   real(name, double)
+//   vec(name, const double*, n, suffixes)      a fixed-size vector, every entry used
+//   joints(name, const double*, num_joints)    an array of MAX_JOINTS, the first num_joints used
+//   text(name, const std::string&)
+//   texts(name, const std::vector<std::string>&)   one per joint
+
+template <class V>
+void visit(const gravcomp_lcm::lcmt_joint_state& m, V& v) {
+  v.integer("utime", m.utime);
+  v.count("num_joints", m.num_joints);
+  v.joints("position", m.position, m.num_joints);
+  v.joints("velocity", m.velocity, m.num_joints);
+  v.joints("torque", m.torque, m.num_joints);
+}
+
+template <class V>
+void visit(const gravcomp_lcm::lcmt_accelerometer& m, V& v) {
+  v.integer("utime", m.utime);
+  v.integer("sensor_id", m.sensor_id);
+  v.vec("specific_force", m.specific_force, 3, XYZ);
+  v.real("magnitude", m.magnitude);
+}
+
+template <class V>
+void visit(const gravcomp_lcm::lcmt_gyro& m, V& v) {
+  v.integer("utime", m.utime);
+  v.integer("sensor_id", m.sensor_id);
+  v.vec("angular_velocity", m.angular_velocity, 3, XYZ);
+}
+
+template <class V>
+void visit(const gravcomp_lcm::lcmt_torque_command& m, V& v) {
+  v.integer("utime", m.utime);
+  v.integer("state_utime", m.state_utime);
+  v.count("num_joints", m.num_joints);
+  v.joints("torque", m.torque, m.num_joints);
+}
+
+template <class V>
+void visit(const gravcomp_lcm::lcmt_controller_status& m, V& v) {
+  v.integer("utime", m.utime);
+  v.integer("state_utime", m.state_utime);
+  v.integer("mode", m.mode);
+  v.count("num_joints", m.num_joints);
+  v.joints("target", m.target, m.num_joints);
+  v.joints("position_error", m.position_error, m.num_joints);
+  v.joints("pd", m.pd, m.num_joints);
+  v.joints("sg", m.sg, m.num_joints);
+  v.joints("dg", m.dg, m.num_joints);
+  v.joints("exact", m.exact, m.num_joints);
+  v.joints("total", m.total, m.num_joints);
+  v.vec("gravity", m.gravity, 3, XYZ);
+  v.real("sensor_age", m.sensor_age);
+  v.vec("tool_position", m.tool_position, 3, XYZ);
+  v.vec("tool_target", m.tool_target, 3, XYZ);
+  v.integer("flags", m.flags);
+  v.integer("rejected_nan", m.rejected_nan);
+  v.integer("rejected_range", m.rejected_range);
+  v.integer("rejected_size", m.rejected_size);
+  v.integer("longest_plant_gap", m.longest_plant_gap);
+}
+
+template <class V>
+void visit(const gravcomp_lcm::lcmt_plant_truth& m, V& v) {
+  v.integer("utime", m.utime);
+  v.vec("base_position", m.base_position, 3, XYZ);
+  v.vec("base_orientation", m.base_orientation, 4, WXYZ);
+  v.vec("base_linear_velocity", m.base_linear_velocity, 3, XYZ);
+  v.vec("base_angular_velocity", m.base_angular_velocity, 3, XYZ);
+  v.count("num_joints", m.num_joints);
+  v.joints("hold_torque", m.hold_torque, m.num_joints);
+}
+
+template <class V>
+void visit(const gravcomp_lcm::lcmt_robot_description& m, V& v) {
+  v.integer("utime", m.utime);
+  v.text("robot_name", m.robot_name);
+  v.text("base_frame", m.base_frame);
+  v.count("num_joints", m.num_joints);
+  v.texts("joint_name", m.joint_names);
+}
+
+// The first 8 bytes of an LCM message (big-endian): its type's fingerprint.
+std::int64_t decodeHash(const void* data);
+
+// Decodes `data` into `m`. Returns "" when it decodes and uses exactly `size` bytes, else why not.
+// lcmt_robot_description is pre-checked by hand: LCM's generated decoder trusts its string lengths
+// and joint count (a garbage count would make it allocate gigabytes or throw).
+std::string decodeExactly(gravcomp_lcm::lcmt_robot_description& m, const void* data, int size);
+
+template <class T>
+std::string decodeExactly(T& m, const void* data, int size) {
+  const int used = m.decode(data, 0, size);
+  if (used < 0) {
+    if (size >= 8 && decodeHash(data) != T::getHash())
+      return "not a " + std::string(T::getTypeName()) + " (fingerprint differs)";
+    return "does not decode as " + std::string(T::getTypeName());
+  }
+  if (used != size)
+    return "decodes as " + std::string(T::getTypeName()) + " from " + std::to_string(used) + " of its " +
+           std::to_string(size) + " bytes";
+  return "";
+}
+
+}  // namespace gravcomp::logtools

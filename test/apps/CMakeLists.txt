@@ -1,0 +1,14 @@
+# The plant and controller apps: the control law in process, then the real processes over LCM.
+if(NOT TARGET gravcomp-controller OR NOT TARGET gravcomp-plant)
+  return()
+endif()
+gravcomp_add_test(test_controller_core SOURCES controller_core_test.cpp latest_value_test.cpp LIBS gravcomp_controller_core gravcomp::urdf)
+gravcomp_add_test(test_tick_allocation SOURCES tick_allocation_test.cpp LIBS gravcomp_controller_core)
+gravcomp_add_test(test_apps_e2e SOURCES apps_e2e_test.cpp LIBS gravcomp::lcmtypes gravcomp::lcm_common)
+target_include_directories(test_apps_e2e PRIVATE ${PROJECT_SOURCE_DIR}/test/lcm)
+target_compile_definitions(test_apps_e2e PRIVATE
+  GRAVCOMP_HUB_EXE="$<TARGET_FILE:gravcomp-hub>"
+  GRAVCOMP_PLANT_EXE="$<TARGET_FILE:gravcomp-plant>"
+  GRAVCOMP_CONTROLLER_EXE="$<TARGET_FILE:gravcomp-controller>")
+add_dependencies(test_apps_e2e gravcomp-hub gravcomp-plant gravcomp-controller)
+target_compile_options(test_tick_allocation PRIVATE -Wno-mismatched-new-delete)

@@ -1,0 +1,179 @@
+// Hub, plant and controller as separate processes over tcpq on loopback.
+#include <cmath>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "gravcomp_lcm/lcmt_accelerometer.hpp"
+#include "gravcomp_lcm/lcmt_controller_status.hpp"
+#include "gravcomp_lcm/lcmt_joint_state.hpp"
+#include "gravcomp_lcm/lcmt_torque_command.hpp"
+#include "lcm_common.hpp"
+#include "lcm_test_util.hpp"
+
+namespace {
+using gravcomp::testing::Child;
+using gravcomp::testing::startHub;
+using Status = gravcomp_lcm::lcmt_controller_status;
+
+struct Summary {
+  double error = -1;  // norm of the per-joint RMS errors
+  long ticks = 0, gaps = 0;
+  double longest_gap_ms = 0;
+  std::string line;
+};
+
+Summary parseSummary(const std::string& output) {
+  Summary s;
+  std::smatch m;
+  if (!std::regex_search(output, m, std::regex(R"(summary mode=\S+ ticks=(\d+) samples=\d+ rms_error=\[([^\]]*)\].*gaps=(\d+) longest_gap_ms=([0-9.]+))")))
+    return s;
+  s.line = m[0];
+  s.ticks = std::stol(m[1]);
+  std::stringstream errors(m[2]);
+  double sum = 0;
+  for (std::string item; std::getline(errors, item, ',');) sum += std::stod(item) * std::stod(item);
+  s.error = std::sqrt(sum);
+  s.gaps = std::stol(m[3]);
+  s.longest_gap_ms = std::stod(m[4]);
+  return s;
+}
+
+std::unique_ptr<Child> startController(const std::string& url, const std::vector<std::string>& extra) {
+  std::vector<std::string> args = {GRAVCOMP_CONTROLLER_EXE, "--lcm-url", url};
+  args.insert(args.end(), extra.begin(), extra.end());
+  auto child = std::make_unique<Child>(args, Child::Pipe, Child::DevNull);
+  // It prints its first line after subscribing.
+  const auto line = child->readLine(10000);
+  EXPECT_TRUE(line && line->find("gravcomp-controller:") != std::string::npos) << (line ? *line : "no output");
+  return child;
+}
+
+int runPlant(const std::string& url, const std::vector<std::string>& extra) {
+  std::vector<std::string> args = {GRAVCOMP_PLANT_EXE, "--lcm-url", url, "--lockstep", "--wait-limit", "20"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  Child plant(args, Child::DevNull, Child::Inherit);
+  return plant.wait(120000);
+}
+
+Summary steadyError(const std::string& mode) {
+  auto hub = startHub();
+  EXPECT_GT(hub.port, 0);
+  auto controller = startController(hub.url(), {"--mode", mode, "--settle", "1.5"});
+  EXPECT_EQ(runPlant(hub.url(), {"--motion", "tilt axis=y deg=20", "--duration", "2.5"}), 0);
+  controller->signalAndWait(SIGINT, 10000);
+  return parseSummary(controller->readAll(5000));
+}
+
+TEST(AppsEndToEnd, OnATiltedBaseDgHoldsFarBetterThanSgAndPd) {
+  const Summary pd = steadyError("pd"), sg = steadyError("pd+sg"), dg = steadyError("pd+dg");
+  ASSERT_GT(pd.error, 0) << pd.line;
+  ASSERT_GE(sg.error, 0) << sg.line;
+  ASSERT_GE(dg.error, 0) << dg.line;
+  EXPECT_EQ(pd.ticks, 2500);
+  EXPECT_EQ(dg.ticks, 2500);
+  // Margins relative to PD's steady-state error on a 20 deg tilt: PD+DG below 5 % of it (it is
+  // essentially zero: DG is exact on a static tilt), PD+SG below PD but far above PD+DG.
+  EXPECT_LT(dg.error, 0.05 * pd.error) << "PD " << pd.error << ", PD+DG " << dg.error;
+  EXPECT_LT(dg.error, 0.05 * sg.error) << "PD+SG " << sg.error << ", PD+DG " << dg.error;
+  EXPECT_LT(sg.error, pd.error);
+  std::printf("steady-state RMS joint error on a 20 deg tilt: PD %.3g, PD+SG %.3g (%.0f %% of PD), PD+DG %.3g (%.2g %% of PD)\n",
+              pd.error, sg.error, 100 * sg.error / pd.error, dg.error, 100 * dg.error / pd.error);
+}
+
+TEST(AppsEndToEnd, AKilledAndRestartedPlantIsAGapNotACrash) {
+  auto hub = startHub();
+  ASSERT_GT(hub.port, 0);
+  auto controller = startController(hub.url(), {"--mode", "pd+dg", "--gap-limit", "0.05"});
+  {
+    Child plant({GRAVCOMP_PLANT_EXE, "--lcm-url", hub.url(), "--lockstep"}, Child::DevNull, Child::DevNull);
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    ASSERT_TRUE(plant.running());
+    kill(plant.pid(), SIGKILL);
+    plant.wait(5000);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  EXPECT_TRUE(controller->running());
+  EXPECT_EQ(runPlant(hub.url(), {"--duration", "0.3"}), 0);
+  EXPECT_EQ(controller->signalAndWait(SIGINT, 10000), 0);
+  const Summary s = parseSummary(controller->readAll(5000));
+  EXPECT_GE(s.gaps, 1) << s.line;
+  EXPECT_GE(s.longest_gap_ms, 300.0) << s.line;
+  EXPECT_GE(s.ticks, 300) << s.line;
+}
+
+TEST(AppsEndToEnd, BadMessagesAreRejectedAndCounted) {
+  auto hub = startHub();
+  ASSERT_GT(hub.port, 0);
+  auto controller = startController(hub.url(), {"--mode", "pd+dg"});
+  auto connection = gravcomp::apps::openLcm(hub.url());  // TCP_NODELAY, as the apps do
+  lcm::LCM& lcm = *connection;
+  gravcomp::testing::Recorder recorder;
+  lcm.subscribe("GRAVCOMP_STATUS", &gravcomp::testing::Recorder::onMessage, &recorder);
+  lcm.subscribe("GRAVCOMP_COMMAND", &gravcomp::testing::Recorder::onMessage, &recorder);
+  ASSERT_TRUE(gravcomp::testing::syncWithHub(lcm));
+
+  const unsigned char garbage[7] = {1, 2, 3, 4, 5, 6, 7};
+  lcm.publish("GRAVCOMP_JOINT_STATE", garbage, sizeof garbage);
+  gravcomp_lcm::lcmt_joint_state wrong{};
+  wrong.num_joints = 5;
+  lcm.publish("GRAVCOMP_JOINT_STATE", &wrong);
+  gravcomp_lcm::lcmt_accelerometer nan{}, huge{};
+  nan.specific_force[2] = std::nan("");
+  huge.specific_force[2] = 1e4;
+  lcm.publish("GRAVCOMP_ACCEL", &nan);
+  gravcomp::testing::pumpFor(lcm, 50);
+  gravcomp_lcm::lcmt_joint_state good{};
+  good.num_joints = 3;
+  good.position[0] = 0.5;
+  good.position[1] = 1.5;
+  good.position[2] = 0.4;
+  for (int k = 0; k < 20; ++k) {
+    good.utime = 1000 * k;
+    if (k == 10) lcm.publish("GRAVCOMP_ACCEL", &huge);
+    lcm.publish("GRAVCOMP_JOINT_STATE", &good);
+    gravcomp::testing::pumpFor(lcm, 10);
+  }
+  Status last{};
+  const bool counted = gravcomp::testing::pumpUntil(lcm, [&] {
+    for (const auto& r : recorder.got)
+      if (r.channel == "GRAVCOMP_STATUS" && last.decode(r.data.data(), 0, static_cast<int>(r.data.size())) > 0 &&
+          last.rejected_size >= 2 && last.rejected_nan >= 1 && last.rejected_range >= 1)
+        return true;
+    return false;
+  }, 5000);
+  gravcomp::testing::pumpFor(lcm, 300);  // the last commands
+  EXPECT_TRUE(counted) << "rejected: size " << last.rejected_size << ", nan " << last.rejected_nan << ", range " << last.rejected_range;
+  int commands = 0;
+  for (const auto& r : recorder.got) {
+
+    if (r.channel != "GRAVCOMP_COMMAND") continue;
+    gravcomp_lcm::lcmt_torque_command command{};
+    ASSERT_GT(command.decode(r.data.data(), 0, static_cast<int>(r.data.size())), 0);
+    ++commands;
+    EXPECT_EQ(command.num_joints, 3);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isfinite(command.torque[i]));
+    EXPECT_EQ(command.state_utime % 1000, 0);  // only answers to the good states
+
+  }
+  EXPECT_GE(commands, 18);  // the hand-off keeps the newest state: at most a rare one skipped
+  EXPECT_EQ(controller->signalAndWait(SIGINT, 10000), 0);
+}
+
+TEST(AppsEndToEnd, AMissingHubIsAClearErrorNotAnAbort) {
+  int port = 0;
+  {
+    auto hub = startHub();
+    port = hub.port;
+    hub.child->signalAndWait(SIGTERM, 5000);
+  }
+  ASSERT_GT(port, 0);
+  const std::string url = "tcpq://127.0.0.1:" + std::to_string(port);
+  for (const char* exe : {GRAVCOMP_CONTROLLER_EXE, GRAVCOMP_PLANT_EXE}) {
+    Child app({exe, "--lcm-url", url}, Child::DevNull, Child::Pipe);
+    EXPECT_TRUE(app.waitForErr("cannot reach the LCM hub", 20000)) << exe;
+    EXPECT_EQ(app.wait(20000), 2) << exe;
+  }
+}
+}  // namespace

@@ -1,0 +1,19 @@
+# LCM: generated types, gravcomp-hub (as a process), openLcm(), lcm-logger + gravcomp-log.
+if(NOT TARGET gravcomp-hub OR NOT TARGET gravcomp-log OR NOT TARGET gravcomp_lcm_common)
+  message(STATUS "test/lcm: the LCM apps are not built (GRAVCOMP_BUILD_APPS=OFF): skipping their tests")
+  return()
+endif()
+
+gravcomp_add_test(test_lcm_types SOURCES types_test.cpp LIBS gravcomp::lcmtypes)
+
+set(_lcm_tool_definitions
+  GRAVCOMP_HUB_EXE="$<TARGET_FILE:gravcomp-hub>"
+  GRAVCOMP_LOG_EXE="$<TARGET_FILE:gravcomp-log>"
+  LCM_LOGGER_EXE="$<$<BOOL:${LCM_LOGGER_EXECUTABLE}>:${LCM_LOGGER_EXECUTABLE}>")
+foreach(_t test_lcm_hub test_lcm_log)
+  string(REPLACE "test_lcm_" "" _src ${_t})
+  gravcomp_add_test(${_t} SOURCES ${_src}_test.cpp LIBS gravcomp::lcm_common gravcomp::lcmtypes)
+  target_include_directories(${_t} PRIVATE ${PROJECT_SOURCE_DIR}/apps/hub)
+  target_compile_definitions(${_t} PRIVATE ${_lcm_tool_definitions})
+  add_dependencies(${_t} gravcomp-hub gravcomp-log)
+endforeach()

@@ -1,0 +1,93 @@
+// Shared pieces of the LCM tests: a gravcomp-hub child on a free port, raw message recorders.
+#pragma once
+
+#include "process.hpp"
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <regex>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gravcomp::testing {
+
+// gravcomp-hub on a port of the kernel's choosing (--port 0): no collisions between parallel tests.
+struct HubProcess {
+  std::unique_ptr<Child> child;
+  int port = -1;
+  std::string listening;  // the line it printed
+
+  std::string url() const { return "tcpq://127.0.0.1:" + std::to_string(port); }
+};
+
+inline HubProcess startHub(const std::vector<std::string>& extra = {}, Child::Output err = Child::Inherit) {
+  HubProcess h;
+  std::vector<std::string> args = {GRAVCOMP_HUB_EXE, "--port", "0"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  h.child = std::make_unique<Child>(args, Child::Pipe, err);
+  if (!h.child->started()) return h;
+  if (auto line = h.child->readLine(5000)) {
+    h.listening = *line;
+    std::smatch m;
+    if (std::regex_match(h.listening, m, std::regex(R"(gravcomp-hub listening on 127\.0\.0\.1:(\d+))")))
+      h.port = std::stoi(m[1]);
+  }
+  return h;
+}
+
+struct Received {
+  std::string channel;
+  std::vector<std::uint8_t> data;
+};
+
+// Collects raw messages (LCM 1.3.1's C++ API has no lambdas: a handler object).
+struct Recorder {
+  std::vector<Received> got;
+  void onMessage(const lcm::ReceiveBuffer* rb, const std::string& channel) {
+    const auto* p = static_cast<const std::uint8_t*>(rb->data);
+    got.push_back({channel, std::vector<std::uint8_t>(p, p + rb->data_size)});
+  }
+  std::size_t count(const std::string& channel) const {
+    std::size_t n = 0;
+    for (const auto& r : got) n += r.channel == channel;
+    return n;
+  }
+};
+
+// Handles messages on `lcm` until pred() holds or timeoutMs passes; returns pred().
+template <class Pred>
+bool pumpUntil(lcm::LCM& lcm, Pred pred, int timeoutMs = 3000) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    if (lcm.handleTimeout(20) < 0) return pred();
+  }
+  return true;
+}
+
+// Handles whatever arrives during `ms` milliseconds.
+inline void pumpFor(lcm::LCM& lcm, int ms) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
+  while (std::chrono::steady_clock::now() < end) lcm.handleTimeout(5);
+}
+
+// Returns once the hub has processed everything `lcm` sent so far (its subscriptions included):
+// the hub handles one client's requests in order, so an echo on a private channel proves it.
+inline bool syncWithHub(lcm::LCM& lcm) {
+  static int counter = 0;
+  const std::string channel = "TEST_SYNC_" + std::to_string(getpid()) + "_" + std::to_string(counter++);
+  Recorder rec;
+  lcm::Subscription* sub = lcm.subscribe(channel, &Recorder::onMessage, &rec);
+  const std::uint8_t ping = 42;
+  lcm.publish(channel, &ping, 1);
+  const bool ok = pumpUntil(lcm, [&] { return rec.count(channel) > 0; });
+  lcm.unsubscribe(sub);
+  return ok;
+}
+
+}  // namespace gravcomp::testing

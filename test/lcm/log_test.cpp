@@ -1,0 +1,406 @@
+// Recording with the real lcm-logger through gravcomp-hub, then gravcomp-log check / csv on the
+// log; hand-written logs with malformed events must make `check` fail.
+#include "lcm_test_util.hpp"
+
+#include "channels.hpp"
+#include "lcm_common.hpp"
+
+#include <gravcomp_lcm/lcmt_accelerometer.hpp>
+#include <gravcomp_lcm/lcmt_controller_status.hpp>
+#include <gravcomp_lcm/lcmt_gyro.hpp>
+#include <gravcomp_lcm/lcmt_joint_state.hpp>
+#include <gravcomp_lcm/lcmt_plant_truth.hpp>
+#include <gravcomp_lcm/lcmt_robot_description.hpp>
+#include <gravcomp_lcm/lcmt_torque_command.hpp>
+#include <lcm/eventlog.h>
+
+#include <sys/stat.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace {
+
+using namespace gravcomp::testing;
+namespace ch = gravcomp::channels;
+using namespace gravcomp_lcm;
+
+// A fresh directory, removed with everything in it at the end.
+struct TempDir {
+  std::string path;
+  TempDir() {
+    char tmpl[] = "/tmp/gravcomp-lcm-test-XXXXXX";
+    if (mkdtemp(tmpl)) path = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    if (!path.empty()) std::filesystem::remove_all(path, ignored);
+  }
+};
+
+struct RunResult {
+  int status = -1;
+  std::string out;
+};
+
+RunResult run(const std::vector<std::string>& args) {
+  Child c(args, Child::Pipe, Child::DevNull);
+  RunResult r;
+  r.out = c.readAll(10000);
+  r.status = c.wait(5000);
+  return r;
+}
+
+// "  CHANNEL  TYPE  EVENTS  MALFORMED" rows of `gravcomp-log check`.
+std::map<std::string, std::pair<long, long>> counts(const std::string& out) {
+  std::map<std::string, std::pair<long, long>> m;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    std::string channel, type;
+    long events = 0, malformed = 0;
+    if (line.rfind("  GRAVCOMP_", 0) == 0 && (l >> channel >> type >> events >> malformed)) m[channel] = {events, malformed};
+  }
+  return m;
+}
+
+// Events on channels starting with `prefix` that LCM's reader finds in the log so far.
+std::int64_t countEvents(const std::string& path, const std::string& prefix) {
+  lcm_eventlog_t* log = lcm_eventlog_create(path.c_str(), "r");
+  if (!log) return 0;
+  std::int64_t n = 0;
+  while (lcm_eventlog_event_t* e = lcm_eventlog_read_next_event(log)) {
+    n += std::string(e->channel).rfind(prefix, 0) == 0;
+    lcm_eventlog_free_event(e);
+  }
+  lcm_eventlog_destroy(log);
+  return n;
+}
+
+template <class T>
+std::vector<std::uint8_t> bytesOf(const T& m) {
+  std::vector<std::uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(b.data(), 0, static_cast<int>(b.size()));
+  return b;
+}
+
+using Event = std::pair<std::string, std::vector<std::uint8_t>>;
+
+void writeLog(const std::string& path, const std::vector<Event>& events) {
+  lcm_eventlog_t* log = lcm_eventlog_create(path.c_str(), "w");
+  ASSERT_NE(log, nullptr);
+  std::int64_t t = 1'700'000'000'000'000;
+  for (const auto& [channel, data] : events) {
+    lcm_eventlog_event_t e{};
+    e.timestamp = (t += 1000);
+    e.channellen = static_cast<std::int32_t>(channel.size());
+    e.datalen = static_cast<std::int32_t>(data.size());
+    e.channel = const_cast<char*>(channel.c_str());
+    e.data = const_cast<std::uint8_t*>(data.data());
+    ASSERT_EQ(lcm_eventlog_write_event(log, &e), 0);
+  }
+  lcm_eventlog_destroy(log);
+}
+
+// One message of every type, sane, with `n` joints.
+lcmt_joint_state joints(int k, int n = 3) {
+  lcmt_joint_state m{};
+  m.utime = 1000 * k;
+  m.num_joints = n;
+  for (int i = 0; i < n; ++i) {
+    m.position[i] = 0.1 * k + i;
+    m.velocity[i] = -0.01 * k;
+    m.torque[i] = 0.5 * i;
+  }
+  return m;
+}
+lcmt_accelerometer accel(int k) {
+  lcmt_accelerometer m{};
+  m.utime = 1000 * k;
+  m.specific_force[0] = 0.01 * k;
+  m.specific_force[2] = 9.81;
+  m.magnitude = std::hypot(m.specific_force[0], 9.81);
+  return m;
+}
+lcmt_gyro gyro(int k) {
+  lcmt_gyro m{};
+  m.utime = 1000 * k;
+  m.angular_velocity[1] = 0.2 * k;
+  return m;
+}
+lcmt_torque_command command(int k) {
+  lcmt_torque_command m{};
+  m.utime = 1000 * k + 1;
+  m.state_utime = 1000 * k;
+  m.num_joints = 3;
+  m.torque[0] = 1.5 * k;
+  return m;
+}
+lcmt_controller_status status(int k) {
+  lcmt_controller_status m{};
+  m.utime = 1000 * k + 2;
+  m.state_utime = 1000 * k;
+  m.mode = lcmt_controller_status::MODE_PD_DG;
+  m.num_joints = 3;
+  for (int i = 0; i < 3; ++i) {
+    m.position_error[i] = 1e-3 * (k + i);
+    m.pd[i] = 0.1 * i;
+    m.sg[i] = 0.2 * i;
+    m.dg[i] = 0.3 * i;
+    m.exact[i] = 0.4 * i;
+    m.total[i] = m.pd[i] + m.dg[i];
+  }
+  m.gravity[2] = -9.81;
+  m.sensor_age = -1;
+  return m;
+}
+lcmt_plant_truth truth(int k) {
+  lcmt_plant_truth m{};
+  m.utime = 1000 * k;
+  m.base_orientation[0] = 1;
+  m.num_joints = 3;
+  m.hold_torque[1] = 0.25 * k;
+  return m;
+}
+lcmt_robot_description description() {
+  lcmt_robot_description m;
+  m.utime = 5;
+  m.robot_name = "raven_left";
+  m.base_frame = "B";
+  m.num_joints = 3;
+  m.joint_names = {"shoulder", "elbow", "insertion"};
+  return m;
+}
+
+std::vector<Event> oneOfEach() {
+  return {{ch::GRAVCOMP_JOINT_STATE, bytesOf(joints(1))}, {ch::GRAVCOMP_ACCEL, bytesOf(accel(1))},
+          {ch::GRAVCOMP_GYRO, bytesOf(gyro(1))},          {ch::GRAVCOMP_COMMAND, bytesOf(command(1))},
+          {ch::GRAVCOMP_STATUS, bytesOf(status(1))},      {ch::GRAVCOMP_TRUTH, bytesOf(truth(1))},
+          {ch::GRAVCOMP_DESCRIPTION, bytesOf(description())}};
+}
+
+std::size_t lineCount(const std::string& path) {
+  std::ifstream f(path);
+  std::size_t n = 0;
+  for (std::string line; std::getline(f, line);) ++n;
+  return n;
+}
+
+std::string firstLine(const std::string& path) {
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);
+  return line;
+}
+
+// ---- a real recording ------------------------------------------------------------------------------------
+
+TEST(LcmLog, RecordWithLcmLoggerThenCheckAndCsv) {
+  if (std::string(LCM_LOGGER_EXE).empty()) GTEST_SKIP() << "lcm-logger not found at configure time";
+  TempDir dir;
+  ASSERT_FALSE(dir.path.empty());
+  const std::string file = dir.path + "/run.lcmlog";
+  HubProcess hub = startHub({"--verbose"}, Child::Pipe);
+  ASSERT_GT(hub.port, 0);
+  Child logger({LCM_LOGGER_EXE, "--lcm-url=" + hub.url(), "-f", "-q", "--flush-interval=10", file}, Child::DevNull,
+               Child::DevNull);
+  ASSERT_TRUE(logger.started());
+  ASSERT_TRUE(hub.child->waitForErr("subscribed to \".*\"", 5000)) << "lcm-logger did not subscribe";
+
+  auto lcm = gravcomp::apps::openLcm(hub.url());
+  const std::map<std::string, int> expected = {
+      {ch::GRAVCOMP_JOINT_STATE, 7}, {ch::GRAVCOMP_ACCEL, 6}, {ch::GRAVCOMP_GYRO, 5},     {ch::GRAVCOMP_COMMAND, 7},
+      {ch::GRAVCOMP_STATUS, 4},      {ch::GRAVCOMP_TRUTH, 3}, {ch::GRAVCOMP_DESCRIPTION, 1}};
+  int total = 0;
+  for (int k = 0; k < 7; ++k) {
+    const auto js = joints(k);
+    lcm->publish(ch::GRAVCOMP_JOINT_STATE, &js);
+    if (k < 6) {
+      const auto a = accel(k);
+      lcm->publish(ch::GRAVCOMP_ACCEL, &a);
+    }
+    if (k < 5) {
+      const auto g = gyro(k);
+      lcm->publish(ch::GRAVCOMP_GYRO, &g);
+    }
+    const auto c = command(k);
+    lcm->publish(ch::GRAVCOMP_COMMAND, &c);
+    if (k < 4) {
+      const auto s = status(k);
+      lcm->publish(ch::GRAVCOMP_STATUS, &s);
+    }
+    if (k < 3) {
+      const auto t = truth(k);
+      lcm->publish(ch::GRAVCOMP_TRUTH, &t);
+    }
+    if (k == 0) {
+      const auto d = description();
+      lcm->publish(ch::GRAVCOMP_DESCRIPTION, &d);
+    }
+  }
+  for (const auto& [c, n] : expected) total += n;
+  // Stop the logger only once every message is in the file. It flushes its file only when it
+  // writes an event (at most every --flush-interval ms), so keep it writing: filler messages on a
+  // channel of no gravcomp type, which `check` must report as unknown, not as malformed.
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  const std::uint8_t filler = 0;
+  while (countEvents(file, "GRAVCOMP_") < total && std::chrono::steady_clock::now() < end) {
+    lcm->publish("TEST_FILLER", &filler, 1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(15));
+  }
+  ASSERT_EQ(countEvents(file, "GRAVCOMP_"), total);
+  EXPECT_EQ(logger.signalAndWait(SIGINT, 3000), 0);
+
+  const RunResult check = run({GRAVCOMP_LOG_EXE, "check", file});
+  EXPECT_EQ(check.status, 0) << check.out;
+  EXPECT_NE(check.out.find("TEST_FILLER"), std::string::npos) << check.out;
+  const auto got = counts(check.out);
+  for (const auto& [c, n] : expected) {
+    ASSERT_TRUE(got.count(c)) << c << "\n" << check.out;
+    EXPECT_EQ(got.at(c).first, n) << c;
+    EXPECT_EQ(got.at(c).second, 0) << c;
+  }
+
+  const std::string csvDir = dir.path + "/csv";
+  const RunResult csv = run({GRAVCOMP_LOG_EXE, "csv", file, csvDir});
+  EXPECT_EQ(csv.status, 0) << csv.out;
+  for (const auto& [c, n] : expected)
+    EXPECT_EQ(lineCount(csvDir + "/" + c + ".csv"), static_cast<std::size_t>(n) + 1) << c;
+  EXPECT_EQ(firstLine(csvDir + "/GRAVCOMP_JOINT_STATE.csv"),
+            "t,utime,num_joints,position_0,position_1,position_2,velocity_0,velocity_1,velocity_2,"
+            "torque_0,torque_1,torque_2");
+  EXPECT_EQ(firstLine(csvDir + "/GRAVCOMP_ACCEL.csv"),
+            "t,utime,sensor_id,specific_force_x,specific_force_y,specific_force_z,magnitude");
+  EXPECT_EQ(firstLine(csvDir + "/GRAVCOMP_DESCRIPTION.csv"),
+            "t,utime,robot_name,base_frame,num_joints,joint_name_0,joint_name_1,joint_name_2");
+
+  // The plots, if Debian's matplotlib is there (the script must not need anything else).
+  struct stat st {};
+  if (stat("/usr/bin/python3", &st) == 0 && run({"/usr/bin/python3", "-c", "import matplotlib"}).status == 0) {
+    const RunResult plot = run({"/usr/bin/python3", GRAVCOMP_SOURCE_DIR "/scripts/plot_log.py", csvDir});
+    EXPECT_EQ(plot.status, 0) << plot.out;
+    for (const char* png : {"joint_errors.png", "torque_terms.png", "accelerometer.png", "hold_torque.png"})
+      EXPECT_EQ(stat((csvDir + "/" + png).c_str(), &st), 0) << png << "\n" << plot.out;
+  }
+}
+
+// ---- hand-written logs ---------------------------------------------------------------------------------
+
+TEST(LcmLog, CheckAcceptsAGoodLogAndReportsUnknownChannels) {
+  TempDir dir;
+  const std::string file = dir.path + "/good.lcmlog";
+  auto events = oneOfEach();
+  events.push_back({"SOMEONE_ELSE", {1, 2, 3}});
+  // A NaN beyond num_joints is not used, so it is fine.
+  auto js = joints(2, 2);
+  js.position[5] = std::numeric_limits<double>::quiet_NaN();
+  events.push_back({ch::GRAVCOMP_JOINT_STATE, bytesOf(js)});
+  writeLog(file, events);
+  const RunResult r = run({GRAVCOMP_LOG_EXE, "check", file});
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(counts(r.out)[ch::GRAVCOMP_JOINT_STATE], std::make_pair(2L, 0L)) << r.out;
+  EXPECT_NE(r.out.find("SOMEONE_ELSE"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unknown channel"), std::string::npos) << r.out;
+}
+
+TEST(LcmLog, CheckFailsOnAGarbagePayload) {
+  TempDir dir;
+  const std::string file = dir.path + "/garbage.lcmlog";
+  auto events = oneOfEach();
+  std::vector<std::uint8_t> garbage(300);
+  for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = static_cast<std::uint8_t>(i * 37 + 11);
+  events.push_back({ch::GRAVCOMP_JOINT_STATE, garbage});
+  writeLog(file, events);
+  const RunResult r = run({GRAVCOMP_LOG_EXE, "check", file});
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_EQ(counts(r.out)[ch::GRAVCOMP_JOINT_STATE], std::make_pair(2L, 1L)) << r.out;
+  EXPECT_NE(r.out.find("MALFORMED"), std::string::npos) << r.out;
+}
+
+TEST(LcmLog, CheckFailsOnBadContents) {
+  struct Case {
+    const char* what;
+    Event event;
+  };
+  auto tooMany = joints(1);
+  tooMany.num_joints = 17;
+  auto negative = command(1);
+  negative.num_joints = -1;
+  auto nan = joints(1);
+  nan.velocity[2] = std::numeric_limits<double>::quiet_NaN();
+  auto inf = accel(1);
+  inf.magnitude = std::numeric_limits<double>::infinity();
+  auto nanGravity = status(1);
+  nanGravity.gravity[1] = std::nan("");
+  auto nanTruth = truth(1);
+  nanTruth.base_orientation[3] = -std::numeric_limits<double>::infinity();
+  auto extraByte = bytesOf(gyro(1));
+  extraByte.push_back(0);
+  auto wrongType = bytesOf(gyro(1));
+  auto hugeDescription = bytesOf(description());
+  // num_joints of the description sits after hash, utime and two strings.
+  const std::size_t at = 8 + 8 + 4 + std::string("raven_left").size() + 1 + 4 + 2;
+  hugeDescription[at] = 0x7f;
+  const std::vector<Case> cases = {
+      {"num_joints 17", {ch::GRAVCOMP_JOINT_STATE, bytesOf(tooMany)}},
+      {"num_joints -1", {ch::GRAVCOMP_COMMAND, bytesOf(negative)}},
+      {"NaN velocity", {ch::GRAVCOMP_JOINT_STATE, bytesOf(nan)}},
+      {"infinite magnitude", {ch::GRAVCOMP_ACCEL, bytesOf(inf)}},
+      {"NaN gravity", {ch::GRAVCOMP_STATUS, bytesOf(nanGravity)}},
+      {"-inf quaternion", {ch::GRAVCOMP_TRUTH, bytesOf(nanTruth)}},
+      {"a byte too many", {ch::GRAVCOMP_GYRO, extraByte}},
+      {"a gyro on the joint state channel", {ch::GRAVCOMP_JOINT_STATE, wrongType}},
+      {"a description with 2^31 joints", {ch::GRAVCOMP_DESCRIPTION, hugeDescription}},
+      {"an empty payload", {ch::GRAVCOMP_STATUS, {}}},
+  };
+  TempDir dir;
+  for (const auto& c : cases) {
+    const std::string file = dir.path + "/bad.lcmlog";
+    auto events = oneOfEach();
+    events.push_back(c.event);
+    writeLog(file, events);
+    const RunResult r = run({GRAVCOMP_LOG_EXE, "check", file});
+    EXPECT_EQ(r.status, 1) << c.what << "\n" << r.out;
+    EXPECT_EQ(counts(r.out)[c.event.first].second, 1) << c.what << "\n" << r.out;
+  }
+}
+
+TEST(LcmLog, CheckFailsOnBrokenFraming) {
+  TempDir dir;
+  const std::string file = dir.path + "/framing.lcmlog";
+  writeLog(file, oneOfEach());
+  std::string bytes;
+  {
+    std::ifstream f(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  const auto write = [&](const std::string& b) {
+    std::ofstream f(file, std::ios::binary | std::ios::trunc);
+    f << b;
+  };
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "check", file}).status, 0);
+  write(bytes.substr(0, bytes.size() - 5));  // the last event cut short
+  RunResult r = run({GRAVCOMP_LOG_EXE, "check", file});
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("does not fit"), std::string::npos) << r.out;
+  const std::size_t second = bytes.find("\xED\xA1\xDA\x01", 4);
+  ASSERT_NE(second, std::string::npos);
+  write(bytes.substr(0, second) + "junk!" + bytes.substr(second));  // garbage between events
+  r = run({GRAVCOMP_LOG_EXE, "check", file});
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("5 bytes that are not an event"), std::string::npos) << r.out;
+  EXPECT_EQ(counts(r.out)[ch::GRAVCOMP_DESCRIPTION].first, 1) << "reading goes on after the junk\n" << r.out;
+  write(bytes + "xy");  // trailing bytes
+  r = run({GRAVCOMP_LOG_EXE, "check", file});
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "check", dir.path + "/missing.lcmlog"}).status, 2);
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "frobnicate"}).status, 2);
+}
+
+}  // namespace
