@@ -1,35 +1,85 @@
 #!/usr/bin/env bash
-# The main job: builds gravcomp and prints the compensation torques of both RAVEN II arms at home
-# on a base tilted 0..25 degrees about each horizontal axis, next to the static-gravity (SG)
-# torques a controller that assumes a level base would apply.
+# The main job: the RAVEN II left arm on a rocking base (1 Hz between 10 and 20 deg, seed §4.5)
+# follows the seed's Cartesian test trajectory (§4.4) under PD, PD+SG and PD+DG. Starts the
+# project's LCM hub on loopback, the plant (lockstep: deterministic) and the controller as
+# separate processes, logs every channel with lcm-logger, prints a side-by-side summary
+# (seed §5.0.1) and writes plots.
+#
+#   bash scripts/demo.sh            # results in build/demo/
+#   PORT=7800 CYCLES=1 bash scripts/demo.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
+port=${PORT:-7700}
+cycles=${CYCLES:-2}
+out=build/demo
+motion="rock axis=x min=10 max=20 freq=1"
+
 bash scripts/setup.sh >/dev/null
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build --parallel 2 --target gravcomp-eval >/dev/null
-eval_bin=build/bin/gravcomp-eval
-home="0.52359877559829882,1.5707963267948966,0.40"   # J: 30 deg, 90 deg, 0.40 m
+cmake --build build --parallel 2 --target gravcomp-hub gravcomp-plant gravcomp-controller gravcomp-log gravcomp_lcmtypes_java >/dev/null
+mkdir -p "$out"
+rm -f "$out"/*.lcmlog "$out"/*.txt
 
-tau_of() {  # prints the three numbers of "tau"
-  "$eval_bin" "$@" | sed -e 's/.*"tau": \[\([^]]*\)\].*/\1/' -e 's/,//g'
-}
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
+trap cleanup EXIT
+hub=$(GRAVCOMP_HUB_LOG="$out/hub.log" bash scripts/start-hub.sh "$port")
+pids+=("$hub")
+url="tcpq://127.0.0.1:$port"
 
-echo "RAVEN II at home (J = 30 deg, 90 deg, 0.40 m); base tilted by the angle about the axis."
-echo "DG = the torques that hold the arm (from the accelerometer); SG = what a level-base model applies."
-printf "%-5s %-4s %5s | %10s %10s %10s | %10s %10s %10s\n" arm axis deg "DG J1 N*m" "DG J2 N*m" "DG J3 N" \
-  "SG err J1" "SG err J2" "SG err J3"
-for arm in left right; do
-  read -r s1 s2 s3 < <(tau_of --model "raven-$arm" --q "$home" --gravity 0,0,-9.81)
-  for axis in x y; do
-    for deg in 0 5 10 15 20 25; do
-      # The accelerometer, aligned with the tilted base, reads +9.81 along the world's up.
-      accel=$(awk -v d="$deg" -v a="$axis" 'BEGIN { t = d * atan2(0, -1) / 180; g = 9.81;
-        if (a == "x") printf "0,%.17g,%.17g", g * sin(t), g * cos(t);
-        else printf "%.17g,0,%.17g", -g * sin(t), g * cos(t) }')
-      read -r t1 t2 t3 < <(tau_of --model "raven-$arm" --q "$home" --accel "$accel")
-      printf "%-5s %-4s %5d | %10.4f %10.4f %10.4f | %10.4f %10.4f %10.4f\n" "$arm" "$axis" "$deg" \
-        "$t1" "$t2" "$t3" "$(awk -v a="$s1" -v b="$t1" 'BEGIN{print a-b}')" \
-        "$(awk -v a="$s2" -v b="$t2" 'BEGIN{print a-b}')" "$(awk -v a="$s3" -v b="$t3" 'BEGIN{print a-b}')"
-    done
-  done
+echo "gravcomp demo: RAVEN II left arm, base '$motion', Cartesian trajectory ($cycles cycles per axis), lockstep"
+for mode in pd pd+sg pd+dg; do
+  tag=${mode//+/_}
+  lcm-logger --lcm-url="$url" -f "$out/$tag.lcmlog" >/dev/null 2>&1 &
+  logger=$!
+  pids+=("$logger")
+  build/bin/gravcomp-controller --lcm-url "$url" --mode "$mode" --target cartesian --cycles "$cycles" --settle 1 \
+    --sensor-pos 0.1,0,-0.05 >"$out/controller_$tag.txt" 2>&1 &
+  controller=$!
+  pids+=("$controller")
+  sleep 0.5
+  build/bin/gravcomp-plant --lcm-url "$url" --lockstep --motion "$motion" --sensor-pos 0.1,0,-0.05 \
+    --duration $((12 * cycles)) --wait-limit 30 >"$out/plant_$tag.txt" 2>&1
+  kill -INT "$controller"; wait "$controller" || true
+  kill -INT "$logger"; wait "$logger" || true
+  echo "  $mode: $(tail -n1 "$out/plant_$tag.txt" | sed 's/^gravcomp-plant: //')"
 done
+
+echo
+echo "Steady-state metrics after the first second (seed §5.0.1): RMS joint error and the PD term's share of the RMS torque"
+/usr/bin/python3 - "$out" <<'PY'
+import math, re, sys
+out = sys.argv[1]
+rows = []
+for mode in ["pd", "pd+sg", "pd+dg"]:
+    text = open(f"{out}/controller_{mode.replace('+', '_')}.txt").read()
+    m = re.search(r"summary mode=(\S+) .*rms_error=\[([^\]]*)\] rms_total=\[([^\]]*)\] pd_share=\[([^\]]*)\]", text)
+    if not m:
+        sys.exit(f"no summary from the {mode} controller:\n{text}")
+    err = [float(x) for x in m.group(2).split(",")]
+    share = [float(x) for x in m.group(4).split(",")]
+    rows.append((mode, err, share))
+print(f"| {'mode':7} | {'J1 err (deg)':>12} | {'J2 err (deg)':>12} | {'J3 err (mm)':>11} | {'PD share J1':>11} | {'J2':>6} | {'J3':>6} | {'mean':>6} |")
+print("|" + "---|" * 8)
+pd_err = rows[0][1]
+for mode, err, share in rows:
+    print(f"| {mode:7} | {math.degrees(err[0]):12.4f} | {math.degrees(err[1]):12.4f} | {err[2]*1e3:11.4f} | "
+          f"{100*share[0]:10.1f}% | {100*share[1]:5.1f}% | {100*share[2]:5.1f}% | {100*sum(share)/3:5.1f}% |")
+print()
+for mode, err, _ in rows[1:]:
+    print(f"{mode}: joint errors {', '.join(f'{100*e/p:.0f} %' for e, p in zip(err, pd_err))} of PD's")
+PY
+
+echo
+build/bin/gravcomp-log check "$out/pd_dg.lcmlog" | tail -n 3
+mkdir -p "$out/plots"
+for tag in pd_sg pd_dg; do
+  build/bin/gravcomp-log csv "$out/$tag.lcmlog" "$out/csv_$tag" >/dev/null
+  /usr/bin/python3 scripts/plot_log.py "$out/csv_$tag" >/dev/null
+  for f in "$out/csv_$tag"/*.png; do cp "$f" "$out/plots/${tag}_$(basename "$f")"; done
+done
+echo "plots: $(ls "$out"/plots/*.png | tr '\n' ' ')"
+echo "logs:  $out/*.lcmlog (read them with build/bin/gravcomp-log csv LOG DIR)"
+echo
+echo "Watch it live: in one terminal  PORT=$port bash scripts/lcm-spy.sh"
+echo "               in another       bash scripts/demo.sh   (or run gravcomp-plant and gravcomp-controller by hand with --lcm-url $url)"
