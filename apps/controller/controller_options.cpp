@@ -44,10 +44,7 @@ Eigen::Vector3d vector3(const Options& o, const std::string& name, const Eigen::
 }
 
 double positive(const Options& o, const std::string& name, double fallback, bool allow_zero = false) {
-  if (!o.count(name)) return fallback;
-  const double v = parseNumbers(name, o.at(name), 1)[0];
-  if (v < 0 || (!allow_zero && v == 0)) throw UsageError("--" + name + " must be " + (allow_zero ? "non-negative" : "positive"));
-  return v;
+  return eval::numberOption(o, name, fallback, !allow_zero);
 }
 
 std::vector<std::string> readLines(const std::string& path) {

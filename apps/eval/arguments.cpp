@@ -52,4 +52,12 @@ std::vector<double> parseNumbers(const std::string& option, const std::string& t
   return numbers;
 }
 
+double numberOption(const std::map<std::string, std::string>& options, const std::string& name, double fallback,
+                    bool positive) {
+  if (!options.count(name)) return fallback;
+  const double v = parseNumbers(name, options.at(name), 1)[0];
+  if (v < 0 || (positive && v == 0)) throw UsageError("--" + name + " must be " + (positive ? "positive" : "non-negative"));
+  return v;
+}
+
 }  // namespace gravcomp::eval

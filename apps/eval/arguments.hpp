@@ -23,4 +23,9 @@ std::map<std::string, std::string> parseOptions(int argc, char** argv, const std
 /// A comma-separated list of finite numbers; `count` > 0 demands exactly that many.
 std::vector<double> parseNumbers(const std::string& option, const std::string& text, std::size_t count = 0);
 
+/// A single number option: `fallback` when absent; UsageError when negative, or zero and
+/// `positive` is asked for.
+double numberOption(const std::map<std::string, std::string>& options, const std::string& name, double fallback,
+                    bool positive);
+
 }  // namespace gravcomp::eval

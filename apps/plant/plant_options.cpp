@@ -21,10 +21,7 @@ const char* kUsage =
     "       [--accuracy A] [--wait-limit S]\n";
 
 double number(const Options& o, const std::string& name, double fallback, bool positive_only) {
-  if (!o.count(name)) return fallback;
-  const double v = parseNumbers(name, o.at(name), 1)[0];
-  if (v < 0 || (positive_only && v == 0)) throw UsageError("--" + name + " must be " + (positive_only ? "positive" : "non-negative"));
-  return v;
+  return eval::numberOption(o, name, fallback, positive_only);
 }
 
 Eigen::VectorXd list(const Options& o, const std::string& name) {

@@ -58,17 +58,9 @@ void gravityIntoJointFrames(const Chain<Scalar, N>& chain, Workspace<Scalar, N>&
   Vector3<Scalar> g = gravity_base;
   for (int i = 0; i < chain.size(); ++i) {
     const Vector3<Scalar> g_fixed = chain.fixedRotation(i).transpose() * g;
-    ws.q[i] = q[i];
-    if (chain.jointType(i) == JointType::Revolute) {
-      const Scalar c = std::cos(q[i]), s = std::sin(q[i]);
-      ws.cos_q[i] = c;
-      ws.sin_q[i] = s;
-      g = Vector3<Scalar>(c * g_fixed.x() + s * g_fixed.y(), c * g_fixed.y() - s * g_fixed.x(), g_fixed.z());
-    } else {
-      ws.cos_q[i] = Scalar(1);
-      ws.sin_q[i] = Scalar(0);
-      g = g_fixed;
-    }
+    cacheJoint(chain, ws, i, q[i]);
+    const Scalar c = ws.cos_q[i], s = ws.sin_q[i];  // 1 and 0 for a prismatic joint
+    g = Vector3<Scalar>(c * g_fixed.x() + s * g_fixed.y(), c * g_fixed.y() - s * g_fixed.x(), g_fixed.z());
     ws.gravity[i] = g;
   }
 }

@@ -21,10 +21,7 @@ Status forwardKinematics(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
   Matrix3<Scalar> parent_rotation = Matrix3<Scalar>::Identity(), rotation;
   Vector3<Scalar> parent_position = Vector3<Scalar>::Zero(), position;
   for (int i = 0; i < chain.size(); ++i) {
-    ws.q[i] = q[i];
-    const bool revolute = chain.jointType(i) == JointType::Revolute;
-    ws.cos_q[i] = revolute ? std::cos(q[i]) : Scalar(1);
-    ws.sin_q[i] = revolute ? std::sin(q[i]) : Scalar(0);
+    detail::cacheJoint(chain, ws, i, q[i]);
     detail::jointPlacement(chain, ws, i, rotation, position);
     ws.position[i] = parent_position + parent_rotation * position;
     ws.rotation[i] = parent_rotation * rotation;

@@ -54,10 +54,7 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
   Mat3 rotation;
   Vec3 position;
   for (int i = 0; i < chain.size(); ++i) {
-    ws.q[i] = q[i];
-    const bool revolute = chain.jointType(i) == JointType::Revolute;
-    ws.cos_q[i] = revolute ? std::cos(q[i]) : Scalar(1);
-    ws.sin_q[i] = revolute ? std::sin(q[i]) : Scalar(0);
+    detail::cacheJoint(chain, ws, i, q[i]);
     detail::jointPlacement(chain, ws, i, rotation, position);
     origin_force += alpha.cross(position) + w.cross(w.cross(position));
     origin_force = rotation.transpose() * origin_force;

@@ -2,6 +2,8 @@
 // Workspace<Scalar, N>: the scratch memory of the per-tick algorithms. Build one per chain at
 // start-up (for Dynamic this is the only allocation); the algorithms then never allocate.
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "gravcomp/chain.hpp"
@@ -54,6 +56,15 @@ template <typename Scalar, int N>
 bool sizesMatch(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws, Eigen::Index a,
                 Eigen::Index b) noexcept {
   return ws.size() == chain.size() && a == chain.size() && b == chain.size();
+}
+
+// Caches joint i's value and, for a revolute joint, its cosine and sine.
+template <typename Scalar, int N>
+void cacheJoint(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws, int i, Scalar q) noexcept {
+  ws.q[i] = q;
+  const bool revolute = chain.jointType(i) == JointType::Revolute;
+  ws.cos_q[i] = revolute ? std::cos(q) : Scalar(1);
+  ws.sin_q[i] = revolute ? std::sin(q) : Scalar(0);
 }
 
 // Placement of J_i in J_{i-1} for the joint values cached in the workspace.
