@@ -38,3 +38,15 @@ else()
   message(STATUS "gravcomp: Orocos KDL or kdl_parser not found (liborocos-kdl-dev, libkdl-parser-dev): "
                  "compensation_bench runs without the KDL cases")
 endif()
+
+# --- the controller tick and the LCM round trip ---------------------------------------------------
+if(TARGET gravcomp_controller_core AND TARGET gravcomp-hub AND TARGET gravcomp-controller)
+  add_executable(tick_bench tick_bench.cpp)
+  target_link_libraries(tick_bench PRIVATE gravcomp_controller_core gravcomp::lcm_common benchmark::benchmark)
+  target_include_directories(tick_bench PRIVATE ${PROJECT_SOURCE_DIR}/test/lcm)
+  target_compile_definitions(tick_bench PRIVATE
+    GRAVCOMP_HUB_EXE="$<TARGET_FILE:gravcomp-hub>" GRAVCOMP_CONTROLLER_EXE="$<TARGET_FILE:gravcomp-controller>")
+  target_compile_options(tick_bench PRIVATE -Wall -Wextra)
+  set_target_properties(tick_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(tick_bench gravcomp-hub gravcomp-controller)
+endif()

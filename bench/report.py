@@ -121,7 +121,7 @@ def load(paths):
             entry = runs.setdefault(name, {"cpu": [], "real": [], "counters": {}})
             entry["cpu"].append(b["cpu_time"] * scale)
             entry["real"].append(b["real_time"] * scale)
-            for counter in ("goal_ns", "revolute_joints"):
+            for counter in ("goal_ns", "revolute_joints", "p50_ns", "p99_ns", "p999_ns"):
                 if counter in b:
                     entry["counters"][counter] = b[counter]
     return runs, context or {}
@@ -233,7 +233,14 @@ def report(runs, context, repetitions_hint):
             goal = entry["counters"].get("goal_ns", goal_ns)
             ok = med < goal
             clock = "wall" if prefix == "roundtrip/" else "CPU"
-            add(f"| `{name}` ({clock}) | {fmt_time(med)} | {fmt_time(worst)} | median < {fmt_time(goal)} | {mark(ok)} |")
+            if "p50_ns" in entry["counters"]:  # a histogram of single trips: judge its median
+                c = entry["counters"]
+                med = c["p50_ns"]
+                ok = med < goal
+                add(f"| `{name}` ({clock}, single trips: p50 {fmt_time(c['p50_ns'])}, p99 {fmt_time(c['p99_ns'])}, "
+                    f"p99.9 {fmt_time(c['p999_ns'])}) | {fmt_time(med)} | {fmt_time(worst)} | median < {fmt_time(goal)} | {mark(ok)} |")
+            else:
+                add(f"| `{name}` ({clock}) | {fmt_time(med)} | {fmt_time(worst)} | median < {fmt_time(goal)} | {mark(ok)} |")
             goal_results.append((f"`{name}` ({text}): median {fmt_time(med)}, goal < {fmt_time(goal)}", ok, ""))
     add("")
 

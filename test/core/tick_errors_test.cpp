@@ -100,7 +100,10 @@ TEST(TickErrors, FromPosesBadInput) {
   Workspace<double, Dynamic> ws(chain);
   std::vector<Chain<double, Dynamic>::Isometry> poses(4);
   ASSERT_EQ(gravcomp::forwardKinematics(chain, ws, Eigen::VectorXd::Zero(4)), Status::Ok);
-  gravcomp::linkPoses(chain, ws, poses);
+  std::vector<Chain<double, Dynamic>::Isometry> unsized;
+  EXPECT_EQ(gravcomp::linkPoses(chain, ws, unsized), Status::SizeMismatch);  // not a silent no-op
+  EXPECT_TRUE(unsized.empty());
+  ASSERT_EQ(gravcomp::linkPoses(chain, ws, poses), Status::Ok);
   Eigen::VectorXd tau = Eigen::VectorXd::Constant(4, 42.0);
   EXPECT_EQ(gravcomp::compensationFromPoses(chain, poses, Eigen::Vector3d(kNaN, 0, 0), tau), Status::NonFiniteInput);
   EXPECT_EQ(tau, Eigen::VectorXd::Zero(4));

@@ -41,12 +41,14 @@ typename Chain<Scalar, N>::Isometry linkPose(const Chain<Scalar, N>& chain,
   return pose;
 }
 
-/// All link poses, e.g. for compensationFromPoses(). Needs forwardKinematics().
+/// All link poses, e.g. for compensationFromPoses(). Needs forwardKinematics(); for Dynamic,
+/// `poses` must already hold n entries (SizeMismatch otherwise, poses untouched).
 template <typename Scalar, int N>
-void linkPoses(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws,
-               detail::PerJoint<typename Chain<Scalar, N>::Isometry, N>& poses) noexcept {
-  for (int i = 0; i < chain.size() && i < static_cast<int>(poses.size()); ++i)
-    poses[i] = linkPose(chain, ws, i);
+Status linkPoses(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws,
+                 detail::PerJoint<typename Chain<Scalar, N>::Isometry, N>& poses) noexcept {
+  if (static_cast<int>(poses.size()) != chain.size() || ws.size() != chain.size()) return Status::SizeMismatch;
+  for (int i = 0; i < chain.size(); ++i) poses[i] = linkPose(chain, ws, i);
+  return Status::Ok;
 }
 
 /// The tool point in B (m). Needs forwardKinematics().

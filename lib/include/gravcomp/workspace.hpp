@@ -63,8 +63,9 @@ template <typename Scalar, int N>
 void cacheJoint(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws, int i, Scalar q) noexcept {
   ws.q[i] = q;
   const bool revolute = chain.jointType(i) == JointType::Revolute;
-  ws.cos_q[i] = revolute ? std::cos(q) : Scalar(1);
-  ws.sin_q[i] = revolute ? std::sin(q) : Scalar(0);
+  const Scalar c = std::cos(q), s = std::sin(q);  // both unconditionally: the compiler fuses them to sincos
+  ws.cos_q[i] = revolute ? c : Scalar(1);
+  ws.sin_q[i] = revolute ? s : Scalar(0);
 }
 
 // Placement of J_i in J_{i-1} for the joint values cached in the workspace.
