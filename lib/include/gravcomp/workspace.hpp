@@ -62,10 +62,14 @@ bool sizesMatch(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws, E
 template <typename Scalar, int N>
 void cacheJoint(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws, int i, Scalar q) noexcept {
   ws.q[i] = q;
-  const bool revolute = chain.jointType(i) == JointType::Revolute;
-  const Scalar c = std::cos(q), s = std::sin(q);  // both unconditionally: the compiler fuses them to sincos
-  ws.cos_q[i] = revolute ? c : Scalar(1);
-  ws.sin_q[i] = revolute ? s : Scalar(0);
+  if (chain.jointType(i) == JointType::Revolute) {
+    const Scalar c = std::cos(q), s = std::sin(q);  // side by side: the compiler fuses them to one sincos
+    ws.cos_q[i] = c;
+    ws.sin_q[i] = s;
+  } else {
+    ws.cos_q[i] = Scalar(1);
+    ws.sin_q[i] = Scalar(0);
+  }
 }
 
 // Placement of J_i in J_{i-1} for the joint values cached in the workspace.
