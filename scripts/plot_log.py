@@ -44,6 +44,15 @@ def load(outdir, channel):
     return cols
 
 
+def plant_time(cols):
+    """Seconds on the plant's (simulation) clock: state_utime for the controller's messages, utime
+    for the plant's; the log's receive time when neither is there."""
+    for key in ("state_utime", "utime"):
+        if key in cols and cols[key] and max(cols[key]) < 1e15:  # not a wall-clock stamp
+            return [u * 1e-6 for u in cols[key]]
+    return cols["t"]
+
+
 def joint_count(cols, prefix):
     n = 0
     while "%s_%d" % (prefix, n) in cols:
@@ -100,7 +109,7 @@ def main(argv):
     else:
         n = joint_count(status, "position_error")
         labels = joint_labels(outdir, n)
-        t = status["t"]
+        t = plant_time(status)
         if n:
             fig, axes = per_joint_figure(n, "Joint position error (target - measured), GRAVCOMP_STATUS")
             for i, ax in enumerate(axes):
@@ -108,7 +117,7 @@ def main(argv):
                 ax.set_ylabel("rad or m")
                 ax.set_title(labels[i], fontsize=9)
                 ax.grid(True, alpha=0.3)
-            axes[-1].set_xlabel("t (s)")
+            axes[-1].set_xlabel("plant time (s)")
             save(fig, outdir, "joint_errors.png", made)
 
             fig, axes = per_joint_figure(n, "Controller terms, GRAVCOMP_STATUS")
@@ -119,7 +128,7 @@ def main(argv):
                 ax.set_title(labels[i], fontsize=9)
                 ax.grid(True, alpha=0.3)
                 ax.legend(loc="upper right", fontsize=8, ncol=5)
-            axes[-1].set_xlabel("t (s)")
+            axes[-1].set_xlabel("plant time (s)")
             save(fig, outdir, "torque_terms.png", made)
         else:
             print("plot_log.py: GRAVCOMP_STATUS has no joints: skipping its plots")
@@ -130,11 +139,11 @@ def main(argv):
         fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
         fig.suptitle("Accelerometer specific force (a - g, sensor frame), GRAVCOMP_ACCEL")
         for axis in "xyz":
-            axes[0].plot(accel["t"], accel["specific_force_" + axis], lw=1, label=axis)
+            axes[0].plot(plant_time(accel), accel["specific_force_" + axis], lw=1, label=axis)
         axes[0].set_ylabel("m/s^2")
         axes[0].legend(loc="upper right", fontsize=8, ncol=3)
         axes[0].grid(True, alpha=0.3)
-        axes[1].plot(accel["t"], accel["magnitude"], lw=1, color="k", label="|f|")
+        axes[1].plot(plant_time(accel), accel["magnitude"], lw=1, color="k", label="|f|")
         axes[1].set_ylabel("|f| (m/s^2)")
         axes[1].set_xlabel("t (s)")
         axes[1].grid(True, alpha=0.3)
@@ -158,14 +167,14 @@ def main(argv):
         fig, axes = per_joint_figure(n, "Torque that holds the pose (plant truth) vs what was commanded")
         for i, ax in enumerate(axes):
             if "hold_torque_%d" % i in truth:
-                ax.plot(truth["t"], truth["hold_torque_%d" % i], lw=1.6, label="hold torque (GRAVCOMP_TRUTH)")
+                ax.plot(plant_time(truth), truth["hold_torque_%d" % i], lw=1.6, label="hold torque (GRAVCOMP_TRUTH)")
             if commanded is not None and "%s_%d" % (commanded_prefix, i) in commanded:
-                ax.plot(commanded["t"], commanded["%s_%d" % (commanded_prefix, i)], "--", lw=1, label=commanded_name)
+                ax.plot(plant_time(commanded), commanded["%s_%d" % (commanded_prefix, i)], "--", lw=1, label=commanded_name)
             ax.set_ylabel("N m or N")
             ax.set_title(labels[i], fontsize=9)
             ax.grid(True, alpha=0.3)
             ax.legend(loc="upper right", fontsize=8)
-        axes[-1].set_xlabel("t (s)")
+        axes[-1].set_xlabel("plant time (s)")
         save(fig, outdir, "hold_torque.png", made)
 
     for path in made:
