@@ -9,6 +9,8 @@ target_include_directories(test_apps_e2e PRIVATE ${PROJECT_SOURCE_DIR}/test/lcm)
 target_compile_definitions(test_apps_e2e PRIVATE
   GRAVCOMP_HUB_EXE="$<TARGET_FILE:gravcomp-hub>"
   GRAVCOMP_PLANT_EXE="$<TARGET_FILE:gravcomp-plant>"
-  GRAVCOMP_CONTROLLER_EXE="$<TARGET_FILE:gravcomp-controller>")
-add_dependencies(test_apps_e2e gravcomp-hub gravcomp-plant gravcomp-controller)
+  GRAVCOMP_CONTROLLER_EXE="$<TARGET_FILE:gravcomp-controller>"
+  GRAVCOMP_LOG_EXE="$<TARGET_FILE:gravcomp-log>"
+  LCM_LOGGER_EXE="${LCM_LOGGER_EXECUTABLE}")
+add_dependencies(test_apps_e2e gravcomp-hub gravcomp-plant gravcomp-controller gravcomp-log)
 target_compile_options(test_tick_allocation PRIVATE -Wno-mismatched-new-delete)

@@ -177,3 +177,24 @@ TEST(AppsEndToEnd, AMissingHubIsAClearErrorNotAnAbort) {
   }
 }
 }  // namespace
+
+namespace {
+TEST(AppsEndToEnd, ALoggedRunOfTheAppsDecodesOnEveryChannel) {
+  auto hub = startHub({"--verbose"}, Child::Pipe);
+  ASSERT_GT(hub.port, 0);
+  const std::string log = ::testing::TempDir() + "/apps_run.lcmlog";
+  std::remove(log.c_str());
+  Child logger({LCM_LOGGER_EXE, "--lcm-url=" + hub.url(), "-f", log}, Child::DevNull, Child::DevNull);
+  ASSERT_TRUE(hub.child->waitForErr("subscribe", 5000)) << "lcm-logger did not subscribe";
+  auto controller = startController(hub.url(), {"--mode", "pd+exact", "--target", "cartesian"});
+  EXPECT_EQ(runPlant(hub.url(), {"--motion", "ship", "--duration", "1.2", "--truth-rate", "50"}), 0);
+  controller->signalAndWait(SIGINT, 10000);
+  logger.signalAndWait(SIGINT, 10000);
+  Child check({GRAVCOMP_LOG_EXE, "check", log}, Child::Pipe, Child::Pipe);
+  const std::string report = check.readAll(20000);
+  EXPECT_EQ(check.wait(20000), 0) << report;
+  for (const char* channel : {"GRAVCOMP_JOINT_STATE", "GRAVCOMP_ACCEL", "GRAVCOMP_GYRO", "GRAVCOMP_COMMAND", "GRAVCOMP_STATUS",
+                              "GRAVCOMP_TRUTH", "GRAVCOMP_DESCRIPTION"})
+    EXPECT_NE(report.find(channel), std::string::npos) << channel << " missing from\n" << report;
+}
+}  // namespace
