@@ -10,3 +10,6 @@ target_link_libraries(hold_raven PRIVATE gravcomp::gravcomp)
 
 add_executable(hold_urdf hold_urdf.cpp)             # plus the URDF loader
 target_link_libraries(hold_urdf PRIVATE gravcomp::urdf)
+
+add_executable(check_on_simbody check_on_simbody.cpp)   # plus the Simbody validation harness
+target_link_libraries(check_on_simbody PRIVATE gravcomp::simbody gravcomp::urdf)
