@@ -52,7 +52,17 @@ Controller::Controller(const Chain<double, Dynamic>& chain, const ControllerConf
   for (Eigen::VectorXd* v : {&q_, &qdot_, &q_desired_, &error_, &pd_, &sg_, &dg_, &exact_, &total_}) *v = Eigen::VectorXd::Zero(n);
 }
 
+bool Controller::aheadOfStates(std::int64_t reading_utime) const noexcept {
+  return last_state_utime_ >= 0 &&
+         static_cast<double>(reading_utime) - static_cast<double>(last_state_utime_) > config_.accel.stale_after * 1e6;
+}
+
 void Controller::onAccelerometer(const gravcomp_lcm::lcmt_accelerometer& reading) noexcept {
+  if (aheadOfStates(reading.utime)) {
+    ++rejected_time_;
+    flag_next_ |= Status::FLAG_REJECTED_TIME;
+    return;
+  }
   switch (gravity_.offer(reading.utime, reading.specific_force)) {
     case Verdict::Accepted: break;
     case Verdict::NonFinite: ++rejected_nan_; flag_next_ |= Status::FLAG_REJECTED_NAN; break;
@@ -61,6 +71,11 @@ void Controller::onAccelerometer(const gravcomp_lcm::lcmt_accelerometer& reading
 }
 
 void Controller::onGyro(const gravcomp_lcm::lcmt_gyro& reading) noexcept {
+  if (aheadOfStates(reading.utime)) {
+    ++rejected_time_;
+    flag_next_ |= Status::FLAG_REJECTED_TIME;
+    return;
+  }
   if (gyro_.offer(reading.utime, reading.angular_velocity) != Verdict::Accepted) {
     ++rejected_nan_;
     flag_next_ |= Status::FLAG_REJECTED_NAN;
@@ -74,6 +89,7 @@ void Controller::fillCommon(std::int64_t now_utime, Status& status) noexcept {
   status.rejected_nan = rejected_nan_;
   status.rejected_range = rejected_range_;
   status.rejected_size = rejected_size_;
+  status.rejected_time = rejected_time_;
   status.longest_plant_gap = longest_gap_;
 }
 
@@ -84,15 +100,27 @@ bool Controller::tick(const gravcomp_lcm::lcmt_joint_state& state, std::int64_t 
   status.state_utime = state.utime;
   status.flags = flag_next_;
   flag_next_ = 0;
-  bool finite = state.num_joints == n;
-  for (int i = 0; finite && i < n; ++i) finite = std::isfinite(state.position[i]) && std::isfinite(state.velocity[i]);
-  if (!finite) {
+  if (state.num_joints != n) {
     ++rejected_size_;
+    last_rejected_count_ = state.num_joints;
     status.rejected_size = rejected_size_;
     status.flags |= Status::FLAG_REJECTED_SIZE;
     return false;
   }
-  // A plant restarted from t = 0 starts a new run.
+  bool finite = true;
+  for (int i = 0; finite && i < n; ++i) finite = std::isfinite(state.position[i]) && std::isfinite(state.velocity[i]);
+  if (!finite) {
+    ++rejected_nan_;
+    status.rejected_nan = rejected_nan_;
+    status.flags |= Status::FLAG_REJECTED_NAN;
+    return false;
+  }
+  // A plant restarted from t = 0 starts a new run: its old readings mean nothing now.
+  if (last_state_utime_ >= 0 && state.utime < last_state_utime_) {
+    gravity_.reset();
+    gyro_.reset();
+    target_.reset();
+  }
   if (start_utime_ < 0 || state.utime < last_state_utime_) start_utime_ = state.utime;
   last_state_utime_ = state.utime;
   for (int i = 0; i < n; ++i) {

@@ -55,6 +55,8 @@ class Controller {
 
   const TargetGenerator& target() const noexcept { return target_; }
   int ticks() const noexcept { return ticks_; }
+  /// Joint count of the last state rejected for its size (0: none), for a one-time warning.
+  int lastRejectedJointCount() const noexcept { return last_rejected_count_; }
 
  private:
   void fillCommon(std::int64_t now_utime, gravcomp_lcm::lcmt_controller_status& status) noexcept;
@@ -67,8 +69,12 @@ class Controller {
   TargetGenerator target_;
   Eigen::VectorXd q_, qdot_, q_desired_, error_, pd_, sg_, dg_, exact_, total_;
   std::int64_t start_utime_ = -1, last_state_utime_ = -1, longest_gap_ = 0;
-  std::int32_t rejected_nan_ = 0, rejected_range_ = 0, rejected_size_ = 0, flag_next_ = 0;
-  int ticks_ = 0;
+  /// A reading stamped ahead of the newest joint state by more than this is rejected: its age
+  /// could not be judged, so it could never go stale.
+  bool aheadOfStates(std::int64_t reading_utime) const noexcept;
+
+  std::int32_t rejected_nan_ = 0, rejected_range_ = 0, rejected_size_ = 0, rejected_time_ = 0, flag_next_ = 0;
+  int ticks_ = 0, last_rejected_count_ = 0;
 };
 
 }  // namespace gravcomp::controller

@@ -133,7 +133,9 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   else if (target == "waypoints") t.kind = TargetConfig::Kind::JointWaypoints;
   else throw UsageError("unknown target '" + target + "' (hold, cartesian, joint-sine, waypoints)");
   t.period = positive(o, "period", 4.0);
-  t.cycles = static_cast<int>(positive(o, "cycles", 2.0));
+  const double cycles = positive(o, "cycles", 2.0);
+  if (cycles != std::floor(cycles) || cycles > 1000) throw UsageError("--cycles must be a whole number from 1 to 1000");
+  t.cycles = static_cast<int>(cycles);
   t.amplitude = positive(o, "amplitude", 0.078);
   if (t.kind == TargetConfig::Kind::JointSine) {
     const auto v = parseNumbers("sine-amp", o.count("sine-amp") ? o.at("sine-amp") : std::string(), static_cast<std::size_t>(n));

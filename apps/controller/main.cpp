@@ -117,8 +117,15 @@ int run(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
 
+  // LCM closes its socket when the hub goes away (and would abort on the next wait): stop instead.
+  std::atomic<bool> hub_lost{false};
   std::thread lcm_thread([&] {
-    while (!g_stop) lcm_handle_timeout(raw, 20);
+    while (!g_stop) {
+      if (lcm_get_fileno(raw) < 0 || lcm_handle_timeout(raw, 20) < 0) {
+        hub_lost = true;
+        g_stop = true;
+      }
+    }
   });
 
   Outbox<lcmt_torque_command> commands(*lcm, gravcomp::channels::GRAVCOMP_COMMAND);
@@ -131,7 +138,7 @@ int run(int argc, char** argv) {
   RunSummary summary(chain.size(), options.settle);
   const auto started = std::chrono::steady_clock::now();
   auto last_state = started;
-  bool seen_state = false;
+  bool seen_state = false, warned_size = false;
   std::printf("gravcomp-controller: %s on %s, %d joints, mode %s\n", options.lcm_url.c_str(), chain.baseName().c_str(),
               chain.size(), modeName(options.config.mode));
   std::fflush(stdout);
@@ -155,6 +162,11 @@ int run(int argc, char** argv) {
     seen_state = true;
     last_state = now;
     const bool ok = controller.tick(state, gravcomp::apps::utimeNow(), command, status);
+    if (!ok && controller.lastRejectedJointCount() != 0 && !warned_size) {
+      std::fprintf(stderr, "gravcomp-controller: rejecting joint states with %d joints: the model has %d (wrong URDF or tip?)\n",
+                   controller.lastRejectedJointCount(), chain.size());
+      warned_size = true;
+    }
     if (ok) commands.send(command);
     statuses.send(status);
     if (ok) summary.add(state.utime, status);
@@ -163,6 +175,10 @@ int run(int argc, char** argv) {
   lcm_thread.join();
   sem_destroy(&inbox.state_ready);
   summary.print(modeName(options.config.mode), status);
+  if (hub_lost) {
+    std::fprintf(stderr, "gravcomp-controller: lost the LCM hub at %s\n", options.lcm_url.c_str());
+    return 2;
+  }
   return 0;
 }
 

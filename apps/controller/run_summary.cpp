@@ -33,8 +33,8 @@ void RunSummary::print(const char* mode, const gravcomp_lcm::lcmt_controller_sta
   list(total_sq_, false);
   std::printf(" pd_share=");
   list(nullptr, true);
-  std::printf(" rejected_nan=%d rejected_range=%d rejected_size=%d gaps=%ld longest_gap_ms=%.1f\n", last.rejected_nan,
-              last.rejected_range, last.rejected_size, gaps_, longest_gap_ * 1e-3);
+  std::printf(" rejected_nan=%d rejected_range=%d rejected_size=%d rejected_time=%d gaps=%ld longest_gap_ms=%.1f\n",
+              last.rejected_nan, last.rejected_range, last.rejected_size, last.rejected_time, gaps_, longest_gap_ * 1e-3);
   std::fflush(stdout);
 }
 

@@ -41,6 +41,8 @@ class GravityEstimator {
   };
   Estimate at(std::int64_t now_utime) const noexcept;
   const AccelerometerConfig& config() const noexcept { return config_; }
+  /// Forgets every reading (a plant restarted its clock).
+  void reset() noexcept { have_ = false; }
 
  private:
   AccelerometerConfig config_;
@@ -66,6 +68,7 @@ class GyroEstimator {
     bool valid = false;  ///< false: none yet or stale; both are then zero
   };
   Estimate at(std::int64_t now_utime) const noexcept;
+  void reset() noexcept { readings_ = 0; }
 
  private:
   GyroConfig config_;

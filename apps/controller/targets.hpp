@@ -31,6 +31,8 @@ class TargetGenerator {
 
   /// Desired joint positions at t seconds into the run. noexcept, allocation-free.
   void at(double t, Eigen::Ref<Eigen::VectorXd> q_desired) noexcept;
+  /// Starts over from home (a new run).
+  void reset() noexcept { ik_q_ = config_.home; }
   const Eigen::Vector3d& toolTarget() const noexcept { return tool_target_; }
   bool ikLimited() const noexcept { return ik_limited_; }
   double usedAmplitude() const noexcept { return amplitude_; }

@@ -83,6 +83,7 @@ void visit(const gravcomp_lcm::lcmt_controller_status& m, V& v) {
   v.integer("rejected_nan", m.rejected_nan);
   v.integer("rejected_range", m.rejected_range);
   v.integer("rejected_size", m.rejected_size);
+  v.integer("rejected_time", m.rejected_time);
   v.integer("longest_plant_gap", m.longest_plant_gap);
 }
 

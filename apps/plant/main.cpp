@@ -65,12 +65,13 @@ void onCommand(const lcm_recv_buf_t* buffer, const char*, void* user) {
 template <typename Done>
 void handleFor(lcm_t* lcm, double seconds, Done done) {
   const int fd = lcm_get_fileno(lcm);
+  if (fd < 0) throw std::runtime_error("lost the LCM hub");
   const auto until = Clock::now() + std::chrono::duration<double>(std::max(0.0, seconds));
   do {
     const double left = std::chrono::duration<double>(until - Clock::now()).count();
     timespec wait{static_cast<time_t>(std::max(0.0, left)), static_cast<long>(std::fmod(std::max(0.0, left), 1.0) * 1e9)};
     pollfd p{fd, POLLIN, 0};
-    if (ppoll(&p, 1, &wait, nullptr) > 0) lcm_handle(lcm);
+    if (ppoll(&p, 1, &wait, nullptr) > 0 && lcm_handle(lcm) < 0) throw std::runtime_error("lost the LCM hub");
   } while (Clock::now() < until && !g_stop && !done());
 }
 
@@ -92,7 +93,7 @@ int run(int argc, char** argv) {
   sim::SimbodyArm truth(o.urdf, o.motion, truth_options);
   const int n = robot.jointCount();
   if (n > gravcomp_lcm::lcmt_joint_state::MAX_JOINTS) throw std::runtime_error("more joints than the messages carry");
-  if (o.q0.size() == 0) o.q0 = o.urdf.find("raven_") != std::string::npos && n == 3 ? Eigen::VectorXd(raven::home()) : Eigen::VectorXd::Zero(n);
+  if (o.q0.size() == 0) o.q0 = o.raven ? Eigen::VectorXd(raven::home()) : o.zero_pose;
   if (o.q0.size() != n) throw eval::UsageError("--q0 needs " + std::to_string(n) + " values");
   robot.reset(0.0, o.q0, Eigen::VectorXd::Zero(n));
 
@@ -120,7 +121,7 @@ int run(int argc, char** argv) {
               o.motion.description.c_str(), o.lcm_url.c_str());
   std::fflush(stdout);
   const auto started = Clock::now();
-  long ticks = 0, missed = 0;
+  long ticks = 0, missed = 0, stale_commands = 0;
   Eigen::VectorXd command = Eigen::VectorXd::Zero(n);
   while (!g_stop && (o.duration <= 0 || robot.time() < o.duration - 0.5 * dt)) {
     const double t = robot.time();
@@ -186,14 +187,18 @@ int run(int argc, char** argv) {
       if (!(inbox.have && inbox.latest.state_utime == utime)) ++missed;
     }
     if (g_stop) break;
-    if (inbox.have)
-      for (int i = 0; i < n; ++i) command[i] = inbox.latest.torque[i];
+    // A command answers one state; past --command-timeout without a new one the plant applies
+    // zero torque rather than the last command forever.
+    const bool current = inbox.have && (utime - inbox.latest.state_utime) * 1e-6 <= o.command_timeout;
+    if (!current && inbox.have) ++stale_commands;
+    for (int i = 0; i < n; ++i) command[i] = current ? inbox.latest.torque[i] : 0.0;
     robot.step(command, dt);
     ++ticks;
   }
   const double wall = std::chrono::duration<double>(Clock::now() - started).count();
-  std::printf("gravcomp-plant: %.3f s simulated in %.3f s, %ld ticks, %ld commands (%ld rejected), %ld ticks without a fresh command\n",
-              robot.time(), wall, ticks, inbox.received, inbox.rejected, missed);
+  std::printf("gravcomp-plant: %.3f s simulated in %.3f s, %ld ticks, %ld commands (%ld rejected), %ld ticks without a fresh command, "
+              "%ld with zero torque after --command-timeout\n",
+              robot.time(), wall, ticks, inbox.received, inbox.rejected, missed, stale_commands);
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #include "arguments.hpp"
 #include "gravcomp/raven.hpp"
 #include "gravcomp/sensor.hpp"
+#include "gravcomp/urdf.hpp"
 #include "lcm_common.hpp"
 
 namespace gravcomp::plant {
@@ -18,7 +19,8 @@ const char* kUsage =
     "       [--gyro-noise RAD/S] [--truth-rate HZ] [--sensor-pos x,y,z] [--sensor-rpy r,p,y] [--seed N]\n"
     "       [--rotor-inertia v,...] (RAVEN default 1.3e-5 kg m^2 per motor through its transmission)\n"
     "       [--no-rotors] [--viscous v,...] [--coulomb v,...] [--max-torque v,...] [--q0 q,...]\n"
-    "       [--accuracy A] [--wait-limit S]\n";
+    "       [--accuracy A] [--wait-limit S] (lockstep, default 10; 0 = forever)\n"
+    "       [--command-timeout S] (simulated time a command stays valid, default 0.02; then zero torque)\n";
 
 double number(const Options& o, const std::string& name, double fallback, bool positive_only) {
   return eval::numberOption(o, name, fallback, positive_only);
@@ -49,7 +51,7 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   const Options o = eval::parseOptions(argc, argv,
       {"urdf", "tip", "lcm-url", "realtime", "lockstep", "motion", "scenario", "duration", "rate", "accel-rate",
        "accel-noise", "accel-range", "gyro-noise", "truth-rate", "sensor-pos", "sensor-rpy", "seed", "rotor-inertia",
-       "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "help"},
+       "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "help"},
       {"realtime", "lockstep", "no-rotors"});
   PlantAppOptions out;
   if (o.count("help")) {
@@ -69,7 +71,8 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   out.accel_range = number(o, "accel-range", 2.0 * 9.81, true);
   out.gyro_noise = number(o, "gyro-noise", 0.0, false);
   out.truth_rate = number(o, "truth-rate", 100.0, true);
-  out.wait_limit = number(o, "wait-limit", 0.0, false);
+  out.wait_limit = number(o, "wait-limit", 10.0, false);
+  out.command_timeout = number(o, "command-timeout", 0.02, true);
   out.seed = static_cast<unsigned>(number(o, "seed", 1.0, false));
   if (o.count("sensor-pos")) {
     const auto v = parseNumbers("sensor-pos", o.at("sensor-pos"), 3);
@@ -85,9 +88,16 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   out.plant.max_torque = list(o, "max-torque");
   out.plant.accuracy = number(o, "accuracy", 1e-6, true);
   out.q0 = list(o, "q0");
+  // The same rule as the controller's: a RAVEN arm is a 3-joint chain whose root is raven_*.
+  UrdfOptions urdf_options;
+  urdf_options.tip = out.plant.tip;
+  const ChainSpec spec = specFromUrdfFile(out.urdf, urdf_options);
+  const Chain<double, Dynamic> chain(spec);
+  out.raven = chain.size() == 3 && chain.baseName().rfind("raven_", 0) == 0;
+  out.zero_pose = Eigen::VectorXd::Zero(chain.size()).cwiseMax(chain.lowerLimits()).cwiseMin(chain.upperLimits());
   // Rotor inertia: RAVEN arms by default through their coupled transmission; another robot
   // through an identity transmission when --rotor-inertia is given.
-  const bool raven = out.urdf.find("raven_") != std::string::npos;
+  const bool raven = out.raven;
   if (!o.count("no-rotors")) {
     Eigen::VectorXd inertia = list(o, "rotor-inertia");
     if (raven) {

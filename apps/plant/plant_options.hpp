@@ -24,7 +24,10 @@ struct PlantAppOptions {
   double accel_range = 2.0 * 9.81;  ///< m/s^2 per axis: the sensor clips beyond it
   double gyro_noise = 0.0;    ///< rad/s
   double truth_rate = 100.0;  ///< Hz
-  double wait_limit = 0.0;    ///< lockstep: s of wall time to wait for a command before giving up; 0: forever
+  double wait_limit = 10.0;   ///< lockstep: s of wall time to wait for a command before giving up; 0: forever
+  double command_timeout = 0.02;  ///< s of simulated time a command stays valid; then zero torque
+  bool raven = false;         ///< the URDF is a RAVEN II arm (its root link is named raven_*)
+  Eigen::VectorXd zero_pose;  ///< zeros clipped into the joint limits
   unsigned seed = 1;
   sim::SensorMount sensor;
   Eigen::VectorXd q0;         ///< empty: the RAVEN home, or zeros within the limits

@@ -198,3 +198,36 @@ TEST(AppsEndToEnd, ALoggedRunOfTheAppsDecodesOnEveryChannel) {
     EXPECT_NE(report.find(channel), std::string::npos) << channel << " missing from\n" << report;
 }
 }  // namespace
+
+#include "random_urdf.hpp"
+
+namespace {
+TEST(AppsEndToEnd, LosingTheHubStopsBothAppsWithAClearError) {
+  auto hub = startHub();
+  ASSERT_GT(hub.port, 0);
+  Child controller({GRAVCOMP_CONTROLLER_EXE, "--lcm-url", hub.url()}, Child::DevNull, Child::Pipe);
+  Child plant({GRAVCOMP_PLANT_EXE, "--lcm-url", hub.url(), "--lockstep"}, Child::DevNull, Child::Pipe);
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  ASSERT_TRUE(controller.running());
+  ASSERT_TRUE(plant.running());
+  kill(hub.child->pid(), SIGKILL);
+  EXPECT_TRUE(controller.waitForErr("lost the LCM hub", 10000));
+  EXPECT_EQ(controller.wait(10000), 2);  // not an abort (134)
+  EXPECT_TRUE(plant.waitForErr("lost the LCM hub", 10000));
+  EXPECT_EQ(plant.wait(10000), 2);
+}
+
+TEST(AppsEndToEnd, AMismatchedControllerMakesTheLockstepPlantGiveUpNotHang) {
+  auto hub = startHub();
+  ASSERT_GT(hub.port, 0);
+  gravcomp::testing::RandomUrdfGenerator generator(2);
+  const std::string urdf = gravcomp::testing::RandomUrdfGenerator::write(generator.make(2), ::testing::TempDir() + "/two_joints.urdf");
+  Child controller({GRAVCOMP_CONTROLLER_EXE, "--lcm-url", hub.url(), "--urdf", urdf}, Child::Pipe, Child::Pipe);
+  ASSERT_TRUE(controller.readLine(10000));
+  Child plant({GRAVCOMP_PLANT_EXE, "--lcm-url", hub.url(), "--lockstep", "--wait-limit", "1"}, Child::DevNull, Child::Pipe);
+  EXPECT_TRUE(plant.waitForErr("no command", 15000));
+  EXPECT_EQ(plant.wait(5000), 2);
+  EXPECT_TRUE(controller.waitForErr("rejecting joint states with 3 joints: the model has 2", 5000));
+  EXPECT_EQ(controller.signalAndWait(SIGINT, 10000), 0);
+}
+}  // namespace

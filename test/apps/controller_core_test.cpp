@@ -148,14 +148,49 @@ TEST(ControllerCore, WrongJointCountOrNonFiniteStateIsRejected) {
   EXPECT_FALSE(c.tick(wrong, 0, cmd, st));
   EXPECT_EQ(st.rejected_size, 1);
   EXPECT_TRUE(st.flags & Status::FLAG_REJECTED_SIZE);
+  EXPECT_EQ(c.lastRejectedJointCount(), 2);
   auto nan = state(0, kQ);
   nan.velocity[1] = std::nan("");
   EXPECT_FALSE(c.tick(nan, 0, cmd, st));
-  EXPECT_EQ(st.rejected_size, 2);
+  EXPECT_EQ(st.rejected_size, 1);
+  EXPECT_EQ(st.rejected_nan, 1);
+  EXPECT_TRUE(st.flags & Status::FLAG_REJECTED_NAN);
   c.onMalformedState();
   EXPECT_TRUE(c.tick(state(1000, kQ), 0, cmd, st));
-  EXPECT_EQ(st.rejected_size, 3);
+  EXPECT_EQ(st.rejected_size, 2);
   EXPECT_TRUE(st.flags & Status::FLAG_REJECTED_SIZE);
+}
+
+TEST(ControllerCore, ReadingsStampedAheadOfTheStatesAreRejected) {
+  // A reading from the future could never go stale: it is refused, counted and flagged.
+  Controller c(raven(), config(Mode::PD_DG));
+  gravcomp_lcm::lcmt_torque_command cmd{};
+  Status st{};
+  c.tick(state(1000000, kQ), 0, cmd, st);
+  c.onAccelerometer(accel(100000000000LL, kTilted));
+  gravcomp_lcm::lcmt_gyro gyro{};
+  gyro.utime = 100000000000LL;
+  c.onGyro(gyro);
+  c.tick(state(1001000, kQ), 0, cmd, st);
+  EXPECT_EQ(st.rejected_time, 2);
+  EXPECT_TRUE(st.flags & Status::FLAG_REJECTED_TIME);
+  EXPECT_TRUE(st.flags & Status::FLAG_NO_SENSOR);
+  EXPECT_TRUE(gravityOf(st).isApprox(gravcomp::levelGravity()));
+}
+
+TEST(ControllerCore, APlantRestartForgetsTheOldReadings) {
+  Controller c(raven(), config(Mode::PD_DG));
+  gravcomp_lcm::lcmt_torque_command cmd{};
+  Status st{};
+  c.onAccelerometer(accel(5000000, kTilted));
+  c.tick(state(5000000, kQ), 0, cmd, st);
+  EXPECT_TRUE(gravityOf(st).isApprox(-kTilted, 1e-14));
+  c.tick(state(0, kQ), 0, cmd, st);  // the plant's clock starts over
+  EXPECT_TRUE(st.flags & Status::FLAG_NO_SENSOR);
+  c.onAccelerometer(accel(1000, Eigen::Vector3d(0, 0, 9.81)));
+  c.tick(state(2000, kQ), 0, cmd, st);
+  EXPECT_FALSE(st.flags & Status::FLAG_NO_SENSOR);
+  EXPECT_TRUE(gravityOf(st).isApprox(gravcomp::levelGravity(), 1e-14));
 }
 
 TEST(ControllerCore, LowPassFilterFollowsAFirstOrderLag) {

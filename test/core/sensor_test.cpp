@@ -113,7 +113,10 @@ TEST(Sensor, PlausibleSpecificForce) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_TRUE(gravcomp::plausibleSpecificForce(Eigen::Vector3d(0, 0, 9.81), range));
-  EXPECT_TRUE(gravcomp::plausibleSpecificForce(Eigen::Vector3d(-range, range, 0), range));
+  EXPECT_TRUE(gravcomp::plausibleSpecificForce(Eigen::Vector3d(-0.999 * range, 0.999 * range, 0), range));
+  // At the range the sensor has clipped: saturated, not usable.
+  EXPECT_FALSE(gravcomp::plausibleSpecificForce(Eigen::Vector3d(0, range, 9.81), range));
+  EXPECT_FALSE(gravcomp::plausibleSpecificForce(Eigen::Vector3d(-range, 0, 0), range));
   EXPECT_TRUE(gravcomp::plausibleSpecificForce(Eigen::Vector3d(Eigen::Vector3d::Zero()), range));  // free fall
   EXPECT_FALSE(gravcomp::plausibleSpecificForce(Eigen::Vector3d(nan, 0, 9.81), range));
   EXPECT_FALSE(gravcomp::plausibleSpecificForce(Eigen::Vector3d(0, 0, inf), range));

@@ -161,6 +161,7 @@ TEST(LcmTypes, ControllerStatusRoundTrip) {
   in.rejected_nan = s.i32();
   in.rejected_range = s.i32();
   in.rejected_size = s.i32();
+  in.rejected_time = s.i32();
   in.longest_plant_gap = s.i64();
   lcmt_controller_status out{};
   roundTrip(in, out);
@@ -183,6 +184,7 @@ TEST(LcmTypes, ControllerStatusRoundTrip) {
   EXPECT_EQ(out.rejected_nan, in.rejected_nan);
   EXPECT_EQ(out.rejected_range, in.rejected_range);
   EXPECT_EQ(out.rejected_size, in.rejected_size);
+  EXPECT_EQ(out.rejected_time, in.rejected_time);
   EXPECT_EQ(out.longest_plant_gap, in.longest_plant_gap);
   // The constants made it through lcm-gen.
   EXPECT_EQ(lcmt_controller_status::MODE_PD, 0);

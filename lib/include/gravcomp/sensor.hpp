@@ -42,12 +42,13 @@ Matrix3<Scalar> rotationFromRpy(Scalar roll, Scalar pitch, Scalar yaw) noexcept 
       .toRotationMatrix();
 }
 
-/// True when a specific-force reading can be used: finite and no larger than the sensor's range
-/// (m/s^2, e.g. 2 g for a BMA180 at +-2 g). A controller should reject anything else.
+/// True when a specific-force reading can be used: finite and, on every axis, inside the sensor's
+/// range (m/s^2, e.g. 2 g for a BMA180 at +-2 g). A reading at the range is saturated (the sensor
+/// clips there), so it is not usable either. A controller should reject anything else.
 template <typename Scalar>
 bool plausibleSpecificForce(const Vector3<Scalar>& specific_force, Scalar range) noexcept {
   if (!specific_force.allFinite()) return false;
-  return (specific_force.array().abs() <= range).all();
+  return (specific_force.array().abs() < range).all();
 }
 
 }  // namespace gravcomp
