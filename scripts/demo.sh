@@ -46,13 +46,26 @@ for mode in pd pd+sg pd+dg; do
 done
 
 echo
-echo "Steady-state metrics after the first second (seed §5.0.1): RMS joint error and the PD term's share of the RMS torque"
-/usr/bin/python3 - "$out" <<'PY'
+echo "Pose validation (seed §4.3): holding home on a base tilted 20 deg about y, 3 s each"
+for mode in pd pd+sg pd+dg; do
+  tag=hold_${mode//+/_}
+  build/bin/gravcomp-controller --lcm-url "$url" --mode "$mode" --settle 2 >"$out/controller_$tag.txt" 2>&1 &
+  controller=$!
+  pids+=("$controller")
+  sleep 0.5
+  build/bin/gravcomp-plant --lcm-url "$url" --lockstep --motion "tilt axis=y deg=20" --duration 3 >"$out/plant_$tag.txt" 2>&1
+  kill -INT "$controller"; wait "$controller" || true
+done
+
+summarize() {  # $1: file prefix, $2: title
+echo
+echo "$2"
+/usr/bin/python3 - "$out" "$1" <<'PY'
 import math, re, sys
-out = sys.argv[1]
+out, prefix = sys.argv[1], sys.argv[2]
 rows = []
 for mode in ["pd", "pd+sg", "pd+dg"]:
-    text = open(f"{out}/controller_{mode.replace('+', '_')}.txt").read()
+    text = open(f"{out}/controller_{prefix}{mode.replace('+', '_')}.txt").read()
     m = re.search(r"summary mode=(\S+) .*rms_error=\[([^\]]*)\] rms_total=\[([^\]]*)\] pd_share=\[([^\]]*)\]", text)
     if not m:
         sys.exit(f"no summary from the {mode} controller:\n{text}")
@@ -67,8 +80,11 @@ for mode, err, share in rows:
           f"{100*share[0]:10.1f}% | {100*share[1]:5.1f}% | {100*share[2]:5.1f}% | {100*sum(share)/3:5.1f}% |")
 print()
 for mode, err, _ in rows[1:]:
-    print(f"{mode}: joint errors {', '.join(f'{100*e/p:.0f} %' for e, p in zip(err, pd_err))} of PD's")
+    print(f"{mode}: joint errors {', '.join(f'{100*e/p:.0f} %' for e, p in zip(err, pd_err)) if min(pd_err) > 0 else '-'} of PD's")
 PY
+}
+summarize "" "Trajectory on the rocking base, after the first second (seed §5.0.1): RMS joint error and the PD term's share of the RMS torque"
+summarize "hold_" "Pose validation on the 20 deg tilt, steady state (last second): RMS joint error and the PD term's share"
 
 echo
 build/bin/gravcomp-log check "$out/pd_dg.lcmlog" | tail -n 3
