@@ -138,7 +138,7 @@ int run(int argc, char** argv) {
   RunSummary summary(chain.size(), options.settle);
   const auto started = std::chrono::steady_clock::now();
   auto last_state = started;
-  bool seen_state = false, warned_size = false;
+  bool seen_state = false, warned_size = false, answered_any = false;
   std::printf("gravcomp-controller: %s on %s, %d joints, mode %s\n", options.lcm_url.c_str(), chain.baseName().c_str(),
               chain.size(), modeName(options.config.mode));
   std::fflush(stdout);
@@ -161,7 +161,14 @@ int run(int argc, char** argv) {
     if (!inbox.state.take(state)) continue;
     seen_state = true;
     last_state = now;
+    // A lockstep plant repeats a state whose answer it has not seen: answer it again, unchanged,
+    // so that the run stays deterministic.
+    if (answered_any && state.utime == command.state_utime) {
+      commands.send(command);
+      continue;
+    }
     const bool ok = controller.tick(state, gravcomp::apps::utimeNow(), command, status);
+    answered_any = answered_any || ok;
     if (!ok && controller.lastRejectedJointCount() != 0 && !warned_size) {
       std::fprintf(stderr, "gravcomp-controller: rejecting joint states with %d joints: the model has %d (wrong URDF or tip?)\n",
                    controller.lastRejectedJointCount(), chain.size());

@@ -71,8 +71,8 @@ TEST(AppsEndToEnd, OnATiltedBaseDgHoldsFarBetterThanSgAndPd) {
   ASSERT_GT(pd.error, 0) << pd.line;
   ASSERT_GE(sg.error, 0) << sg.line;
   ASSERT_GE(dg.error, 0) << dg.line;
-  EXPECT_GE(pd.ticks, 2500);  // every state answered (a state the plant had to repeat counts twice)
-  EXPECT_GE(dg.ticks, 2500);
+  EXPECT_EQ(pd.ticks, 2500);  // every state computed once (a repeated state is answered, not recomputed)
+  EXPECT_EQ(dg.ticks, 2500);
   // Margins relative to PD's steady-state error on a 20 deg tilt: PD+DG below 5 % of it (it is
   // essentially zero: DG is exact on a static tilt), PD+SG below PD but far above PD+DG.
   EXPECT_LT(dg.error, 0.05 * pd.error) << "PD " << pd.error << ", PD+DG " << dg.error;
@@ -229,5 +229,39 @@ TEST(AppsEndToEnd, AMismatchedControllerMakesTheLockstepPlantGiveUpNotHang) {
   EXPECT_EQ(plant.wait(5000), 2);
   EXPECT_TRUE(controller.waitForErr("rejecting joint states with 3 joints: the model has 2", 5000));
   EXPECT_EQ(controller.signalAndWait(SIGINT, 10000), 0);
+}
+}  // namespace
+
+namespace {
+TEST(AppsEndToEnd, ARepeatedStateGetsTheSameAnswerAgain) {
+  auto hub = startHub();
+  ASSERT_GT(hub.port, 0);
+  auto controller = startController(hub.url(), {"--mode", "pd+dg", "--target", "cartesian"});
+  auto connection = gravcomp::apps::openLcm(hub.url());
+  gravcomp::testing::Recorder recorder;
+  connection->subscribe("GRAVCOMP_COMMAND", &gravcomp::testing::Recorder::onMessage, &recorder);
+  ASSERT_TRUE(gravcomp::testing::syncWithHub(*connection));
+  gravcomp_lcm::lcmt_joint_state state{};
+  state.num_joints = 3;
+  state.position[0] = 0.6;
+  state.position[1] = 1.5;
+  state.position[2] = 0.41;
+  for (std::int64_t utime : {0, 1000000, 1000000, 2000000}) {  // the second 1 s state is a repeat
+    state.utime = utime;
+    connection->publish("GRAVCOMP_JOINT_STATE", &state);
+    const std::size_t before = recorder.count("GRAVCOMP_COMMAND");
+    ASSERT_TRUE(gravcomp::testing::pumpUntil(*connection, [&] { return recorder.count("GRAVCOMP_COMMAND") > before; }));
+  }
+  std::vector<gravcomp_lcm::lcmt_torque_command> answers;
+  for (const auto& r : recorder.got) {
+    gravcomp_lcm::lcmt_torque_command c{};
+    ASSERT_GT(c.decode(r.data.data(), 0, static_cast<int>(r.data.size())), 0);
+    if (c.state_utime == 1000000) answers.push_back(c);
+  }
+  ASSERT_EQ(answers.size(), 2u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(answers[0].torque[i], answers[1].torque[i]);
+  EXPECT_EQ(controller->signalAndWait(SIGINT, 10000), 0);
+  const Summary s = parseSummary(controller->readAll(5000));
+  EXPECT_EQ(s.ticks, 3) << s.line;  // the repeat was answered, not recomputed
 }
 }  // namespace
