@@ -61,6 +61,23 @@ TEST(AxisToZ, NearlyAlongZ) { expectNearlyZAxesTakenToZ({1e-2, 1e-3, 1e-5, 1e-6,
 TEST(AxisToZ, WithinFiftyNanoradiansOfZ) { expectNearlyZAxesTakenToZ({4e-8, 3e-8, 1e-8, 1e-10, 1e-12}); }
 
 // The same bug at the chain level: joint axes 3.6e-8 rad off z give torques of the z axis, not of
+// The compiled chain against the seed's O(N^2) method (long double) at a few random poses.
+void expectChainMatchesSeedMethod(const gravcomp::ChainSpec& spec, gravcomp_test::RandomChainGenerator& random,
+                                  unsigned seed) {
+  const gravcomp::Chain<double, gravcomp::Dynamic> chain(spec);
+  gravcomp::Workspace<double, gravcomp::Dynamic> ws(chain);
+  Eigen::VectorXd tau(chain.size());
+  for (int pose = 0; pose < 5; ++pose) {
+    const Eigen::VectorXd q = random.jointPositions(spec);
+    const Eigen::Vector3d g = random.gravity();
+    ASSERT_EQ(gravcomp::compensation(chain, ws, q, g, tau), gravcomp::Status::Ok);
+    EXPECT_TRUE(gravcomp_test::torquesAgree(tau, gravcomp_test::seedCompensation<long double>(
+                                                     spec, q.cast<long double>(), g.cast<long double>()),
+                                            1e-9))
+        << "seed " << seed << ", pose " << pose;
+  }
+}
+
 // the real one, off by ~1e-7 relative where DESIGN §2 asks for 1e-9. Disabled with the one above.
 TEST(AxisToZ, NearlyZAxisInAChain) {
   gravcomp_test::RandomChainGenerator random(8100);
@@ -69,37 +86,15 @@ TEST(AxisToZ, NearlyZAxisInAChain) {
     joint.type = gravcomp::JointType::Revolute;
     joint.axis = Eigen::Vector3d(3e-8, -2e-8, 1.0);
   }
-  const gravcomp::Chain<double, gravcomp::Dynamic> chain(spec);
-  gravcomp::Workspace<double, gravcomp::Dynamic> ws(chain);
-  Eigen::VectorXd tau(4);
-  for (int pose = 0; pose < 5; ++pose) {
-    const Eigen::VectorXd q = random.jointPositions(spec);
-    const Eigen::Vector3d g = random.gravity();
-    ASSERT_EQ(gravcomp::compensation(chain, ws, q, g, tau), gravcomp::Status::Ok);
-    EXPECT_TRUE(gravcomp_test::torquesAgree(tau, gravcomp_test::seedCompensation<long double>(
-                                                     spec, q.cast<long double>(), g.cast<long double>()),
-                                            1e-9))
-        << "seed 8100, pose " << pose;
-  }
+  expectChainMatchesSeedMethod(spec, random, 8100);
 }
 
-// Axes 1e-6 rad off z are outside the snapping band and come out right at the chain level.
+// Axes 1e-6 rad off z come out right at the chain level too.
 TEST(AxisToZ, MicroradianOffZAxisInAChain) {
   gravcomp_test::RandomChainGenerator random(8200);
   gravcomp::ChainSpec spec = random.chain(4);
   for (auto& joint : spec.joints) joint.axis = Eigen::Vector3d(1e-6, 0.0, random.chance(0.5) ? 1.0 : -1.0);
-  const gravcomp::Chain<double, gravcomp::Dynamic> chain(spec);
-  gravcomp::Workspace<double, gravcomp::Dynamic> ws(chain);
-  Eigen::VectorXd tau(4);
-  for (int pose = 0; pose < 5; ++pose) {
-    const Eigen::VectorXd q = random.jointPositions(spec);
-    const Eigen::Vector3d g = random.gravity();
-    ASSERT_EQ(gravcomp::compensation(chain, ws, q, g, tau), gravcomp::Status::Ok);
-    EXPECT_TRUE(gravcomp_test::torquesAgree(tau, gravcomp_test::seedCompensation<long double>(
-                                                     spec, q.cast<long double>(), g.cast<long double>()),
-                                            1e-9))
-        << "seed 8200, pose " << pose;
-  }
+  expectChainMatchesSeedMethod(spec, random, 8200);
 }
 
 }  // namespace
