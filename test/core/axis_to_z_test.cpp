@@ -54,13 +54,10 @@ void expectNearlyZAxesTakenToZ(std::initializer_list<double> angles) {
 // Axes a small angle away from +z or -z: the result must still take the axis to z to rounding.
 TEST(AxisToZ, NearlyAlongZ) { expectNearlyZAxesTakenToZ({1e-2, 1e-3, 1e-5, 1e-6, 1e-7}); }
 
-// KNOWN BUG (lib/src/chain_spec.cpp, rotationTakingAxisToZ): an axis whose cosine with +-z is
-// within 1e-15 of +-1, i.e. up to ~4.5e-8 rad off z, is snapped to exactly +-z, so R * axis misses z
-// by the full angle (1e-8 .. 4.5e-8). Disabled until the library is fixed (the special cases should
-// apply only when the cross product with z is exactly zero); run with --gtest_also_run_disabled_tests.
+// Within 50 nanoradians of z the rotation must still take the axis exactly to z (once a bug:
+// such axes were snapped to z, missing it by the full angle).
 TEST(AxisToZ, WithinFiftyNanoradiansOfZ) { expectNearlyZAxesTakenToZ({4e-8, 3e-8, 1e-8, 1e-10, 1e-12}); }
 
-// The same bug at the chain level: joint axes 3.6e-8 rad off z give torques of the z axis, not of
 // The compiled chain against the seed's O(N^2) method (long double) at a few random poses.
 void expectChainMatchesSeedMethod(const gravcomp::ChainSpec& spec, gravcomp_test::RandomChainGenerator& random,
                                   unsigned seed) {
@@ -78,7 +75,8 @@ void expectChainMatchesSeedMethod(const gravcomp::ChainSpec& spec, gravcomp_test
   }
 }
 
-// the real one, off by ~1e-7 relative where DESIGN §2 asks for 1e-9. Disabled with the one above.
+// The same at the chain level: joint axes 3.6e-8 rad off z give the torques of those axes, to the
+// 1e-9 of DESIGN §2 (the snapping bug gave ~1e-7).
 TEST(AxisToZ, NearlyZAxisInAChain) {
   gravcomp_test::RandomChainGenerator random(8100);
   gravcomp::ChainSpec spec = random.chain(4);
