@@ -13,7 +13,7 @@ target_compile_features(gravcomp PUBLIC cxx_std_17)
 target_compile_options(gravcomp PRIVATE -Wall -Wextra)
 
 # The URDF loader: urdfdom stays behind its .cpp.
-add_library(gravcomp_urdf src/urdf_loader.cpp src/urdf_parse.cpp)
+add_library(gravcomp_urdf src/urdf_loader.cpp src/urdf_parse.cpp src/urdf_tree.cpp)
 add_library(gravcomp::urdf ALIAS gravcomp_urdf)
 set_target_properties(gravcomp_urdf PROPERTIES EXPORT_NAME urdf)
 target_link_libraries(gravcomp_urdf PUBLIC gravcomp PRIVATE urdfdom::urdfdom_model)

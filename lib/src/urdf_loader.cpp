@@ -1,21 +1,24 @@
-// URDF (urdfdom) to ChainSpec: pick the root-to-tip path, fold everything rigid into chain links.
+// URDF (urdfdom) to ChainSpec: choose the base-to-tip path, fold everything rigid into chain
+// links, keep movable joints off the path as folded bodies.
 
 #include "gravcomp/urdf.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <set>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <urdf_parser/urdf_parser.h>
 
 #include "urdf_parse.hpp"
+#include "urdf_tree.hpp"
 
 namespace gravcomp {
 namespace {
 
+using detail::isMovable;
+using detail::UrdfTree;
 using Pose = Eigen::Isometry3d;
 
 Pose toPose(const urdf::Pose& pose) {
@@ -27,21 +30,8 @@ Pose toPose(const urdf::Pose& pose) {
   return out;
 }
 
-bool isMovable(const urdf::Joint& joint) {
-  return joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS ||
-         joint.type == urdf::Joint::PRISMATIC;
-}
-
-const char* typeName(int type) {
-  switch (type) {
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    case urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
-  }
+bool isFreeJoint(const urdf::Joint& joint) {
+  return joint.type == urdf::Joint::FLOATING || joint.type == urdf::Joint::PLANAR || joint.type == urdf::Joint::UNKNOWN;
 }
 
 // A point mass with inertia, in some body frame; summed into one rigid body.
@@ -65,55 +55,65 @@ MassProperties combine(const std::vector<MassPart>& parts) {
   return total;
 }
 
+std::string nameList(std::vector<std::string> names) {
+  std::sort(names.begin(), names.end());
+  std::string list;
+  const std::size_t shown = std::min<std::size_t>(names.size(), 20);
+  for (std::size_t k = 0; k < shown; ++k) list += (k ? ", " : "") + names[k];
+  if (names.size() > shown) list += ", ... (" + std::to_string(names.size()) + " in all)";
+  return list;
+}
+
 class ChainBuilder {
  public:
-  ChainBuilder(const urdf::ModelInterface& model, std::string source) : model_(model), source_(std::move(source)) {}
+  ChainBuilder(const urdf::ModelInterface& model, std::string source, const UrdfOptions& options)
+      : model_(model), source_(std::move(source)), options_(options), tree_(model, source_) {}
 
-  ChainSpec build(const UrdfOptions& options) {
-    const urdf::LinkConstSharedPtr root = model_.getRoot();
-    if (!root) fail("it has no root link");
-    checkSupportedJoints();
-    const urdf::LinkConstSharedPtr tip = options.tip.empty() ? defaultTip(root) : namedTip(options.tip);
-    const std::vector<urdf::LinkConstSharedPtr> path = pathFromRoot(tip);
+  ChainSpec build() {
+    if (options_.strict) checkEveryLink();
+    const int base = options_.base.empty() ? tree_.root() : namedLink(options_.base, "base");
+    const int tip = options_.tip.empty() ? defaultTip(base) : namedLink(options_.tip, "tip");
+    if (!tree_.isAtOrBelow(tip, base))
+      fail("the tip '" + tree_.name(tip) + "' is not below the base '" + tree_.name(base) + "'; links below the base that end a movable branch: " + candidateTips(base));
+    const std::vector<int> path = tree_.path(base, tip);
+    on_path_.assign(static_cast<std::size_t>(tree_.size()), false);
+    for (int link : path) on_path_[static_cast<std::size_t>(link)] = true;
 
     ChainSpec spec;
-    spec.base_name = root->name;
-    // Walk the path; a body starts at the root or at the child of a movable joint.
+    spec.base_name = tree_.name(base);
+    spec.tip_name = tree_.name(tip);
+    // Walk the path; a chain body starts at the child of each movable joint. The base's own body
+    // (the links before the first movable joint) is the base: not read.
     Pose body_from_link = Pose::Identity();  // pose of the current path link in the current body frame
-    std::set<std::string> on_path;
-    for (const auto& link : path) on_path.insert(link->name);
-    std::vector<std::vector<urdf::LinkConstSharedPtr>> body_links(1);
-    std::vector<std::vector<Pose>> body_poses(1);
-    body_links[0].push_back(path[0]);
-    body_poses[0].push_back(Pose::Identity());
+    std::vector<std::vector<std::pair<int, Pose>>> body_links;
     for (std::size_t k = 1; k < path.size(); ++k) {
-      const urdf::Joint& joint = *path[k]->parent_joint;
+      const urdf::Joint& joint = *tree_.node(path[k]).joint;
       const Pose origin = toPose(joint.parent_to_joint_origin_transform);
+      if (isFreeJoint(joint))
+        fail("joint '" + joint.name + "' on the chain from '" + spec.base_name + "' to '" + spec.tip_name + "' is " +
+             detail::jointTypeName(joint.type) + "; a chain has revolute, continuous, prismatic and fixed joints " +
+             "(choose a base below it: --base / UrdfOptions::base, e.g. '" + joint.child_link_name + "')");
       if (isMovable(joint)) {
         spec.joints.push_back(jointSpec(joint, body_from_link * origin));
         body_from_link = Pose::Identity();
         body_links.emplace_back();
-        body_poses.emplace_back();
       } else {
         body_from_link = body_from_link * origin;
       }
-      body_links.back().push_back(path[k]);
-      body_poses.back().push_back(body_from_link);
+      if (!body_links.empty()) body_links.back().emplace_back(path[k], body_from_link);
     }
-    if (spec.joints.empty()) fail("there is no movable joint between the root '" + root->name + "' and the tip '" + tip->name + "'");
+    if (spec.joints.empty())
+      fail("there is no movable joint between the base '" + spec.base_name + "' and the tip '" + spec.tip_name + "'");
     spec.tool_point = body_from_link.translation();
 
-    // Mass of each chain body: its path links and whatever hangs off them outside the path.
-    for (std::size_t b = 1; b < body_links.size(); ++b) {
+    for (std::size_t b = 0; b < body_links.size(); ++b) {
       std::vector<MassPart> parts;
-      for (std::size_t l = 0; l < body_links[b].size(); ++l) collect(body_links[b][l], body_poses[b][l], on_path, parts);
-      spec.joints[b - 1].link = combine(parts);
+      collect(body_links[b], static_cast<int>(b), -1, parts, spec.joints[b].merged_links, spec);
+      spec.joints[b].link = combine(parts);
     }
-    for (std::size_t l = 0; l < body_links[0].size(); ++l) {  // the root body: only to warn about joints
-      std::vector<MassPart> ignored;
-      collect(body_links[0][l], body_poses[0][l], on_path, ignored);
-    }
-    spec.warnings = warnings_;
+    foldPending(spec);
+    resolveMimics(spec);
+    spec.warnings.insert(spec.warnings.begin(), warnings_.begin(), warnings_.end());
     try {
       validate(spec);
     } catch (const ModelError& e) {
@@ -123,83 +123,90 @@ class ChainBuilder {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& what) const { throw UrdfError("URDF " + source_ + ": " + what); }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw UrdfError(detail::printable("URDF " + source_ + ": " + what));
+  }
 
-  void checkSupportedJoints() const {
-    for (const auto& [name, joint] : model_.joints_) {
-      if (joint->type == urdf::Joint::FLOATING || joint->type == urdf::Joint::PLANAR || joint->type == urdf::Joint::UNKNOWN)
-        fail("joint '" + name + "' has unsupported type " + typeName(joint->type) +
-             " (gravcomp handles revolute, continuous, prismatic and fixed joints on a fixed base)");
+  // Strict mode: what the loader refused before it learnt to repair: every link's mass and
+  // inertia, and floating or planar joints anywhere.
+  void checkEveryLink() const {
+    for (const auto& [name, joint] : model_.joints_)
+      if (isFreeJoint(*joint))
+        fail("joint '" + name + "' has unsupported type " + detail::jointTypeName(joint->type) +
+             " (strict: revolute, continuous, prismatic and fixed joints only)");
+    for (int i = 0; i < tree_.size(); ++i) {
+      const urdf::Link& link = *tree_.node(i).link;
+      if (!link.inertial) continue;
+      checkMass(link);
+      const std::string problem = inertiaProblem(urdfInertia(*link.inertial));
+      if (!problem.empty()) fail("link '" + link.name + "': inertia " + problem);
     }
   }
 
-  urdf::LinkConstSharedPtr namedTip(const std::string& name) const {
-    const urdf::LinkConstSharedPtr link = model_.getLink(name);
-    if (!link) fail("it has no link named '" + name + "' (asked for as the tip); candidates: " + candidateTips());
+  int namedLink(const std::string& name, const std::string& role) const {
+    const int link = tree_.find(name);
+    if (link < 0) fail("it has no link named '" + name + "' (asked for as the " + role + ")");
     return link;
   }
 
-  std::vector<urdf::LinkConstSharedPtr> pathFromRoot(urdf::LinkConstSharedPtr link) const {
-    std::vector<urdf::LinkConstSharedPtr> path;
-    for (; link; link = link->getParent()) path.push_back(link);
-    std::reverse(path.begin(), path.end());
-    return path;
-  }
-
-  static int movableJointsAbove(urdf::LinkConstSharedPtr link) {
-    int count = 0;
-    for (; link && link->parent_joint; link = link->getParent()) count += isMovable(*link->parent_joint) ? 1 : 0;
-    return count;
-  }
-
-  std::vector<urdf::LinkConstSharedPtr> leaves() const {
-    std::vector<urdf::LinkConstSharedPtr> out;
-    for (const auto& [name, link] : model_.links_)
-      if (link->child_links.empty()) out.push_back(link);
-    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
-    return out;
-  }
-
-  std::string candidateTips() const {
-    std::string list;
-    for (const auto& leaf : leaves())
-      if (movableJointsAbove(leaf) > 0) list += (list.empty() ? "" : ", ") + leaf->name;
-    return list.empty() ? "none (no link has a movable joint above it)" : list;
-  }
-
-  // The only movable branch, continued down a single line of fixed joints.
-  urdf::LinkConstSharedPtr defaultTip(const urdf::LinkConstSharedPtr& root) const {
-    urdf::LinkConstSharedPtr deepest;
-    int most = 0;
-    for (const auto& [name, joint] : model_.joints_) {
-      if (!isMovable(*joint)) continue;
-      const urdf::LinkConstSharedPtr child = model_.getLink(joint->child_link_name);
-      const int count = movableJointsAbove(child);
-      if (count > most) most = count, deepest = child;
+  // Movable joints from `base` down to each link of its subtree.
+  std::vector<int> movableDepths(int base, const std::vector<int>& below) const {
+    std::vector<int> depth(static_cast<std::size_t>(tree_.size()), 0);
+    for (int link : below) {
+      if (link == base) continue;
+      const UrdfTree::Node& node = tree_.node(link);
+      depth[static_cast<std::size_t>(link)] = depth[static_cast<std::size_t>(node.parent)] + (isMovable(*node.joint) ? 1 : 0);
     }
-    if (!deepest) fail("it has no movable joint below the root '" + root->name + "'");
-    // Every movable joint must lie on the path to the deepest one, else the tree has branches.
-    std::set<std::string> path_joints;
-    for (auto link = deepest; link && link->parent_joint; link = link->getParent()) path_joints.insert(link->parent_joint->name);
-    for (const auto& [name, joint] : model_.joints_)
-      if (isMovable(*joint) && !path_joints.count(name))
-        fail("it has more than one movable branch; name the tip link, one of: " + candidateTips());
-    urdf::LinkConstSharedPtr tip = deepest;
-    while (tip->child_links.size() == 1 && !isMovable(*tip->child_joints[0])) tip = tip->child_links[0];
+    return depth;
+  }
+
+  std::string candidateTips(int base) const {
+    const std::vector<int> below = tree_.subtree(base);
+    const std::vector<int> depth = movableDepths(base, below);
+    std::vector<std::string> names;
+    for (int link : below)
+      if (tree_.node(link).children.empty() && depth[static_cast<std::size_t>(link)] > 0) names.push_back(tree_.name(link));
+    return names.empty() ? "none (no movable joint below the base)" : nameList(names);
+  }
+
+  // The only movable branch below the base, continued down a single line of fixed joints.
+  int defaultTip(int base) const {
+    const std::vector<int> below = tree_.subtree(base);
+    const std::vector<int> depth = movableDepths(base, below);
+    int deepest = base, movable = 0;
+    for (int link : below) {
+      const UrdfTree::Node& node = tree_.node(link);
+      if (link == base) continue;
+      if (isMovable(*node.joint)) ++movable;
+      if (depth[static_cast<std::size_t>(link)] > depth[static_cast<std::size_t>(deepest)]) deepest = link;
+    }
+    if (deepest == base) {
+      for (int link : below)
+        if (link != base && isFreeJoint(*tree_.node(link).joint))
+          fail("it has no movable joint below the base '" + tree_.name(base) + "' but joint '" + tree_.node(link).joint->name +
+               "', which is " + detail::jointTypeName(tree_.node(link).joint->type) +
+               " (a chain has revolute, continuous, prismatic and fixed joints; choose a base below it)");
+      fail("it has no movable joint below the base '" + tree_.name(base) + "'");
+    }
+    // Every movable joint lies on the path to the deepest one, else the tree has branches.
+    if (movable != depth[static_cast<std::size_t>(deepest)])
+      fail("it has more than one movable branch below '" + tree_.name(base) + "'; name the tip link (--tip), one of: " +
+           candidateTips(base));
+    int tip = deepest;
+    while (tree_.node(tip).children.size() == 1 && !isMovable(*tree_.node(tree_.node(tip).children[0]).joint))
+      tip = tree_.node(tip).children[0];
     return tip;
   }
 
-  JointSpec jointSpec(const urdf::Joint& joint, const Pose& placement) const {
-    if (joint.mimic) fail("joint '" + joint.name + "' mimics '" + joint.mimic->joint_name + "': mimic joints on the chain are not supported");
-    JointSpec spec;
+  template <typename Spec>
+  void readJoint(const urdf::Joint& joint, const Pose& placement, Spec& spec) const {
     spec.name = joint.name;
     spec.link_name = joint.child_link_name;
     spec.type = joint.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
     spec.rotation = placement.linear();
     spec.position = placement.translation();
-    spec.axis = Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
-    if (!spec.axis.allFinite() || spec.axis.norm() < 1e-12) fail("joint '" + joint.name + "' has a zero or non-finite axis");
-    spec.axis.normalize();
+    spec.axis = unitAxis(Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z));
+    if (spec.axis.isZero(0.0)) fail("joint '" + joint.name + "' has a zero or non-finite axis");
     if (joint.type != urdf::Joint::CONTINUOUS && joint.limits) {
       spec.lower = joint.limits->lower;
       spec.upper = joint.limits->upper;
@@ -208,32 +215,149 @@ class ChainBuilder {
         spec.upper = std::numeric_limits<double>::infinity();
       }
     }
+  }
+
+  JointSpec jointSpec(const urdf::Joint& joint, const Pose& placement) const {
+    if (joint.mimic) fail("joint '" + joint.name + "' mimics '" + joint.mimic->joint_name + "': mimic joints on the chain are not supported");
+    JointSpec spec;
+    readJoint(joint, placement, spec);
     return spec;
   }
 
-  // Adds `link` (at `pose` in the body frame) and, recursively, every child not on the path.
-  void collect(const urdf::LinkConstSharedPtr& link, const Pose& pose, const std::set<std::string>& on_path,
-               std::vector<MassPart>& parts) {
-    if (link->inertial) parts.push_back(massPart(*link, pose));
-    for (std::size_t c = 0; c < link->child_links.size(); ++c) {
-      const urdf::LinkConstSharedPtr& child = link->child_links[c];
-      if (on_path.count(child->name)) continue;
-      const urdf::Joint& joint = *link->child_joints[c];
-      if (isMovable(joint))
-        warnings_.push_back("joint '" + joint.name + "' is off the chain to the tip; its subtree is folded at position 0");
-      collect(child, pose * toPose(joint.parent_to_joint_origin_transform), on_path, parts);
+  // A movable joint off the path, waiting to become a folded body once its parent body exists.
+  struct PendingFold {
+    const urdf::Joint* joint;
+    int child;            // tree index of its child link
+    int chain_link;
+    int parent;           // folded index of the parent body, -1: the chain link
+    Pose placement;       // joint origin in the parent body's frame
+  };
+
+  // Adds the rigid body made of `seeds` (links at poses in the body frame) and every link fixed
+  // below them off the path. Movable joints met become pending folded bodies.
+  void collect(const std::vector<std::pair<int, Pose>>& seeds, int chain_link, int folded_parent,
+               std::vector<MassPart>& parts, std::vector<std::string>& merged, const ChainSpec& spec) {
+    std::vector<std::pair<int, Pose>> stack(seeds.rbegin(), seeds.rend());
+    while (!stack.empty()) {
+      const auto [index, pose] = stack.back();
+      stack.pop_back();
+      const urdf::Link& link = *tree_.node(index).link;
+      merged.push_back(link.name);
+      if (link.inertial) parts.push_back(massPart(link, pose));
+      for (int child : tree_.node(index).children) {
+        if (on_path_[static_cast<std::size_t>(child)]) continue;
+        const urdf::Joint& joint = *tree_.node(child).joint;
+        const Pose origin = pose * toPose(joint.parent_to_joint_origin_transform);
+        if (isMovable(joint)) {
+          pending_.push_back({&joint, child, chain_link, folded_parent, origin});
+          if (folded_parent < 0) fold_roots_.emplace_back(joint.name, spec.joints[static_cast<std::size_t>(chain_link)].link_name);
+        } else {
+          if (isFreeJoint(joint))
+            warnings_.push_back("joint '" + joint.name + "' is " + detail::jointTypeName(joint.type) +
+                                " and off the chain; its subtree is held rigid at the joint's origin");
+          stack.emplace_back(child, origin);
+        }
+      }
     }
   }
 
-  MassPart massPart(const urdf::Link& link, const Pose& pose) const {
+  // Pending folds become folded bodies in the order met, so parents come before children.
+  void foldPending(ChainSpec& spec) {
+    for (std::size_t k = 0; k < pending_.size(); ++k) {
+      const PendingFold fold = pending_[k];  // copy: collect() appends to pending_
+      FoldedJointSpec folded;
+      readJoint(*fold.joint, fold.placement, folded);
+      folded.chain_link = fold.chain_link;
+      folded.parent = fold.parent;
+      const int index = static_cast<int>(spec.folded.size());
+      spec.folded.push_back(folded);
+      std::vector<MassPart> parts;
+      std::vector<std::string> merged;
+      collect({{fold.child, Pose::Identity()}}, fold.chain_link, index, parts, merged, spec);
+      spec.folded[static_cast<std::size_t>(index)].link = combine(parts);
+      spec.folded[static_cast<std::size_t>(index)].merged_links = std::move(merged);
+    }
+    for (const auto& [joint, link] : fold_roots_) {
+      int below = 0;
+      for (const PendingFold& fold : pending_) below += fold.joint->name != joint && isBelowJoint(fold, joint) ? 1 : 0;
+      warnings_.push_back("joint '" + joint + "' is off the chain" +
+                          (below ? " (with " + std::to_string(below) + " movable joints below it)" : std::string()) +
+                          ": folded as a rigid body hanging from link '" + link +
+                          "' at position 0; move it with Chain::setFoldedJoint (gravcomp-eval --folded)");
+    }
+  }
+
+  bool isBelowJoint(const PendingFold& fold, const std::string& joint) const {
+    for (int link = fold.child; link >= 0 && tree_.node(link).joint; link = tree_.node(link).parent)
+      if (tree_.node(link).joint->name == joint) return true;
+    return false;
+  }
+
+  // A folded mimic joint follows its first master when that is folded too.
+  void resolveMimics(ChainSpec& spec) {
+    for (std::size_t f = 0; f < spec.folded.size(); ++f) {
+      const urdf::Joint& joint = *pending_[f].joint;
+      if (!joint.mimic) continue;
+      double multiplier = joint.mimic->multiplier, offset = joint.mimic->offset;
+      std::string master = joint.mimic->joint_name;
+      for (int hops = 0; hops < 64; ++hops) {  // a mimic of a mimic: compose down to the first master
+        const auto it = model_.joints_.find(master);
+        if (it == model_.joints_.end() || !it->second->mimic || master == joint.name) break;
+        offset = multiplier * it->second->mimic->offset + offset;
+        multiplier *= it->second->mimic->multiplier;
+        master = it->second->mimic->joint_name;
+      }
+      FoldedJointSpec& follower = spec.folded[f];
+      int found = -1;
+      for (std::size_t m = 0; m < spec.folded.size(); ++m)
+        if (spec.folded[m].name == master && m != f) found = static_cast<int>(m);
+      if (found >= 0 && !pending_[static_cast<std::size_t>(found)].joint->mimic) {
+        follower.mimic_of = found;
+        follower.multiplier = multiplier;
+        follower.offset = offset;
+        follower.value = multiplier * spec.folded[static_cast<std::size_t>(found)].value + offset;
+      } else {
+        follower.value = offset;
+        warnings_.push_back("folded joint '" + joint.name + "' mimics '" + master +
+                            "', which is not a folded joint here; it is set on its own, starting at its offset " +
+                            std::to_string(offset));
+      }
+    }
+  }
+
+  void checkMass(const urdf::Link& link) const {
     const urdf::Inertial& inertial = *link.inertial;
     if (!std::isfinite(inertial.mass)) fail("link '" + link.name + "': mass is not finite");
     if (inertial.mass < 0) fail("link '" + link.name + "': mass " + std::to_string(inertial.mass) + " kg is negative");
+  }
+
+  static Eigen::Matrix3d urdfInertia(const urdf::Inertial& inertial) {
     Eigen::Matrix3d inertia;
     inertia << inertial.ixx, inertial.ixy, inertial.ixz, inertial.ixy, inertial.iyy, inertial.iyz, inertial.ixz,
         inertial.iyz, inertial.izz;
+    return inertia;
+  }
+
+  MassPart massPart(const urdf::Link& link, const Pose& pose) {
+    checkMass(link);
+    const urdf::Inertial& inertial = *link.inertial;
+    Eigen::Matrix3d inertia = urdfInertia(inertial);
+    if (!inertia.allFinite()) fail("link '" + link.name + "': inertia holds a non-finite number");
     const std::string problem = inertiaProblem(inertia);
-    if (!problem.empty()) fail("link '" + link.name + "': inertia " + problem);
+    if (!problem.empty()) {
+      if (options_.strict) fail("link '" + link.name + "': inertia " + problem);
+      const Eigen::Matrix3d repaired = nearestPhysicalInertia(inertia);
+      const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(repaired).eigenvalues();
+      std::ostringstream note;
+      note << "link '" << link.name << "': inertia " << problem
+           << "; gravity compensation does not use it, exactCompensation() and the Simbody harness use the nearest "
+              "physical inertia (principal moments "
+           << moments[0] << ", " << moments[1] << ", " << moments[2] << ")";
+      warnings_.push_back(note.str());
+      inertia = repaired;
+    } else {
+      inertia = nearestPhysicalInertia(inertia);  // rounding noise: repaired silently
+    }
     const Pose frame = pose * toPose(inertial.origin);  // inertial frame in the body frame
     if (!frame.matrix().allFinite()) fail("link '" + link.name + "': inertial origin is not finite");
     return MassPart{inertial.mass, frame.translation(), frame.linear() * inertia * frame.linear().transpose()};
@@ -241,14 +365,21 @@ class ChainBuilder {
 
   const urdf::ModelInterface& model_;
   std::string source_;
+  const UrdfOptions& options_;
+  UrdfTree tree_;
+  std::vector<bool> on_path_;
+  std::vector<PendingFold> pending_;
+  std::vector<std::pair<std::string, std::string>> fold_roots_;  // (joint, chain link) hanging from the chain
   std::vector<std::string> warnings_;
 };
 
 }  // namespace
 
 ChainSpec specFromUrdfString(const std::string& xml, const UrdfOptions& options, const std::string& source) {
+  if (xml.size() > kMaxUrdfBytes)
+    throw UrdfError(detail::printable("URDF " + source + " is larger than " + std::to_string(kMaxUrdfBytes >> 20) + " MiB: not read"));
   const urdf::ModelInterfaceSharedPtr model = detail::parseUrdfQuietly(xml, source);
-  return ChainBuilder(*model, source).build(options);
+  return ChainBuilder(*model, source, options).build();
 }
 
 ChainSpec specFromUrdfFile(const std::string& path, const UrdfOptions& options) {

@@ -12,7 +12,11 @@ namespace gravcomp::detail {
 /// `source` names the document in the message.
 urdf::ModelInterfaceSharedPtr parseUrdfQuietly(const std::string& xml, const std::string& source);
 
-/// Reads a whole file; throws gravcomp::UrdfError when it is missing or empty.
+/// Reads a whole file; throws gravcomp::UrdfError when it is missing, empty, holds a NUL byte
+/// or is larger than kMaxUrdfBytes (counted as read).
 std::string readUrdfFile(const std::string& path);
+
+/// `text` with control characters written as \n, \t or \xNN, so a message stays one line.
+std::string printable(const std::string& text);
 
 }  // namespace gravcomp::detail

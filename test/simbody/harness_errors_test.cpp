@@ -45,7 +45,10 @@ TEST(HarnessErrors, UnrepresentableOrBrokenUrdfs) {
   const std::string triangle = writeUrdf("triangle", "<link name=\"base\"/><link name=\"a\"><inertial><mass value=\"1\"/>"
       "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>"
       "<joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/></joint>\n");
-  EXPECT_NE(harnessError(triangle).find("inertia of link 'a'"), std::string::npos);
+  gravcomp::sim::HarnessOptions strict;
+  strict.strict = true;
+  EXPECT_NE(harnessError(triangle, strict).find("link 'a'"), std::string::npos);
+  EXPECT_NE(harnessError(triangle, strict).find("triangle"), std::string::npos);
   gravcomp::sim::HarnessOptions unknown_tip;
   unknown_tip.tip = "nowhere";
   EXPECT_NE(harnessError(kRaven, unknown_tip).find("nowhere"), std::string::npos);

@@ -366,7 +366,7 @@ TEST(EvalCli, MalformedUrdfFile) {
   EXPECT_TRUE(contains(n.err, "arm"));
 }
 
-TEST(EvalCli, TreeNeedsTipAndWarnsAboutOffChainJoints) {
+TEST(EvalCli, TreeNeedsTipAndIgnoresWhatHangsFromTheBase) {
   const std::string limit = "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>";
   const std::string mass = "<inertial><origin xyz=\"0.2 0 0\"/><mass value=\"1\"/>"
                            "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial>";
@@ -381,9 +381,8 @@ TEST(EvalCli, TreeNeedsTipAndWarnsAboutOffChainJoints) {
   EXPECT_TRUE(contains(no_tip.err, "left_link"));
   EXPECT_TRUE(contains(no_tip.err, "right_link"));
   const Result with_tip = run({"--urdf", tree.path(), "--tip", "left_link", "--q", "0.1", "--gravity", "0,0,-9.81"});
-  ASSERT_TRUE(succeeded(with_tip, /*stderr_empty=*/false));
-  EXPECT_TRUE(contains(with_tip.err, "warning"));
-  EXPECT_TRUE(contains(with_tip.err, "right_joint"));
+  // right_joint hangs from the base, so it belongs to the base: nothing to warn about.
+  ASSERT_TRUE(succeeded(with_tip));
   EXPECT_EQ(jsonStrings(with_tip.out, "joints"), std::vector<std::string>{"left_joint"});
   // 1 kg, 0.2 m out along x, about y: hold torque -m g r cos(q).
   ASSERT_EQ(tauOf(with_tip).size(), 1);

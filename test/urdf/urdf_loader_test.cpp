@@ -427,7 +427,11 @@ TEST(UrdfTree, TipSelectsRootToTipChainAndWarnsAboutOffChainJoint) {
   std::string welded = twoBranchTree("fixed");
   const ChainSpec spec_welded = gravcomp::specFromUrdfString(welded, options);
   EXPECT_TRUE(spec_welded.warnings.empty());
-  EXPECT_NEAR(spec.joints[0].link.mass, 5.0 + 1.5 + 0.4, 1e-14);
+  EXPECT_NEAR(spec.joints[0].link.mass, 5.0, 1e-14);  // the torso; the right arm is a folded body on it
+  ASSERT_EQ(spec.folded.size(), 1u);
+  EXPECT_EQ(spec.folded[0].name, "right_shoulder");
+  EXPECT_NEAR(DynChain(spec).mass(0), 5.0 + 1.5 + 0.4, 1e-14);
+  EXPECT_NEAR(spec_welded.joints[0].link.mass, 5.0 + 1.5 + 0.4, 1e-14);
   EXPECT_TRUE(sameTorques(DynChain(spec), DynChain(spec_welded)));
 
   // The other tip gives the other chain, warning about the left shoulder.
@@ -448,7 +452,8 @@ TEST(UrdfTree, TipInsideTheChainStopsThere) {
   const ChainSpec spec = gravcomp::specFromUrdfString(twoBranchTree(), options);
   ASSERT_EQ(spec.joints.size(), 1u);
   EXPECT_EQ(spec.warnings.size(), 2u);  // both shoulders are off the chain now
-  EXPECT_NEAR(spec.joints[0].link.mass, 5.0 + 1.3 + 1.9, 1e-14);
+  EXPECT_EQ(spec.folded.size(), 2u);
+  EXPECT_NEAR(DynChain(spec).mass(0), 5.0 + 1.3 + 1.9, 1e-14);
 }
 
 TEST(UrdfTree, UnknownTipIsNamed) {
@@ -555,19 +560,23 @@ TEST(UrdfErrors, NegativeMassOnAFoldedLinkNamesThatLink) {
   EXPECT_TRUE(contains(errorOf(xml), "bad_bracket"));
 }
 
-TEST(UrdfErrors, InertiaBreakingTriangleInequalityNamesTheLink) {
+TEST(UrdfErrors, StrictInertiaBreakingTriangleInequalityNamesTheLink) {
   // Principal moments 0.01, 0.01, 0.05: 0.01 + 0.01 < 0.05.
   const std::string xml = robot(link("base") + joint("j1", "revolute", "base", "odd_link") +
                                 link("odd_link", 1.0, {0, 0, 0}, {0.01, 0.01, 0.05}));
-  const std::string message = errorOf(xml);
+  gravcomp::UrdfOptions strict;
+  strict.strict = true;
+  const std::string message = errorOf(xml, strict);
   EXPECT_TRUE(contains(message, "odd_link"));
   EXPECT_TRUE(contains(message, "triangle"));
 }
 
-TEST(UrdfErrors, NegativeDefiniteInertiaNamesTheLink) {
+TEST(UrdfErrors, StrictNegativeDefiniteInertiaNamesTheLink) {
   const std::string xml = robot(link("base") + joint("j1", "revolute", "base", "neg_link") +
                                 link("neg_link", 1.0, {0, 0, 0}, {-0.01, 0.01, 0.01}));
-  EXPECT_TRUE(contains(errorOf(xml), "neg_link"));
+  gravcomp::UrdfOptions strict;
+  strict.strict = true;
+  EXPECT_TRUE(contains(errorOf(xml, strict), "neg_link"));
 }
 
 TEST(UrdfErrors, FloatingJoint) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -49,18 +50,35 @@ class Chain {
   Status clearPayload(int link) noexcept { return setPayload(link, Scalar(0), Vec3::Zero()); }
   Scalar payloadMass(int link) const noexcept { return payload_mass_[link]; }
 
+  /// Folded joints: movable joints off the chain (ChainSpec::folded), e.g. the other arm of a
+  /// torso. Each carries a rigid body that loads the chain link it hangs from; set the joint's
+  /// position (rad or m) to keep that load right. Allocation-free. BadIndex for an unknown
+  /// name or index, or a mimic joint (it follows its master, which sets it: value = multiplier *
+  /// master + offset); BadValue for a non-finite value. Limits are reported, not enforced.
+  Status setFoldedJoint(std::string_view name, Scalar value) noexcept { return setFoldedJoint(foldedIndex(name), value); }
+  Status setFoldedJoint(int index, Scalar value) noexcept;
+  int foldedCount() const noexcept { return static_cast<int>(folded_.size()); }
+  /// Index of a folded joint by name, -1 if there is none (look it up once, set by index per tick).
+  int foldedIndex(std::string_view name) const noexcept;
+  const std::string& foldedName(int index) const noexcept { return folded_[static_cast<std::size_t>(index)].name; }
+  Scalar foldedValue(int index) const noexcept { return folded_[static_cast<std::size_t>(index)].value; }
+  /// The chain link (= joint index) whose load a folded joint changes.
+  int foldedChainLink(int index) const noexcept { return folded_[static_cast<std::size_t>(index)].chain_link; }
+  bool foldedIsMimic(int index) const noexcept { return folded_[static_cast<std::size_t>(index)].mimic_of >= 0; }
+
   // --- compiled data, in joint frames J_i (z = joint axis); used by the algorithms ---------------
   /// Fixed rotation and origin of J_i in J_{i-1} (J_0 = the base frame) at q_i = 0.
   const Mat3& fixedRotation(int i) const noexcept { return fixed_rotation_[i]; }
   const Vec3& fixedPosition(int i) const noexcept { return fixed_position_[i]; }
-  /// Mass of link i including its payload (kg), and its first moment m*c in J_i (kg m).
+  /// Mass of link i including its payload and folded bodies (kg), and its first moment m*c in J_i (kg m).
   Scalar mass(int i) const noexcept { return mass_[i]; }
   const Vec3& firstMoment(int i) const noexcept { return first_moment_[i]; }
-  /// Link i with its payload as one rigid body, in J_i: centre of mass (m) and rotational inertia
+  /// Link i with its payload and folded bodies as one rigid body, in J_i: centre of mass (m) and rotational inertia
   /// about that centre (kg m^2; the payload is a point mass).
   const Vec3& centerOfMass(int i) const noexcept { return com_[i]; }
   const Mat3& inertia(int i) const noexcept { return inertia_[i]; }
-  /// Link i's own rotational inertia about its own COM (payload excluded), J_i axes; and its own mass/COM.
+  /// Link i's own rotational inertia about its own COM (payload and folded bodies excluded), J_i
+  /// axes; and its own mass/COM.
   const Mat3& linkInertia(int i) const noexcept { return link_inertia_[i]; }
   Scalar linkMass(int i) const noexcept { return link_mass_[i]; }
   const Vec3& linkCom(int i) const noexcept { return link_com_[i]; }
@@ -72,7 +90,24 @@ class Chain {
   const Vec3& toolPointJoint() const noexcept { return tool_point_; }
 
  private:
+  // A folded body, compiled: its joint's placement in the parent body's frame (the chain link's
+  // own frame L_i, or the parent folded body's child frame), and its pose in J_i (kept current).
+  struct FoldedBody {
+    std::string name;
+    JointType type = JointType::Revolute;
+    int chain_link = 0, parent = -1, mimic_of = -1;
+    Scalar multiplier = Scalar(1), offset = Scalar(0), value = Scalar(0);
+    Mat3 placement_rotation = Mat3::Identity();
+    Vec3 placement_position = Vec3::Zero(), axis = Vec3::UnitZ();
+    Scalar mass = Scalar(0);
+    Vec3 com = Vec3::Zero();
+    Mat3 inertia = Mat3::Zero();
+    Mat3 rotation_in_link = Mat3::Identity();  // child frame in J_{chain_link}
+    Vec3 position_in_link = Vec3::Zero();
+  };
+
   void refreshLink(int i) noexcept;
+  void placeFolded(FoldedBody& body) noexcept;
 
   int n_ = 0;
   std::string base_name_;
@@ -83,7 +118,12 @@ class Chain {
   detail::PerJoint<Vec3, N> fixed_position_{}, first_moment_{}, link_com_{}, payload_com_{}, com_{};
   detail::PerJoint<Scalar, N> mass_{}, link_mass_{}, payload_mass_{};
   Vec3 tool_point_ = Vec3::Zero();
+  std::vector<FoldedBody> folded_;
 };
+
+/// `axis` scaled to unit length without overflow (1e308 components are fine); zero for a zero or
+/// non-finite axis.
+Eigen::Vector3d unitAxis(const Eigen::Vector3d& axis);
 
 /// The rotation R with R * axis = z for a unit axis (identity for +z, exact for +-x, +-y, -z).
 Eigen::Matrix3d rotationTakingAxisToZ(const Eigen::Vector3d& unit_axis);
@@ -118,7 +158,7 @@ Chain<Scalar, N>::Chain(const ChainSpec& spec) {
   Eigen::Matrix3d parent_link_rotation = Eigen::Matrix3d::Identity();  // L_{i-1} -> J_{i-1}
   for (int i = 0; i < n_; ++i) {
     const JointSpec& js = spec.joints[static_cast<std::size_t>(i)];
-    const Eigen::Matrix3d to_joint = rotationTakingAxisToZ(js.axis.normalized());  // L_i -> J_i
+    const Eigen::Matrix3d to_joint = rotationTakingAxisToZ(unitAxis(js.axis));  // L_i -> J_i
     type_[i] = js.type;
     fixed_rotation_[i] = (parent_link_rotation * js.rotation * to_joint.transpose()).cast<Scalar>();
     fixed_position_[i] = (parent_link_rotation * js.position).cast<Scalar>();
@@ -128,7 +168,6 @@ Chain<Scalar, N>::Chain(const ChainSpec& spec) {
     link_inertia_[i] = (to_joint * js.link.inertia * to_joint.transpose()).cast<Scalar>();
     payload_mass_[i] = Scalar(0);
     payload_com_[i] = Vec3::Zero();
-    refreshLink(i);
     lower_[i] = static_cast<Scalar>(js.lower);
     upper_[i] = static_cast<Scalar>(js.upper);
     joint_names_.push_back(js.name);
@@ -136,6 +175,74 @@ Chain<Scalar, N>::Chain(const ChainSpec& spec) {
     parent_link_rotation = to_joint;
   }
   tool_point_ = (parent_link_rotation * spec.tool_point).cast<Scalar>();
+  folded_.reserve(spec.folded.size());
+  for (const FoldedJointSpec& fs : spec.folded) {
+    FoldedBody body;
+    body.name = fs.name;
+    body.type = fs.type;
+    body.chain_link = fs.chain_link;
+    body.parent = fs.parent;
+    body.mimic_of = fs.mimic_of;
+    body.multiplier = static_cast<Scalar>(fs.multiplier);
+    body.offset = static_cast<Scalar>(fs.offset);
+    body.value = static_cast<Scalar>(fs.value);
+    body.placement_rotation = fs.rotation.cast<Scalar>();
+    body.placement_position = fs.position.cast<Scalar>();
+    body.axis = unitAxis(fs.axis).cast<Scalar>();
+    body.mass = static_cast<Scalar>(fs.link.mass);
+    body.com = fs.link.com.cast<Scalar>();
+    body.inertia = fs.link.inertia.cast<Scalar>();
+    folded_.push_back(body);
+  }
+  for (FoldedBody& body : folded_)
+    if (body.mimic_of >= 0) body.value = body.multiplier * folded_[static_cast<std::size_t>(body.mimic_of)].value + body.offset;
+  for (int i = 0; i < n_; ++i) refreshLink(i);
+}
+
+template <typename Scalar, int N>
+int Chain<Scalar, N>::foldedIndex(std::string_view name) const noexcept {
+  for (std::size_t k = 0; k < folded_.size(); ++k)
+    if (std::string_view(folded_[k].name) == name) return static_cast<int>(k);
+  return -1;
+}
+
+template <typename Scalar, int N>
+Status Chain<Scalar, N>::setFoldedJoint(int index, Scalar value) noexcept {
+  if (index < 0 || index >= foldedCount() || folded_[static_cast<std::size_t>(index)].mimic_of >= 0) return Status::BadIndex;
+  if (!std::isfinite(value)) return Status::BadValue;
+  FoldedBody& master = folded_[static_cast<std::size_t>(index)];
+  master.value = value;
+  refreshLink(master.chain_link);
+  for (FoldedBody& follower : folded_) {
+    if (follower.mimic_of != index) continue;
+    follower.value = follower.multiplier * value + follower.offset;
+    if (follower.chain_link != master.chain_link) refreshLink(follower.chain_link);
+  }
+  return Status::Ok;
+}
+
+// The pose of a folded body's child frame in J_{chain_link}; its parent's pose must be current.
+template <typename Scalar, int N>
+void Chain<Scalar, N>::placeFolded(FoldedBody& body) noexcept {
+  Mat3 parent_rotation = link_rotation_[body.chain_link];  // L_i -> J_i
+  Vec3 parent_position = Vec3::Zero();
+  if (body.parent >= 0) {
+    const FoldedBody& parent = folded_[static_cast<std::size_t>(body.parent)];
+    parent_rotation = parent.rotation_in_link;
+    parent_position = parent.position_in_link;
+  }
+  Mat3 motion = Mat3::Identity();
+  Vec3 shift = Vec3::Zero();
+  if (body.type == JointType::Revolute) {  // Rodrigues about the unit axis
+    Mat3 k;
+    k << Scalar(0), -body.axis.z(), body.axis.y(), body.axis.z(), Scalar(0), -body.axis.x(), -body.axis.y(),
+        body.axis.x(), Scalar(0);
+    motion += std::sin(body.value) * k + (Scalar(1) - std::cos(body.value)) * k * k;
+  } else {
+    shift = body.axis * body.value;
+  }
+  body.rotation_in_link = parent_rotation * body.placement_rotation * motion;
+  body.position_in_link = parent_position + parent_rotation * (body.placement_position + body.placement_rotation * shift);
 }
 
 template <typename Scalar, int N>
@@ -152,13 +259,24 @@ template <typename Scalar, int N>
 void Chain<Scalar, N>::refreshLink(int i) noexcept {
   mass_[i] = link_mass_[i] + payload_mass_[i];
   first_moment_[i] = link_mass_[i] * link_com_[i] + payload_mass_[i] * payload_com_[i];
+  for (FoldedBody& body : folded_) {  // parents come before children
+    if (body.chain_link != i) continue;
+    placeFolded(body);
+    mass_[i] += body.mass;
+    first_moment_[i] += body.mass * (body.rotation_in_link * body.com + body.position_in_link);
+  }
   com_[i] = mass_[i] > Scalar(0) ? Vec3(first_moment_[i] / mass_[i]) : link_com_[i];
-  // Parallel-axis theorem: both parts' inertia about the combined centre of mass.
+  // Parallel-axis theorem: every part's inertia about the combined centre of mass.
   const auto shifted = [](Scalar m, const Vec3& d) -> Mat3 {
     return m * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
   };
   inertia_[i] = link_inertia_[i] + shifted(link_mass_[i], link_com_[i] - com_[i]) +
                 shifted(payload_mass_[i], payload_com_[i] - com_[i]);
+  for (const FoldedBody& body : folded_) {
+    if (body.chain_link != i) continue;
+    const Vec3 com = body.rotation_in_link * body.com + body.position_in_link;
+    inertia_[i] += body.rotation_in_link * body.inertia * body.rotation_in_link.transpose() + shifted(body.mass, com - com_[i]);
+  }
 }
 
 // The common link counts are compiled into libgravcomp; other N build from this header.

@@ -1,17 +1,27 @@
 #pragma once
 // URDF loading (target gravcomp::urdf, links urdfdom). The core headers do not include this.
 //
-// What becomes the chain:
+// What becomes the chain (the README's "Your robot's URDF" says the same for users):
+//  * the base link (UrdfOptions::base, default the root) is the frame B; links fixed to it, and
+//    everything above or beside it, belong to the base and are not read at all;
 //  * revolute and continuous joints turn, prismatic joints slide; axes are normalized;
-//  * fixed joints, and everything hanging from them (tool frames, sensor links, side branches),
-//    fold rigidly into the chain link they hang from (mass, COM and inertia combined);
-//  * a movable joint off the root-to-tip path is folded at its zero position, with a warning in
-//    ChainSpec::warnings;
-//  * the root link is the base frame B; its mass does not matter;
-//  * a link without <inertial> has zero mass.
-// Floating and planar joints anywhere in the tree, mimic joints on the chain, unparsable or
-// unphysical masses and inertias are errors.
+//  * fixed joints, and everything rigid hanging from them (tool frames, sensor links, side
+//    branches), fold into the chain link they hang from (mass, COM and inertia combined);
+//  * a movable joint off the base-to-tip path becomes a folded joint (ChainSpec::folded): the
+//    rigid body below it hangs from its chain link at position 0, movable at run time with
+//    Chain::setFoldedJoint(); a mimic joint among them follows its master;
+//  * floating and planar joints are errors on the path; off it they are held rigid at their
+//    origin, with a warning;
+//  * a link without <inertial> has zero mass; rotational inertia does not change G(q, g), so an
+//    unphysical one becomes a warning and the nearest physical inertia (nearestPhysicalInertia)
+//    for exactCompensation() and the Simbody harness. Negative or non-finite masses and
+//    non-finite numbers are errors. UrdfOptions::strict restores refusal of unphysical inertias
+//    and of floating or planar joints anywhere, checks every link of the file, and refuses what
+//    it refused before.
+// Reading is bounded: loops of joints are refused before any walk, every walk is iterative,
+// and a file is read up to kMaxUrdfBytes.
 
+#include <cstddef>
 #include <string>
 
 #include "gravcomp/chain.hpp"
@@ -25,11 +35,20 @@ class UrdfError : public ModelError {
   using ModelError::ModelError;
 };
 
+/// The largest URDF file read, in bytes actually read (a device such as /dev/zero reports size 0):
+/// 256 MiB, room for some 300 000 verbosely written links.
+inline constexpr std::size_t kMaxUrdfBytes = std::size_t(256) << 20;
+
 struct UrdfOptions {
-  /// The link the chain ends at. Empty: the tree's only movable branch, followed past its last
-  /// movable joint down a single line of fixed joints (to a tool frame, say). A tree with more
-  /// than one movable branch needs a tip; the error lists the candidates.
+  /// The link the chain ends at. Empty: the only movable branch below the base, followed past
+  /// its last movable joint down a single line of fixed joints (to a tool frame, say). A tree with
+  /// more than one movable branch needs a tip; the error lists the candidates.
   std::string tip;
+  /// The link the chain starts at: its frame is B, where the accelerometer's mounting is given
+  /// (a mobile manipulator's torso, a humanoid's chest). Empty: the root link.
+  std::string base;
+  /// Refuse unphysical inertias, and floating or planar joints anywhere, in every link of the file.
+  bool strict = false;
 };
 
 /// Parses a URDF file into a ChainSpec. The tool point is the tip link's origin.

@@ -65,7 +65,7 @@ struct SimbodyPlant::Impl {
 SimbodyPlant::SimbodyPlant(const std::string& urdf_path, const BaseMotion& motion, const PlantOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& p = *impl_;
-  p.model.build(urdf_path, motion, options.tip, options.gravity);
+  p.model.build(urdf_path, motion, options, options.gravity);
   const int n = static_cast<int>(p.model.chain.size());
   p.viscous = orZeros(options.viscous, n, "viscous friction");
   p.coulomb = orZeros(options.coulomb, n, "Coulomb friction");

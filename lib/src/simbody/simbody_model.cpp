@@ -61,10 +61,35 @@ bool isMovable(const urdf::Joint& joint) {
          joint.type == urdf::Joint::PRISMATIC;
 }
 
-int movableJointsAbove(urdf::LinkConstSharedPtr link) {
-  int count = 0;
-  for (; link && link->parent_joint; link = link->getParent()) count += isMovable(*link->parent_joint) ? 1 : 0;
-  return count;
+// A joint axis as a unit vector, scaled first so that huge components do not overflow.
+SimTK::UnitVec3 unitAxis(const urdf::Vector3& axis) {
+  const double largest = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
+  return SimTK::UnitVec3(axis.x / largest, axis.y / largest, axis.z / largest);
+}
+
+// Where a movable joint off the chain sits: the caller's value, else a mimic's rule applied to
+// its master's position (masters off the chain only; a chain joint counts as 0), else 0.
+double foldedPosition(const urdf::ModelInterface& model, const std::string& name,
+                      const std::map<std::string, double>& folded, const std::set<std::string>& chain_joints) {
+  double multiplier = 1.0, offset = 0.0;
+  std::string current = name;
+  for (int hops = 0; hops < 64; ++hops) {
+    const auto given = folded.find(current);
+    if (given != folded.end()) return multiplier * given->second + offset;
+    const auto joint = model.joints_.find(current);
+    if (joint == model.joints_.end() || !joint->second->mimic || chain_joints.count(current)) break;
+    offset += multiplier * joint->second->mimic->offset;
+    multiplier *= joint->second->mimic->multiplier;
+    current = joint->second->mimic->joint_name;
+    if (chain_joints.count(current)) break;
+  }
+  return offset;
+}
+
+SimTK::Transform jointMotion(const urdf::Joint& joint, double position) {
+  const SimTK::UnitVec3 axis = unitAxis(joint.axis);
+  if (joint.type == urdf::Joint::PRISMATIC) return SimTK::Transform(position * SimTK::Vec3(axis));
+  return SimTK::Transform(SimTK::Rotation(position, axis), SimTK::Vec3(0));
 }
 
 }  // namespace
@@ -95,7 +120,15 @@ SimTK::MassProperties SimbodyModel::massProperties(const urdf::Link& link) const
   const SimTK::Transform frame = toSimTK(in.origin);
   const SimTK::Mat33 about_com_inertial(in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz);
   if (!about_com_inertial.isFinite()) fail("link '" + link.name + "' has a non-finite inertia");
-  const SimTK::Mat33 about_com = frame.R() * about_com_inertial * ~frame.R();
+  // The same repair as the loader's: Simbody refuses unphysical inertias outright.
+  Eigen::Matrix3d inertia;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) inertia(i, j) = about_com_inertial[i][j];
+  inertia = nearestPhysicalInertia(inertia);
+  SimTK::Mat33 repaired;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) repaired[i][j] = inertia(i, j);
+  const SimTK::Mat33 about_com = frame.R() * repaired * ~frame.R();
   try {
     const SimTK::Inertia about_origin = SimTK::Inertia(about_com).shiftFromMassCenter(frame.p(), in.mass);
     return SimTK::MassProperties(in.mass, frame.p(), about_origin);
@@ -104,85 +137,92 @@ SimTK::MassProperties SimbodyModel::massProperties(const urdf::Link& link) const
   }
 }
 
-// The movable joints the chain consists of, root to tip: those on the root-to-tip path.
-std::vector<std::string> SimbodyModel::chainJoints(const urdf::ModelInterface& model, const std::string& tip_name) const {
-  urdf::LinkConstSharedPtr tip;
-  if (!tip_name.empty()) {
-    tip = model.getLink(tip_name);
-    if (!tip) fail("it has no link named '" + tip_name + "' (asked for as the tip)");
-  } else {
-    int most = 0;
-    for (const auto& [name, joint] : model.joints_) {
-      if (!isMovable(*joint)) continue;
-      const auto child = model.getLink(joint->child_link_name);
-      if (movableJointsAbove(child) > most) most = movableJointsAbove(child), tip = child;
+// Below the base: the path links and everything hanging from those past the first movable
+// joint. Chain joints become Pin or Slider; fixed joints and the rest, Welds (movable joints at
+// their folded positions). The base's own links and side branches are the base: not added.
+void SimbodyModel::addBodies(const urdf::ModelInterface& model, const std::string& base_link,
+                             const std::vector<std::string>& path_links, const std::map<std::string, double>& folded) {
+  const std::set<std::string> chain_joints(names.begin(), names.end());
+  const std::set<std::string> on_path(path_links.begin(), path_links.end());
+  struct Pending {
+    urdf::LinkConstSharedPtr link;
+    SimTK::MobilizedBody parent;
+    bool in_base;  // still in the base's body: only the path continues
+  };
+  std::vector<Pending> stack{{model.getLink(base_link), base, true}};
+  while (!stack.empty()) {
+    Pending pending = stack.back();
+    stack.pop_back();
+    const urdf::Link& link = *pending.link;
+    for (std::size_t c = 0; c < link.child_links.size(); ++c) {
+      const urdf::LinkConstSharedPtr& child = link.child_links[c];
+      const urdf::Joint& joint = *link.child_joints[c];
+      if (pending.in_base && !on_path.count(child->name)) continue;
+      const SimTK::Body::Rigid body(massProperties(*child));
+      const SimTK::Transform origin = toSimTK(joint.parent_to_joint_origin_transform);
+      SimTK::MobilizedBody mobod;
+      const auto position = std::find(names.begin(), names.end(), joint.name);
+      if (position != names.end() && on_path.count(child->name)) {
+        const bool prismatic = joint.type == urdf::Joint::PRISMATIC;
+        // A Pin turns about z of its frames, a Slider moves along x: point that axis along the joint's.
+        const SimTK::Rotation align = prismatic ? SimTK::Rotation(unitAxis(joint.axis), SimTK::XAxis)
+                                                : SimTK::Rotation(unitAxis(joint.axis), SimTK::ZAxis);
+        const SimTK::Transform inboard = origin * SimTK::Transform(align), outboard(align);
+        if (prismatic)
+          mobod = SimTK::MobilizedBody::Slider(pending.parent, inboard, body, outboard);
+        else
+          mobod = SimTK::MobilizedBody::Pin(pending.parent, inboard, body, outboard);
+        const auto index = static_cast<std::size_t>(position - names.begin());
+        chain[index] = mobod;
+        slides[index] = prismatic;
+      } else {  // fixed (floating and planar too, at their origin), or movable off the chain
+        const SimTK::Transform placed =
+            isMovable(joint) ? origin * jointMotion(joint, foldedPosition(model, joint.name, folded, chain_joints)) : origin;
+        mobod = SimTK::MobilizedBody::Weld(pending.parent, placed, body, SimTK::Transform());
+      }
+      stack.push_back({child, mobod, pending.in_base && !isMovable(joint)});
     }
-    if (!tip) fail("it has no movable joint");
-  }
-  std::vector<std::string> path;
-  for (auto link = tip; link && link->parent_joint; link = link->getParent())
-    if (isMovable(*link->parent_joint)) path.push_back(link->parent_joint->name);
-  std::reverse(path.begin(), path.end());
-  if (tip_name.empty())
-    for (const auto& [name, joint] : model.joints_)
-      if (isMovable(*joint) && std::find(path.begin(), path.end(), name) == path.end())
-        fail("it has more than one movable branch; name the tip link");
-  if (path.empty()) fail("there is no movable joint between the root and the tip");
-  return path;
-}
-
-// Adds `link`'s children below `parent`, depth first; chain joints become Pin or Slider.
-void SimbodyModel::addChildren(const urdf::Link& link, SimTK::MobilizedBody& parent, const std::vector<std::string>& on_path) {
-  for (std::size_t c = 0; c < link.child_links.size(); ++c) {
-    const urdf::Link& child = *link.child_links[c];
-    const urdf::Joint& joint = *link.child_joints[c];
-    const SimTK::Body::Rigid body(massProperties(child));
-    const SimTK::Transform origin = toSimTK(joint.parent_to_joint_origin_transform);
-    SimTK::MobilizedBody mobod;
-    const auto position = std::find(on_path.begin(), on_path.end(), joint.name);
-    if (position != on_path.end()) {
-      const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
-      if (!axis.allFinite() || axis.norm() < 1e-12) fail("joint '" + joint.name + "' has a zero axis");
-      const bool prismatic = joint.type == urdf::Joint::PRISMATIC;
-      // A Pin turns about z of its frames, a Slider moves along x: point that axis along the joint's.
-      const SimTK::Rotation align = prismatic ? SimTK::Rotation(SimTK::UnitVec3(toSimTK(axis)), SimTK::XAxis)
-                                              : SimTK::Rotation(SimTK::UnitVec3(toSimTK(axis)), SimTK::ZAxis);
-      const SimTK::Transform inboard = origin * SimTK::Transform(align), outboard(align);
-      if (prismatic)
-        mobod = SimTK::MobilizedBody::Slider(parent, inboard, body, outboard);
-      else
-        mobod = SimTK::MobilizedBody::Pin(parent, inboard, body, outboard);
-      const auto index = static_cast<std::size_t>(position - on_path.begin());
-      chain[index] = mobod;
-      slides[index] = prismatic;
-    } else {  // fixed, or movable but off the chain: rigid at its zero position
-      mobod = SimTK::MobilizedBody::Weld(parent, origin, body, SimTK::Transform());
-    }
-    addChildren(child, mobod, on_path);
   }
 }
 
-void SimbodyModel::build(const std::string& urdf_path, const BaseMotion& base_motion, const std::string& tip, double g) {
+void SimbodyModel::build(const std::string& urdf_path, const BaseMotion& base_motion, const ChainChoice& choice, double g) {
   if (!std::isfinite(g) || g < 0) throw HarnessError("harness: gravity must be a finite, non-negative magnitude in m/s^2");
   gravity_magnitude = g;
   motion = base_motion;
   source = "'" + urdf_path + "'";
   urdf::ModelInterfaceSharedPtr model;
+  ChainSpec spec;
   try {
-    model = gravcomp::detail::parseUrdfQuietly(gravcomp::detail::readUrdfFile(urdf_path), source);
+    const std::string xml = gravcomp::detail::readUrdfFile(urdf_path);
+    UrdfOptions options;
+    options.base = choice.base;
+    options.tip = choice.tip;
+    options.strict = choice.strict;
+    spec = specFromUrdfString(xml, options, source);  // the one choice of base, tip and chain joints
+    model = gravcomp::detail::parseUrdfQuietly(xml, source);
   } catch (const UrdfError& e) {
     throw HarnessError(std::string("harness: ") + e.what());
   }
-  const urdf::LinkConstSharedPtr root = model->getRoot();
-  if (!root) fail("it has no root link");
-  for (const auto& [name, joint] : model->joints_)
-    if (joint->type == urdf::Joint::FLOATING || joint->type == urdf::Joint::PLANAR || joint->type == urdf::Joint::UNKNOWN)
-      fail("joint '" + name + "' is floating, planar or of unknown type; the harness needs a fixed-base chain");
+  for (const auto& [name, value] : choice.folded) {
+    const bool known = std::any_of(spec.folded.begin(), spec.folded.end(), [&](const FoldedJointSpec& f) { return f.name == name; });
+    if (!known) fail("'" + gravcomp::detail::printable(name) + "' is not a movable joint off the chain (folded joints: " + std::to_string(spec.folded.size()) + ")");
+    if (!std::isfinite(value)) fail("folded joint '" + name + "' has a non-finite position");
+  }
+  names.clear();
+  for (const JointSpec& joint : spec.joints) names.push_back(joint.name);
+  // The path from the base to the tip, by climbing urdfdom's parents from the tip (the loader
+  // has refused loops, so this ends at the base).
+  std::vector<std::string> path_links;
+  for (urdf::LinkConstSharedPtr link = model->getLink(spec.tip_name); link; link = link->getParent()) {
+    path_links.push_back(link->name);
+    if (link->name == spec.base_name) break;
+  }
   buildBase();
-  names = chainJoints(*model, tip);
   chain.assign(names.size(), SimTK::MobilizedBody());
   slides.assign(names.size(), false);
-  addChildren(*root, base, names);
+  addBodies(*model, spec.base_name, path_links, choice.folded);
+  for (std::size_t i = 0; i < chain.size(); ++i)
+    if (chain[i].isEmptyHandle()) fail("joint '" + names[i] + "' of the loader's chain was not found below the base");
   gravity = SimTK::Force::Gravity(forces, matter, SimTK::UnitVec3(0, 0, -1), gravity_magnitude);
 }
 

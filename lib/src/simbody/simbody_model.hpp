@@ -3,6 +3,7 @@
 // by this code straight from urdfdom. SimbodyArm (ground truth) and SimbodyPlant (dynamics)
 // both start from it. Include only from files compiled without NDEBUG (DESIGN §4).
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,8 +40,9 @@ struct SimbodyModel {
   std::vector<std::string> names;           ///< chain joint names
   double gravity_magnitude = 9.81;
 
-  /// Builds the base, the tree and gravity (not yet realized). Throws HarnessError.
-  void build(const std::string& urdf_path, const BaseMotion& base_motion, const std::string& tip, double gravity);
+  /// Builds the base, the chain with what hangs from it, and gravity (not yet realized). The
+  /// chain (base link, joints, tip) is the URDF loader's choice. Throws HarnessError.
+  void build(const std::string& urdf_path, const BaseMotion& base_motion, const ChainChoice& choice, double gravity);
 
   [[noreturn]] void fail(const std::string& what) const;
   /// The sensor readings and base state at the realized (Acceleration) state.
@@ -50,8 +52,8 @@ struct SimbodyModel {
  private:
   void buildBase();
   SimTK::MassProperties massProperties(const urdf::Link& link) const;
-  std::vector<std::string> chainJoints(const urdf::ModelInterface& model, const std::string& tip_name) const;
-  void addChildren(const urdf::Link& link, SimTK::MobilizedBody& parent, const std::vector<std::string>& on_path);
+  void addBodies(const urdf::ModelInterface& model, const std::string& base_link, const std::vector<std::string>& path_links,
+                 const std::map<std::string, double>& folded);
 };
 
 }  // namespace gravcomp::sim::detail

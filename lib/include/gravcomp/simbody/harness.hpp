@@ -3,10 +3,13 @@
 // on a base with a prescribed motion, as ground truth for libgravcomp.
 //
 // The multibody is built by this harness's own code straight from the URDF (urdfdom): Pin and
-// Slider mobilizers for the joints, Weld for fixed joints, each link's full mass properties. It
-// does not use libgravcomp's model, so the two are independent. Simbody's headers stay inside
+// Slider mobilizers for the joints, Weld for fixed joints and for movable joints off the chain
+// (at their folded positions), each link's full mass properties. It does not use libgravcomp's
+// model, so the two are independent; only the choice of chain (base, tip, which joints) comes
+// from the URDF loader, so the two always describe the same chain. Simbody's headers stay inside
 // the .cpp files (Debian's Simbody is built without NDEBUG; see DESIGN §4).
 
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -25,8 +28,17 @@ class HarnessError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct HarnessOptions {
-  std::string tip;           ///< the chain's end link; empty: the only movable branch (as gravcomp::urdf)
+/// Which chain of the URDF: chosen by gravcomp::urdf's loader with these options.
+struct ChainChoice {
+  std::string tip;           ///< the chain's end link; empty: the only movable branch (UrdfOptions::tip)
+  std::string base;          ///< the base link B; empty: the root (UrdfOptions::base)
+  bool strict = false;       ///< UrdfOptions::strict
+  /// Positions (rad, m) of movable joints off the chain; the others sit at 0 and mimic joints
+  /// follow their masters, as in gravcomp::Chain. A name that is not such a joint is an error.
+  std::map<std::string, double> folded;
+};
+
+struct HarnessOptions : ChainChoice {
   double gravity = 9.81;     ///< m/s^2, along Ground's -z
 };
 
@@ -54,7 +66,8 @@ struct BaseState {
 
 class SimbodyArm {
  public:
-  /// Throws HarnessError (bad URDF, unsupported joint, non-physical mass or inertia, bad gravity).
+  /// Throws HarnessError (bad URDF, unsupported joint, negative or non-finite mass, bad gravity).
+  /// An unphysical rotational inertia gets gravcomp::nearestPhysicalInertia(), as the loader's.
   SimbodyArm(const std::string& urdf_path, const BaseMotion& motion, const HarnessOptions& options = {});
   ~SimbodyArm();
   SimbodyArm(SimbodyArm&&) noexcept;

@@ -18,8 +18,7 @@
 
 namespace gravcomp::sim {
 
-struct PlantOptions {
-  std::string tip;               ///< as HarnessOptions
+struct PlantOptions : ChainChoice {
   double gravity = 9.81;         ///< m/s^2 along Ground's -z
   Eigen::MatrixXd transmission;  ///< T (motors x joints): rotor angle m = T q; empty: no rotors
   Eigen::VectorXd rotor_inertia; ///< kg m^2 per motor, about its axis
