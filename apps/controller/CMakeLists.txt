@@ -5,7 +5,7 @@ target_link_libraries(gravcomp_controller_core PUBLIC gravcomp::gravcomp gravcom
 target_compile_options(gravcomp_controller_core PRIVATE -Wall -Wextra)
 
 add_executable(gravcomp-controller main.cpp controller_options.cpp)
-target_link_libraries(gravcomp-controller PRIVATE gravcomp_controller_core gravcomp::urdf gravcomp::lcm_common gravcomp_cli_args Threads::Threads)
+target_link_libraries(gravcomp-controller PRIVATE gravcomp_controller_core gravcomp::urdf gravcomp::lcm_common gravcomp_cli Threads::Threads)
 target_compile_definitions(gravcomp-controller PRIVATE GRAVCOMP_DEFAULT_URDF="${PROJECT_SOURCE_DIR}/urdf/raven_left.urdf")
 target_compile_options(gravcomp-controller PRIVATE -Wall -Wextra)
 install(TARGETS gravcomp-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,11 +4,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "arguments.hpp"
+#include "command_line.hpp"
 #include "gravcomp/raven.hpp"
 #include "gravcomp/sensor.hpp"
 #include "gravcomp/urdf.hpp"
 #include "lcm_common.hpp"
+#include "urdf_arguments.hpp"
 
 #ifndef GRAVCOMP_DEFAULT_URDF
 #define GRAVCOMP_DEFAULT_URDF "urdf/raven_left.urdf"
@@ -16,12 +17,12 @@
 
 namespace gravcomp::controller {
 namespace {
-using eval::parseNumbers;
-using eval::UsageError;
-using Options = std::map<std::string, std::string>;
+using cli::parseNumbers;
+using cli::UsageError;
+using Options = cli::CommandLine;
 
 const char* kUsage =
-    "usage: gravcomp-controller [--urdf FILE] [--tip LINK] [--lcm-url URL] [--mode pd|pd+sg|pd+dg|dg|pd+exact]\n"
+    "usage: gravcomp-controller [--urdf FILE] [--tip LINK] [--base LINK] [--strict] [--lcm-url URL] [--mode pd|pd+sg|pd+dg|dg|pd+exact]\n"
     "  gains:   [--kp v,...] [--kd v,...]  joint space, n (diagonal) or n*n values; RAVEN default: the\n"
     "           software's motor-space gains KP 0.3,0.3,0.15 KD 0.008,0.008,0.012 through the transmission\n"
     "           [--gains FILE]  lines 'kp v ...' and 'kd v ...'\n"
@@ -44,7 +45,7 @@ Eigen::Vector3d vector3(const Options& o, const std::string& name, const Eigen::
 }
 
 double positive(const Options& o, const std::string& name, double fallback, bool allow_zero = false) {
-  return eval::numberOption(o, name, fallback, !allow_zero);
+  return cli::numberOption(o, name, fallback, !allow_zero);
 }
 
 std::vector<std::string> readLines(const std::string& path) {
@@ -77,19 +78,19 @@ std::string spacesToCommas(std::string text) {
 const char* controllerUsage() { return kUsage; }
 
 ControllerOptions parseControllerOptions(int argc, char** argv) {
-  const Options o = eval::parseOptions(argc, argv,
-      {"urdf", "tip", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
+  const Options o = cli::parseOptions(argc, argv,
+      {"urdf", "tip", "base", "strict", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
        "waypoints", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
-       "max-torque", "gap-limit", "duration", "settle", "help"});
+       "max-torque", "gap-limit", "duration", "settle", "help"},
+      cli::kUrdfFlags);
   ControllerOptions out;
   if (o.count("help")) {
     out.help = true;
     return out;
   }
   out.lcm_url = o.count("lcm-url") ? o.at("lcm-url") : apps::DEFAULT_LCM_URL;
-  UrdfOptions urdf;
-  if (o.count("tip")) urdf.tip = o.at("tip");
-  out.chain = std::make_shared<Chain<double, Dynamic>>(loadUrdf<double, Dynamic>(o.count("urdf") ? o.at("urdf") : GRAVCOMP_DEFAULT_URDF, urdf));
+  out.chain = std::make_shared<Chain<double, Dynamic>>(
+      loadUrdf<double, Dynamic>(o.count("urdf") ? o.at("urdf") : GRAVCOMP_DEFAULT_URDF, cli::urdfOptions(o)));
   const auto& chain = *out.chain;
   const int n = chain.size();
   const bool raven = n == 3 && chain.baseName().rfind("raven_", 0) == 0;

@@ -21,7 +21,7 @@ struct ControllerOptions {
   double settle = 0.0;      ///< s of plant time before the summary's metrics start
 };
 
-/// Throws gravcomp::eval::UsageError or std::runtime_error with a one-line message.
+/// Throws gravcomp::cli::UsageError or std::runtime_error with a one-line message.
 ControllerOptions parseControllerOptions(int argc, char** argv);
 const char* controllerUsage();
 

@@ -19,7 +19,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include "arguments.hpp"
+#include "command_line.hpp"
 #include "channels.hpp"
 #include "controller_options.hpp"
 #include "latest_value.hpp"
@@ -194,7 +194,7 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return run(argc, argv);
-  } catch (const gravcomp::eval::UsageError& e) {
+  } catch (const gravcomp::cli::UsageError& e) {
     std::cerr << "gravcomp-controller: " << e.what() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "gravcomp-controller: " << e.what() << "\n";

@@ -18,7 +18,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include "arguments.hpp"
+#include "command_line.hpp"
 #include "channels.hpp"
 #include "gravcomp/simbody/harness.hpp"
 #include "gravcomp/simbody/plant.hpp"
@@ -88,13 +88,13 @@ int run(int argc, char** argv) {
   }
   sim::SimbodyPlant robot(o.urdf, o.motion, o.plant);
   sim::HarnessOptions truth_options;
-  truth_options.tip = o.plant.tip;
+  static_cast<sim::ChainChoice&>(truth_options) = o.plant;  // the same chain as the plant's
   truth_options.gravity = o.plant.gravity;
   sim::SimbodyArm truth(o.urdf, o.motion, truth_options);
   const int n = robot.jointCount();
   if (n > gravcomp_lcm::lcmt_joint_state::MAX_JOINTS) throw std::runtime_error("more joints than the messages carry");
   if (o.q0.size() == 0) o.q0 = o.raven ? Eigen::VectorXd(raven::home()) : o.zero_pose;
-  if (o.q0.size() != n) throw eval::UsageError("--q0 needs " + std::to_string(n) + " values");
+  if (o.q0.size() != n) throw cli::UsageError("--q0 needs " + std::to_string(n) + " values");
   robot.reset(0.0, o.q0, Eigen::VectorXd::Zero(n));
 
   auto lcm = apps::openLcm(o.lcm_url);

@@ -1,19 +1,20 @@
 #include "plant_options.hpp"
 
-#include "arguments.hpp"
+#include "command_line.hpp"
 #include "gravcomp/raven.hpp"
 #include "gravcomp/sensor.hpp"
 #include "gravcomp/urdf.hpp"
 #include "lcm_common.hpp"
+#include "urdf_arguments.hpp"
 
 namespace gravcomp::plant {
 namespace {
-using eval::parseNumbers;
-using eval::UsageError;
-using Options = std::map<std::string, std::string>;
+using cli::parseNumbers;
+using cli::UsageError;
+using Options = cli::CommandLine;
 
 const char* kUsage =
-    "usage: gravcomp-plant [--urdf FILE] [--tip LINK] [--lcm-url URL] [--realtime | --lockstep]\n"
+    "usage: gravcomp-plant [--urdf FILE] [--tip LINK] [--base LINK] [--strict] [--lcm-url URL] [--realtime | --lockstep]\n"
     "       [--motion 'SPEC; SPEC...'] [--scenario FILE]   base motions (see base_motion.hpp), default still\n"
     "       [--duration S] [--rate HZ] [--accel-rate HZ] [--accel-noise M/S2] [--accel-range M/S2]\n"
     "       [--gyro-noise RAD/S] [--truth-rate HZ] [--sensor-pos x,y,z] [--sensor-rpy r,p,y] [--seed N]\n"
@@ -23,7 +24,7 @@ const char* kUsage =
     "       [--command-timeout S] (simulated time a command stays valid, default 0.02; then zero torque)\n";
 
 double number(const Options& o, const std::string& name, double fallback, bool positive_only) {
-  return eval::numberOption(o, name, fallback, positive_only);
+  return cli::numberOption(o, name, fallback, positive_only);
 }
 
 Eigen::VectorXd list(const Options& o, const std::string& name) {
@@ -48,11 +49,11 @@ std::vector<std::string> splitSpecs(const std::string& text) {
 const char* plantUsage() { return kUsage; }
 
 PlantAppOptions parsePlantOptions(int argc, char** argv) {
-  const Options o = eval::parseOptions(argc, argv,
-      {"urdf", "tip", "lcm-url", "realtime", "lockstep", "motion", "scenario", "duration", "rate", "accel-rate",
+  const Options o = cli::parseOptions(argc, argv,
+      {"urdf", "tip", "base", "strict", "lcm-url", "realtime", "lockstep", "motion", "scenario", "duration", "rate", "accel-rate",
        "accel-noise", "accel-range", "gyro-noise", "truth-rate", "sensor-pos", "sensor-rpy", "seed", "rotor-inertia",
        "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "help"},
-      {"realtime", "lockstep", "no-rotors"});
+      {"realtime", "lockstep", "no-rotors", "strict"});
   PlantAppOptions out;
   if (o.count("help")) {
     out.help = true;
@@ -82,15 +83,16 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
     const auto v = parseNumbers("sensor-rpy", o.at("sensor-rpy"), 3);
     out.sensor.rotation = rotationFromRpy(v[0], v[1], v[2]);
   }
-  if (o.count("tip")) out.plant.tip = o.at("tip");
+  const UrdfOptions urdf_options = cli::urdfOptions(o);
+  out.plant.tip = urdf_options.tip;
+  out.plant.base = urdf_options.base;
+  out.plant.strict = urdf_options.strict;
   out.plant.viscous = list(o, "viscous");
   out.plant.coulomb = list(o, "coulomb");
   out.plant.max_torque = list(o, "max-torque");
   out.plant.accuracy = number(o, "accuracy", 1e-6, true);
   out.q0 = list(o, "q0");
   // The same rule as the controller's: a RAVEN arm is a 3-joint chain whose root is raven_*.
-  UrdfOptions urdf_options;
-  urdf_options.tip = out.plant.tip;
   const ChainSpec spec = specFromUrdfFile(out.urdf, urdf_options);
   const Chain<double, Dynamic> chain(spec);
   out.raven = chain.size() == 3 && chain.baseName().rfind("raven_", 0) == 0;

@@ -1,6 +1,6 @@
 add_executable(gravcomp-validate main.cpp sweep.cpp)
 
-target_link_libraries(gravcomp-validate PRIVATE gravcomp::gravcomp gravcomp::urdf gravcomp::simbody gravcomp_cli_args)
+target_link_libraries(gravcomp-validate PRIVATE gravcomp::gravcomp gravcomp::urdf gravcomp::simbody gravcomp_cli)
 target_compile_definitions(gravcomp-validate PRIVATE GRAVCOMP_DEFAULT_URDF="${PROJECT_SOURCE_DIR}/urdf/raven_left.urdf")
 target_compile_options(gravcomp-validate PRIVATE -Wall -Wextra)
 install(TARGETS gravcomp-validate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

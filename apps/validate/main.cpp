@@ -2,7 +2,7 @@
 // motions and compares static gravity (SG), dynamic gravity (DG) and the exact rotating-base term
 // with Simbody's hold torque for the same URDF.
 //
-//   gravcomp-validate [--urdf FILE] [--tip LINK] [--poses N] [--seed S]
+//   gravcomp-validate [--urdf FILE] [--tip LINK] [--base LINK] [--strict] [--folded NAME=VALUE,...] [--poses N] [--seed S]
 //                     [--sensor-pos x,y,z] [--sensor-rpy r,p,y] [--motion SPEC] [--scenario FILE]
 
 #include <cmath>
@@ -10,20 +10,22 @@
 #include <fstream>
 #include <iostream>
 
-#include "arguments.hpp"
+#include "command_line.hpp"
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/urdf.hpp"
 #include "sweep.hpp"
+#include "urdf_arguments.hpp"
 
 namespace {
 
-using gravcomp::eval::UsageError;
+using gravcomp::cli::UsageError;
 using gravcomp::validation::Errors;
 
 constexpr double kExact = 1e-9;  // DESIGN §2: agreement to 1e-9 relative
 
 const char* kUsage =
-    "usage: gravcomp-validate [--urdf FILE] [--tip LINK] [--poses N] [--seed S]\n"
+    "usage: gravcomp-validate [--urdf FILE] [--tip LINK] [--base LINK] [--strict] [--folded NAME=VALUE,...]\n"
+    "                         [--poses N] [--seed S]\n"
     "                         [--sensor-pos x,y,z] [--sensor-rpy r,p,y] [--motion SPEC] [--scenario FILE]\n"
     "Compares SG, DG and the exact rotating-base term with Simbody's hold torque (default: RAVEN II left arm).\n"
     "--motion / --scenario add your own base motion to the table (syntax: see base_motion.hpp).\n";
@@ -48,16 +50,16 @@ std::string percent(double share) {
   return text;
 }
 
-Eigen::Vector3d vectorOption(const std::map<std::string, std::string>& options, const std::string& name,
+Eigen::Vector3d vectorOption(const gravcomp::cli::CommandLine& options, const std::string& name,
                              const Eigen::Vector3d& fallback) {
   if (!options.count(name)) return fallback;
-  const auto v = gravcomp::eval::parseNumbers(name, options.at(name), 3);
+  const auto v = gravcomp::cli::parseNumbers(name, options.at(name), 3);
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
-int positiveInt(const std::map<std::string, std::string>& options, const std::string& name, int fallback) {
+int positiveInt(const gravcomp::cli::CommandLine& options, const std::string& name, int fallback) {
   if (!options.count(name)) return fallback;
-  const double v = gravcomp::eval::parseNumbers(name, options.at(name), 1)[0];
+  const double v = gravcomp::cli::parseNumbers(name, options.at(name), 1)[0];
   if (v < 1 || v > 100000 || v != std::floor(v)) throw UsageError("--" + name + " must be a whole number from 1 to 100000");
   return static_cast<int>(v);
 }
@@ -144,17 +146,23 @@ void ravenTiltTable(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, con
 }
 
 int run(int argc, char** argv) {
-  const auto options = gravcomp::eval::parseOptions(
-      argc, argv, {"urdf", "tip", "poses", "seed", "sensor-pos", "sensor-rpy", "motion", "scenario", "help"});
+  const auto options = gravcomp::cli::parseOptions(
+      argc, argv,
+      {"urdf", "tip", "base", "strict", "folded", "poses", "seed", "sensor-pos", "sensor-rpy", "motion", "scenario", "help"},
+      gravcomp::cli::kUrdfFlags, {"folded"});
   if (options.count("help")) {
     std::cout << kUsage;
     return 0;
   }
   const std::string urdf = options.count("urdf") ? options.at("urdf") : GRAVCOMP_DEFAULT_URDF;
-  gravcomp::UrdfOptions urdf_options;
-  gravcomp::sim::HarnessOptions harness;
-  if (options.count("tip")) urdf_options.tip = harness.tip = options.at("tip");
-  const auto chain = gravcomp::loadUrdf<double, gravcomp::Dynamic>(urdf, urdf_options);
+  const gravcomp::UrdfOptions urdf_options = gravcomp::cli::urdfOptions(options);
+  gravcomp::sim::HarnessOptions harness;  // the harness asks the loader for the same chain
+  harness.tip = urdf_options.tip;
+  harness.base = urdf_options.base;
+  harness.strict = urdf_options.strict;
+  harness.folded = gravcomp::cli::foldedPositions(options);
+  auto chain = gravcomp::loadUrdf<double, gravcomp::Dynamic>(urdf, urdf_options);
+  gravcomp::cli::applyFoldedPositions(chain, harness.folded);
 
   gravcomp::validation::Sweep sweep;
   sweep.poses = gravcomp::validation::randomPoses(chain, positiveInt(options, "poses", 12),
@@ -167,9 +175,6 @@ int run(int argc, char** argv) {
   if (options.count("motion")) motions.push_back({options.at("motion"), gravcomp::sim::parseMotion(options.at("motion"))});
   if (options.count("scenario"))
     motions.push_back({"scenario " + options.at("scenario"), gravcomp::sim::loadScenario(options.at("scenario"))});
-
-  gravcomp::sim::SimbodyArm names_check(urdf, gravcomp::sim::BaseMotion{}, harness);
-  if (names_check.jointNames() != chain.jointNames()) throw UsageError("gravcomp and the harness chose different chains");
 
   std::printf("# gravcomp-validate: %s (%d joints", urdf.c_str(), chain.size());
   for (const auto& name : chain.jointNames()) std::printf(" %s", name.c_str());

@@ -113,7 +113,7 @@ class ChainBuilder {
     }
     foldPending(spec);
     resolveMimics(spec);
-    spec.warnings.insert(spec.warnings.begin(), warnings_.begin(), warnings_.end());
+    for (const std::string& warning : warnings_) spec.warnings.push_back(printable(warning));
     try {
       validate(spec);
     } catch (const ModelError& e) {
@@ -124,7 +124,7 @@ class ChainBuilder {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw UrdfError(detail::printable("URDF " + source_ + ": " + what));
+    throw UrdfError(printable("URDF " + source_ + ": " + what));
   }
 
   // Strict mode: what the loader refused before it learnt to repair: every link's mass and
@@ -377,7 +377,7 @@ class ChainBuilder {
 
 ChainSpec specFromUrdfString(const std::string& xml, const UrdfOptions& options, const std::string& source) {
   if (xml.size() > kMaxUrdfBytes)
-    throw UrdfError(detail::printable("URDF " + source + " is larger than " + std::to_string(kMaxUrdfBytes >> 20) + " MiB: not read"));
+    throw UrdfError(printable("URDF " + source + " is larger than " + std::to_string(kMaxUrdfBytes >> 20) + " MiB: not read"));
   const urdf::ModelInterfaceSharedPtr model = detail::parseUrdfQuietly(xml, source);
   return ChainBuilder(*model, source, options).build();
 }

@@ -33,22 +33,6 @@ std::string oneLine(std::string text) {
 
 }  // namespace
 
-std::string printable(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\n') out += "\\n";
-    else if (c == '\t') out += "\\t";
-    else if (byte < 0x20 || byte == 0x7f) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out += hex[byte >> 4];
-      out += hex[byte & 15];
-    } else out += c;
-  }
-  return out;
-}
 
 urdf::ModelInterfaceSharedPtr parseUrdfQuietly(const std::string& xml, const std::string& source) {
   CapturingOutput capture;
@@ -91,3 +75,24 @@ std::string readUrdfFile(const std::string& path) {
 }
 
 }  // namespace gravcomp::detail
+
+namespace gravcomp {
+
+std::string printable(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (byte < 0x20 || byte == 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[byte >> 4];
+      out += hex[byte & 15];
+    } else out += c;
+  }
+  return out;
+}
+
+}  // namespace gravcomp

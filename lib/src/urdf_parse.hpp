@@ -16,7 +16,5 @@ urdf::ModelInterfaceSharedPtr parseUrdfQuietly(const std::string& xml, const std
 /// or is larger than kMaxUrdfBytes (counted as read).
 std::string readUrdfFile(const std::string& path);
 
-/// `text` with control characters written as \n, \t or \xNN, so a message stays one line.
-std::string printable(const std::string& text);
 
 }  // namespace gravcomp::detail

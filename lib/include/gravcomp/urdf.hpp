@@ -57,6 +57,10 @@ ChainSpec specFromUrdfFile(const std::string& path, const UrdfOptions& options =
 ChainSpec specFromUrdfString(const std::string& xml, const UrdfOptions& options = {},
                              const std::string& source = "<string>");
 
+/// `text` with control characters written as \n, \t or \xNN: URDF names in a message or a
+/// report stay on one line. The loader's errors and warnings are already written this way.
+std::string printable(const std::string& text);
+
 /// Loads a chain; for a fixed N a URDF with another joint count fails with both counts named.
 template <typename Scalar, int N>
 Chain<Scalar, N> loadUrdf(const std::string& path, const UrdfOptions& options = {}) {

@@ -205,7 +205,7 @@ void SimbodyModel::build(const std::string& urdf_path, const BaseMotion& base_mo
   }
   for (const auto& [name, value] : choice.folded) {
     const bool known = std::any_of(spec.folded.begin(), spec.folded.end(), [&](const FoldedJointSpec& f) { return f.name == name; });
-    if (!known) fail("'" + gravcomp::detail::printable(name) + "' is not a movable joint off the chain (folded joints: " + std::to_string(spec.folded.size()) + ")");
+    if (!known) fail("'" + gravcomp::printable(name) + "' is not a movable joint off the chain (folded joints: " + std::to_string(spec.folded.size()) + ")");
     if (!std::isfinite(value)) fail("folded joint '" + name + "' has a non-finite position");
   }
   names.clear();

@@ -1,0 +1,46 @@
+#pragma once
+// Command-line parsing shared by the apps: "--name value" or "--name=value", strict numbers.
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gravcomp::cli {
+
+/// A bad command line; the message is one line for stderr.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The options given, by name (without "--"); a repeatable option keeps every value in order.
+class CommandLine {
+ public:
+  /// How many times `name` was given (0 or 1 unless it is repeatable).
+  std::size_t count(const std::string& name) const;
+  /// The value of an option given once (the first, for a repeatable one). Throws UsageError when absent.
+  const std::string& at(const std::string& name) const;
+  /// Every value of `name`, in order; empty when absent.
+  const std::vector<std::string>& all(const std::string& name) const;
+
+  void add(const std::string& name, const std::string& value) { values_[name].push_back(value); }
+
+ private:
+  std::map<std::string, std::vector<std::string>> values_;
+};
+
+/// Parses argv. Throws UsageError on a stray word, an unknown option, a missing value, or an
+/// option given twice that is not in `repeatable`. Options in `flags` (and "help") take no value.
+CommandLine parseOptions(int argc, char** argv, const std::vector<std::string>& known,
+                         const std::vector<std::string>& flags = {}, const std::vector<std::string>& repeatable = {});
+
+/// A comma-separated list of finite numbers; `count` > 0 demands exactly that many. Denormals
+/// such as 1e-320 are finite numbers; values beyond the double range are not.
+std::vector<double> parseNumbers(const std::string& option, const std::string& text, std::size_t count = 0);
+
+/// A single number option: `fallback` when absent; UsageError when negative, or zero and
+/// `positive` is asked for.
+double numberOption(const CommandLine& options, const std::string& name, double fallback, bool positive);
+
+}  // namespace gravcomp::cli
