@@ -281,7 +281,7 @@ class ChainBuilder {
       int below = 0;
       for (const PendingFold& fold : pending_) below += fold.joint->name != joint && isBelowJoint(fold, joint) ? 1 : 0;
       warnings_.push_back("joint '" + joint + "' is off the chain" +
-                          (below ? " (with " + std::to_string(below) + " movable joints below it)" : std::string()) +
+                          (below ? " (with " + std::to_string(below) + (below == 1 ? " movable joint" : " movable joints") + " below it)" : std::string()) +
                           ": folded as a rigid body hanging from link '" + link +
                           "' at position 0; move it with Chain::setFoldedJoint (gravcomp-eval --folded)");
     }

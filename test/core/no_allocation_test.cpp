@@ -204,7 +204,25 @@ void perTickPathIsAllocationFree(int n, std::uint64_t seed, const char* what) {
   using Vec3 = gravcomp::Vector3<Scalar>;
   using Isometry = typename Chain<Scalar, N>::Isometry;
   gravcomp_test::RandomChainGenerator random(seed);
-  const gravcomp::ChainSpec spec = random.chain(n);
+  gravcomp::ChainSpec spec = random.chain(n);
+  // Folded joints (the other arm, a gripper finger and its mimic), with names too long for the
+  // small-string buffer: looking them up by name must not build a std::string.
+  gravcomp::FoldedJointSpec folded;
+  folded.name = "other_arm_shoulder_joint";
+  folded.chain_link = n - 1;
+  folded.position = Eigen::Vector3d(0.1, 0.2, 0.0);
+  folded.link.mass = 1.5;
+  folded.link.com = Eigen::Vector3d(0.2, 0.0, 0.0);
+  folded.link.inertia = Eigen::Matrix3d::Identity() * 0.01;
+  spec.folded.push_back(folded);
+  folded.name = "other_arm_finger_joint_left";
+  folded.type = gravcomp::JointType::Prismatic;
+  folded.parent = 0;
+  spec.folded.push_back(folded);
+  folded.name = "other_arm_finger_joint_right";
+  folded.mimic_of = 1;
+  folded.multiplier = -1.0;
+  spec.folded.push_back(folded);
 
   // Set-up: may allocate.
   Chain<Scalar, N> chain(spec);
@@ -237,7 +255,13 @@ void perTickPathIsAllocationFree(int n, std::uint64_t seed, const char* what) {
     failures += gravcomp::toolJacobian(chain, ws, jacobian) != Status::Ok;
     failures += transmission.motorTorques(tau, tau_motor) != Status::Ok;
     failures += chain.setPayload(n - 1, Scalar(0.1) * Scalar(tick % 7), payload_com) != Status::Ok;
+    failures += chain.setFoldedJoint("other_arm_shoulder_joint", Scalar(1e-3) * Scalar(tick)) != Status::Ok;
+    failures += chain.setFoldedJoint(1, Scalar(1e-4) * Scalar(tick % 40)) != Status::Ok;
     if (tick % 50 == 0) {
+      expected_failures += 3;
+      failures += chain.setFoldedJoint("no_such_folded_joint_name", Scalar(0)) != Status::Ok;
+      failures += chain.setFoldedJoint(2, Scalar(0)) != Status::Ok;  // a mimic: its master sets it
+      failures += chain.setFoldedJoint(0, std::numeric_limits<Scalar>::quiet_NaN()) != Status::Ok;
       failures += chain.clearPayload(0) != Status::Ok;
       expected_failures += 3;  // the error paths must not allocate either
       failures += gravcomp::compensation(chain, ws, q_bad, g, tau) != Status::Ok;

@@ -212,12 +212,11 @@ Status Chain<Scalar, N>::setFoldedJoint(int index, Scalar value) noexcept {
   if (!std::isfinite(value)) return Status::BadValue;
   FoldedBody& master = folded_[static_cast<std::size_t>(index)];
   master.value = value;
-  refreshLink(master.chain_link);
-  for (FoldedBody& follower : folded_) {
-    if (follower.mimic_of != index) continue;
-    follower.value = follower.multiplier * value + follower.offset;
-    if (follower.chain_link != master.chain_link) refreshLink(follower.chain_link);
-  }
+  for (FoldedBody& follower : folded_)
+    if (follower.mimic_of == index) follower.value = follower.multiplier * value + follower.offset;
+  refreshLink(master.chain_link);  // after the followers moved: they may hang from the same link
+  for (const FoldedBody& follower : folded_)
+    if (follower.mimic_of == index && follower.chain_link != master.chain_link) refreshLink(follower.chain_link);
   return Status::Ok;
 }
 
