@@ -14,3 +14,12 @@ target_compile_definitions(test_apps_e2e PRIVATE
   LCM_LOGGER_EXE="${LCM_LOGGER_EXECUTABLE}")
 add_dependencies(test_apps_e2e gravcomp-hub gravcomp-plant gravcomp-controller gravcomp-log)
 target_compile_options(test_tick_allocation PRIVATE -Wno-mismatched-new-delete)
+
+# Every tool that reads a URDF, as processes.
+gravcomp_add_test(test_urdf_tools SOURCES urdf_tools_test.cpp LIBS)
+target_compile_definitions(test_urdf_tools PRIVATE
+  GRAVCOMP_EVAL_EXE="$<TARGET_FILE:gravcomp-eval>"
+  GRAVCOMP_VALIDATE_EXE="$<TARGET_FILE:gravcomp-validate>"
+  GRAVCOMP_PLANT_EXE="$<TARGET_FILE:gravcomp-plant>"
+  GRAVCOMP_CONTROLLER_EXE="$<TARGET_FILE:gravcomp-controller>")
+add_dependencies(test_urdf_tools gravcomp-eval gravcomp-validate gravcomp-plant gravcomp-controller)

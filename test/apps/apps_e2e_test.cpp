@@ -265,3 +265,33 @@ TEST(AppsEndToEnd, ARepeatedStateGetsTheSameAnswerAgain) {
   EXPECT_EQ(s.ticks, 3) << s.line;  // the repeat was answered, not recomputed
 }
 }  // namespace
+
+namespace {
+// --base and --tip on both apps: the mobile manipulator's arm on its wheeled base (a floating
+// odometry joint above it, wheels, head and fingers beside or off the chain), held on a tilted
+// base. PD alone sags under the 20 kg torso and arm; PD+DG holds exactly.
+Summary mobileManipulatorError(const std::string& mode) {
+  const std::string urdf = GRAVCOMP_SOURCE_DIR "/test/urdf/robots/mobile_manipulator.urdf";
+  const std::vector<std::string> chain = {"--urdf", urdf, "--base", "base_link", "--tip", "tool_frame"};
+  auto hub = startHub();
+  EXPECT_GT(hub.port, 0);
+  std::vector<std::string> controller_args = chain;
+  controller_args.insert(controller_args.end(), {"--mode", mode, "--settle", "1"});
+  auto controller = startController(hub.url(), controller_args);
+  std::vector<std::string> plant_args = chain;
+  plant_args.insert(plant_args.end(), {"--motion", "tilt axis=y deg=15", "--duration", "1.6", "--rotor-inertia",
+                                       "0.05,0.05,0.05,0.05,0.05,0.05,0.05"});
+  EXPECT_EQ(runPlant(hub.url(), plant_args), 0);
+  controller->signalAndWait(SIGINT, 10000);
+  return parseSummary(controller->readAll(5000));
+}
+
+TEST(AppsEndToEnd, AChosenBaseWorksAcrossPlantAndController) {
+  const Summary dg = mobileManipulatorError("pd+dg");
+  const Summary pd = mobileManipulatorError("pd");
+  ASSERT_GE(dg.error, 0) << "no summary";
+  ASSERT_GE(pd.error, 0) << "no summary";
+  EXPECT_LT(dg.error, 1e-6) << dg.line;
+  EXPECT_GT(pd.error, 1e-3) << pd.line;
+}
+}  // namespace

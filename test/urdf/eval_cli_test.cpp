@@ -403,3 +403,68 @@ TEST(EvalCli, TipOption) {
 }
 
 }  // namespace
+
+namespace {
+const std::string kMobile = std::string(GRAVCOMP_SOURCE_DIR) + "/test/urdf/robots/mobile_manipulator.urdf";
+const std::string kDualArm = std::string(GRAVCOMP_SOURCE_DIR) + "/test/urdf/robots/dual_arm_torso.urdf";
+
+TEST(EvalCli, BaseTipAndFoldedJoints) {
+  const std::vector<std::string> chain = {"--urdf", kDualArm, "--base", "pedestal", "--tip", "right_hand"};
+  const auto with = [&](std::vector<std::string> more) {
+    std::vector<std::string> args = chain;
+    args.insert(args.end(), more.begin(), more.end());
+    return run(args);
+  };
+  const std::vector<std::string> pose = {"--q", "0.2,0.3,-0.4,0.5,0.1,-0.2,0.3,0.1", "--gravity", "1,-2,-9.5"};
+  std::vector<std::string> args = pose;
+  const Result hanging = with(args);
+  ASSERT_TRUE(succeeded(hanging, /*stderr_empty=*/false)) << describe(hanging);  // warns about the folded arm and head
+  EXPECT_EQ(jsonStrings(hanging.out, "joints").front(), "waist_joint");
+  EXPECT_EQ(jsonStrings(hanging.out, "joints").size(), 8u);
+  // --folded moves the other arm (repeatable; the two forms agree), which changes the waist's load.
+  args.insert(args.end(), {"--folded", "left_arm_2_joint=1.2,left_arm_4_joint=-0.6"});
+  const Result one = with(args);
+  args = pose;
+  args.insert(args.end(), {"--folded", "left_arm_2_joint=1.2", "--folded=left_arm_4_joint=-0.6"});
+  const Result two = with(args);
+  ASSERT_TRUE(succeeded(one, false)) << describe(one);
+  ASSERT_TRUE(succeeded(two, false)) << describe(two);
+  EXPECT_EQ(tauOf(one), tauOf(two));
+  EXPECT_GT(std::abs(tauOf(one)[0] - tauOf(hanging)[0]), 0.1);
+  // Names that are not folded joints, a mimic, a name given twice, a bad value: one line, exit 2.
+  for (const std::string bad : {"right_arm_2_joint=0.1", "nobody=1", "left_arm_2_joint=1,left_arm_2_joint=2", "left_arm_2_joint=x",
+                                "left_arm_2_joint"}) {
+    args = pose;
+    args.insert(args.end(), {"--folded", bad});
+    EXPECT_TRUE(failedWithOneLine(with(args))) << bad;
+  }
+  // --q is still given once only.
+  args = pose;
+  args.insert(args.end(), {"--q", "0,0,0,0,0,0,0,0"});
+  EXPECT_TRUE(contains(with(args).err, "given twice"));
+}
+
+TEST(EvalCli, DescribeSaysWhatWasRead) {
+  const Result r = run({"--urdf", kMobile, "--base", "base_link", "--tip", "tool_frame", "--describe", "--folded", "head_pan_joint=0.5"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  for (const char* part : {"base 'base_link'", "tip 'tool_frame'", "7 joints", "torso_lift_joint: prismatic", "limits [0, 0.35] m",
+                           "merged (fixed joints): torso_antenna_link, sensor_mount_link", "carried", "head_pan_joint: revolute",
+                           "at 0.5", "finger_right_joint", "mimics 'finger_left_joint'", "warnings: 5", "triangle",
+                           "negative principal moment"})
+    EXPECT_TRUE(contains(r.out, part)) << part << "\n" << r.out;
+  // The first joint carries everything from the torso out: the links, their fixed parts and the folded bodies.
+  EXPECT_TRUE(contains(r.out, "carried 20.86 kg")) << r.out;
+}
+
+TEST(EvalCli, NamesWithControlCharactersAreValidJson) {
+  const TempFile file("control.urdf",
+                      "<robot name=\"r\"><link name=\"base\"/><link name=\"l1\"><inertial><origin xyz=\"0.1 0 0\"/><mass value=\"1\"/>"
+                      "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>"
+                      "<joint name=\"tab&#9;and&#10;newline\" type=\"continuous\"><parent link=\"base\"/><child link=\"l1\"/>"
+                      "<axis xyz=\"0 1 0\"/></joint></robot>");
+  const Result r = run({"--urdf", file.path(), "--q", "1e-320", "--gravity", "0,0,-9.81"});  // a denormal is a number
+  ASSERT_TRUE(succeeded(r)) << describe(r);
+  EXPECT_TRUE(contains(r.out, "\"tab\\u0009and\\u000anewline\"")) << r.out;
+  for (const char c : r.out.substr(0, r.out.size() - 1)) EXPECT_GE(static_cast<unsigned char>(c), 0x20) << r.out;
+}
+}  // namespace
