@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The main job: the RAVEN II left arm on a rocking base (1 Hz between 10 and 20 deg, seed §4.5)
-# follows the seed's Cartesian test trajectory (§4.4) under PD, PD+SG and PD+DG. Starts the
+# The main job: the RAVEN II left arm on a rocking base (1 Hz between 10 and 20 deg, thesis §4.5)
+# follows the thesis's Cartesian test trajectory (§4.4) under PD, PD+SG and PD+DG. Starts the
 # project's LCM hub on loopback, the plant (lockstep: deterministic) and the controller as
 # separate processes, logs every channel with lcm-logger, prints a side-by-side summary
-# (seed §5.0.1) and writes plots.
+# (thesis §5.0.1) and writes plots.
 #
 #   bash scripts/demo.sh            # results in build/demo/
 #   PORT=7800 CYCLES=1 bash scripts/demo.sh
@@ -46,7 +46,7 @@ for mode in pd pd+sg pd+dg; do
 done
 
 echo
-echo "Pose validation (seed §4.3): holding home on a base tilted 20 deg about y, 3 s each"
+echo "Pose validation (thesis §4.3): holding home on a base tilted 20 deg about y, 3 s each"
 for mode in pd pd+sg pd+dg; do
   tag=hold_${mode//+/_}
   build/bin/gravcomp-controller --lcm-url "$url" --mode "$mode" --settle 2 >"$out/controller_$tag.txt" 2>&1 &
@@ -83,7 +83,7 @@ for mode, err, _ in rows[1:]:
     print(f"{mode}: joint errors {', '.join(f'{100*e/p:.0f} %' for e, p in zip(err, pd_err)) if min(pd_err) > 0 else '-'} of PD's")
 PY
 }
-summarize "" "Trajectory on the rocking base, after the first second (seed §5.0.1): RMS joint error and the PD term's share of the RMS torque"
+summarize "" "Trajectory on the rocking base, after the first second (thesis §5.0.1): RMS joint error and the PD term's share of the RMS torque"
 summarize "hold_" "Pose validation on the 20 deg tilt, steady state (last second): RMS joint error and the PD term's share"
 
 echo

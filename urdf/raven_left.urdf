@@ -7,8 +7,8 @@
   premultiplied by R_B0 = R_0B^T. Root link = frame B of DESIGN.md section 3 (origin at the
   remote centre of motion, z up when the robot is level). Link frames link1..link3 are the DH frames;
   tool_tip is the tool point d4 = -0.47 m along z3. Joint values are the software's J coordinates.
-  Masses and centres of mass: seed Table 2.3 (the software's COMs differ slightly; see raven.cpp).
-  Inertias are rough estimates (not in the seed or the software), diagonal in the DH frames.
+  Masses and centres of mass: thesis Table 2.3 (the software's COMs differ slightly; see raven.cpp).
+  Inertias are rough estimates (not in the thesis or the software), diagonal in the DH frames.
   Limits: the software's (shoulder 0..90 deg, elbow 45..135 deg, insertion 0.23..0.56 m); effort and
   velocity are estimates (RE40 nominal torque / speed through the transmission) that gravcomp ignores.
   Origins computed with the formulas above, written with 17 significant digits.

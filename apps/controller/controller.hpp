@@ -1,7 +1,7 @@
 #pragma once
 // The control law, one tick at a time: PD in joint space plus a gravity term — none (PD), static
 // gravity (PD+SG), dynamic gravity from the accelerometer (PD+DG, or DG alone), or the exact
-// rotating-base term (PD+exact). All terms are computed every tick, whichever is applied (seed §4.2).
+// rotating-base term (PD+exact). All terms are computed every tick, whichever is applied (thesis §4.2).
 //
 // tick() works on the generated LCM message types directly and never allocates, throws or locks.
 

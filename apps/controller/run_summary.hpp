@@ -1,5 +1,5 @@
 #pragma once
-// Running metrics of a controller run (seed §5.0.1): RMS joint errors, RMS total effort and the PD
+// Running metrics of a controller run (thesis §5.0.1): RMS joint errors, RMS total effort and the PD
 // term's share of it, per joint, over the ticks after a settling time. Printed as one line at exit.
 
 #include <cstdint>

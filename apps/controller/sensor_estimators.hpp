@@ -1,7 +1,7 @@
 #pragma once
 // What the controller believes about gravity and the base's rotation, from the accelerometer and
 // gyro messages, with the safeguards a robot needs:
-//  * no accelerometer reading yet -> level gravity, flagged (as the seed does);
+//  * no accelerometer reading yet -> level gravity, flagged (as the thesis does);
 //  * a reading older than `stale_after` -> the last good value, then a linear ramp to level
 //    gravity over `ramp_time`, flagged;
 //  * a non-finite reading, or one beyond the sensor's range -> rejected, counted, never applied;

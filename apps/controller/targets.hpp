@@ -1,6 +1,6 @@
 #pragma once
 // Where the arm should be at each tick: hold a pose, follow a joint-space trajectory, or move the
-// tool point along the seed's Cartesian test (§4.4: sinusoids along each base axis in turn,
+// tool point along the thesis's Cartesian test (§4.4: sinusoids along each base axis in turn,
 // period 4 s, two cycles each, from home) through inverse kinematics on the library's Jacobian.
 
 #include <string>

@@ -19,7 +19,7 @@ struct PlantAppOptions {
   bool lockstep = false;
   double duration = 0.0;      ///< s of simulated time; 0: until SIGINT / SIGTERM
   double rate = 1000.0;       ///< Hz: joint states and plant steps
-  double accel_rate = 100.0;  ///< Hz (the seed's BMA180)
+  double accel_rate = 100.0;  ///< Hz (the thesis's BMA180)
   double accel_noise = 0.0;   ///< m/s^2, standard deviation per axis
   double accel_range = 2.0 * 9.81;  ///< m/s^2 per axis: the sensor clips beyond it
   double gyro_noise = 0.0;    ///< rad/s

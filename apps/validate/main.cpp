@@ -117,12 +117,12 @@ void rockingTable(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const
   std::printf("\nDG ignores the base's angular acceleration (grows with A f^2) and rate (A^2 f^2); the exact term does not.\n");
 }
 
-// The simulated counterpart of seed Figs. 5.1-5.2: the RAVEN at home on a static tilt.
+// The simulated counterpart of thesis Figs. 5.1-5.2: the RAVEN at home on a static tilt.
 void ravenTiltTable(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const std::string& urdf,
                     const gravcomp::sim::HarnessOptions& harness, gravcomp::validation::Sweep sweep) {
   sweep.poses = {gravcomp::raven::home()};
   sweep.times = {0.0};
-  std::printf("\n## RAVEN II at home on a static tilt: hold torque and the SG error (seed Figs. 5.1-5.2)\n\n");
+  std::printf("\n## RAVEN II at home on a static tilt: hold torque and the SG error (thesis Figs. 5.1-5.2)\n\n");
   std::printf("| axis | tilt | hold J1 | hold J2 | hold J3 | SG err J1 | SG err J2 | SG err J3 | SG RMS / hold RMS | DG max err |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   gravcomp::Workspace<double, gravcomp::Dynamic> workspace(chain);

@@ -1,4 +1,4 @@
-// RAVEN II positioning-arm data (seed Tables 2.1-2.3; RAVEN II software; DESIGN §3).
+// RAVEN II positioning-arm data (thesis Tables 2.1-2.3; RAVEN II software; DESIGN §3).
 
 #include "gravcomp/raven.hpp"
 
@@ -13,9 +13,9 @@ constexpr double deg(double degrees) { return degrees * kPi / 180.0; }
 
 constexpr double kLa12 = deg(75.0);  // link angles
 constexpr double kLa23 = deg(52.0);
-constexpr double kMass[3] = {0.494, 0.750, 0.231};  // kg, seed Table 2.3
+constexpr double kMass[3] = {0.494, 0.750, 0.231};  // kg, thesis Table 2.3
 
-// Not in the seed or the software: rough estimates (kg m^2, about the COM, diagonal in the DH
+// Not in the thesis or the software: rough estimates (kg m^2, about the COM, diagonal in the DH
 // frame) sized for arcs of about 0.3 m and 0.4 m and a tool shaft along z3. Physical, so Simbody
 // takes them; they matter only for the rotating-base term, never for G(q, g).
 const Eigen::Vector3d kInertiaDiagonal[3] = {{2.0e-3, 1.5e-3, 1.0e-3}, {4.0e-3, 3.0e-3, 2.0e-3}, {2.0e-3, 2.0e-3, 1.0e-4}};

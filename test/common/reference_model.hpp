@@ -1,8 +1,8 @@
 #pragma once
 // Independent reference computations straight from a ChainSpec, for the tests. Nothing here calls
 // the library's algorithms: plain 4x4 homogeneous transforms composed per the URDF semantics of
-// JointSpec, Rodrigues' formula for the joint rotation, the potential energy, and the seed's O(N^2)
-// gravity torques (seed §2.1: every distal COM transformed into every joint frame).
+// JointSpec, Rodrigues' formula for the joint rotation, the potential energy, and the thesis's O(N^2)
+// gravity torques (thesis §2.1: every distal COM transformed into every joint frame).
 // Templated on the scalar so the finite-difference tests can run in long double.
 
 #include <cmath>
@@ -117,7 +117,7 @@ VecX<T> potentialGradient(const gravcomp::ChainSpec& spec, const VecX<T>& q, con
 
 /// Seed §2.1, literally: for each joint i transform every distal COM into link frame i, sum m_j C_j,
 /// cross with the gravity in frame i and take the component along the joint axis (the frame's z
-/// in the seed's DH frames); prismatic: M_i g_i along the axis. Returns the compensation -tau_g.
+/// in the thesis's DH frames); prismatic: M_i g_i along the axis. Returns the compensation -tau_g.
 template <typename T>
 VecX<T> seedCompensation(const gravcomp::ChainSpec& spec, const VecX<T>& q, const Vec3<T>& gravity_base) {
   const std::vector<Mat4<T>> x = linkTransforms<T>(spec, q);

@@ -58,7 +58,7 @@ TEST(AxisToZ, NearlyAlongZ) { expectNearlyZAxesTakenToZ({1e-2, 1e-3, 1e-5, 1e-6,
 // such axes were snapped to z, missing it by the full angle).
 TEST(AxisToZ, WithinFiftyNanoradiansOfZ) { expectNearlyZAxesTakenToZ({4e-8, 3e-8, 1e-8, 1e-10, 1e-12}); }
 
-// The compiled chain against the seed's O(N^2) method (long double) at a few random poses.
+// The compiled chain against the thesis's O(N^2) method (long double) at a few random poses.
 void expectChainMatchesSeedMethod(const gravcomp::ChainSpec& spec, gravcomp_test::RandomChainGenerator& random,
                                   unsigned seed) {
   const gravcomp::Chain<double, gravcomp::Dynamic> chain(spec);

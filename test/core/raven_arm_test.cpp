@@ -1,6 +1,6 @@
-// The built-in RAVEN II arms against a hand transcription of the seed's Tables 2.1-2.3 (DESIGN §3):
+// The built-in RAVEN II arms against a hand transcription of the thesis's Tables 2.1-2.3 (DESIGN §3):
 // modified DH T = RotX(alpha) TransX(a) RotZ(theta) TransZ(d), the software's joint offsets, the base
-// rotation R_0B, and the seed's O(N^2) gravity torques, over a grid across the joint limits and
+// rotation R_0B, and the thesis's O(N^2) gravity torques, over a grid across the joint limits and
 // base tilts. Nothing here goes through specFromModifiedDH() or the library's kinematics.
 
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// Gravity compensation G(q, g_B) in O(N) (seed §2.1, DESIGN §2).
+// Gravity compensation G(q, g_B) in O(N) (thesis §2.1, DESIGN §2).
 //
 // Sign conventions, used everywhere in gravcomp:
 //  * g_B is the APPARENT gravity in the base frame B, m/s^2: what a plumb line feels. On a level,
@@ -28,7 +28,7 @@ Status compensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
                     const typename Chain<Scalar, N>::Vec3& gravity_base,
                     typename Chain<Scalar, N>::JointRef tau) noexcept;
 
-/// The same, from link poses the caller already has (seed §2.4): poses[i] = X_B_Li, the pose of
+/// The same, from link poses the caller already has (thesis §2.4): poses[i] = X_B_Li, the pose of
 /// link i's own frame (URDF link frame, or DH frame i) in the base frame.
 template <typename Scalar, int N>
 Status compensationFromPoses(const Chain<Scalar, N>& chain,

@@ -1,5 +1,5 @@
 #pragma once
-// RAVEN II positioning arms (seed Tables 2.1-2.3, DESIGN §3), built in.
+// RAVEN II positioning arms (thesis Tables 2.1-2.3, DESIGN §3), built in.
 //
 // Joint coordinates are the RAVEN software's J: shoulder J1 (rad), elbow J2 (rad), insertion d3 (m).
 // The base frame is B: origin at the remote centre of motion (RCM), z up when the robot is level,
@@ -14,7 +14,7 @@ namespace gravcomp::raven {
 
 enum class Arm { Left, Right };  ///< left = gold, right = green
 
-/// Where the centres of mass come from: the seed's Table 2.3 (default) or the RAVEN software's
+/// Where the centres of mass come from: the thesis's Table 2.3 (default) or the RAVEN software's
 /// constants (which differ in the third decimal, and for the right arm's link 2 in the sign of x).
 enum class ComSource { Seed, Software };
 

@@ -5,7 +5,7 @@
 // reads about +9.81 *up*. The apparent gravity is its opposite, g_app = -f, and in the base frame
 //   g_B = R_BS * (-f_S)
 // with R_BS the sensor's mounting rotation (sensor axes expressed in B).
-//  * SG ("static gravity"): assume the base level and at rest, g_B = (0, 0, -g0); the seed used
+//  * SG ("static gravity"): assume the base level and at rest, g_B = (0, 0, -g0); the thesis used
 //    g0 = 9.8, the default here is standard gravity 9.81.
 //  * DG ("dynamic gravity"): use the sensor, g_B = R_BS * (-f_S). Exact for a translating base.
 
