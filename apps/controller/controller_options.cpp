@@ -22,7 +22,8 @@ using cli::UsageError;
 using Options = cli::CommandLine;
 
 const char* kUsage =
-    "usage: gravcomp-controller [--urdf FILE] [--tip LINK] [--base LINK] [--strict] [--lcm-url URL] [--mode pd|pd+sg|pd+dg|dg|pd+exact]\n"
+    "usage: gravcomp-controller [--urdf FILE] [--tip LINK] [--base LINK] [--strict] [--folded NAME=VALUE,...]\n"
+    "                           [--lcm-url URL] [--mode pd|pd+sg|pd+dg|dg|pd+exact]\n"
     "  gains:   [--kp v,...] [--kd v,...]  joint space, n (diagonal) or n*n values; RAVEN default: the\n"
     "           software's motor-space gains KP 0.3,0.3,0.15 KD 0.008,0.008,0.012 through the transmission\n"
     "           [--gains FILE]  lines 'kp v ...' and 'kd v ...'\n"
@@ -79,10 +80,10 @@ const char* controllerUsage() { return kUsage; }
 
 ControllerOptions parseControllerOptions(int argc, char** argv) {
   const Options o = cli::parseOptions(argc, argv,
-      {"urdf", "tip", "base", "strict", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
+      {"urdf", "tip", "base", "strict", "folded", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
        "waypoints", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
        "max-torque", "gap-limit", "duration", "settle", "help"},
-      cli::kUrdfFlags);
+      cli::kUrdfFlags, {"folded"});
   ControllerOptions out;
   if (o.count("help")) {
     out.help = true;
@@ -91,6 +92,7 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   out.lcm_url = o.count("lcm-url") ? o.at("lcm-url") : apps::DEFAULT_LCM_URL;
   out.chain = std::make_shared<Chain<double, Dynamic>>(
       loadUrdf<double, Dynamic>(o.count("urdf") ? o.at("urdf") : GRAVCOMP_DEFAULT_URDF, cli::urdfOptions(o)));
+  cli::applyFoldedPositions(*out.chain, cli::foldedPositions(o));
   const auto& chain = *out.chain;
   const int n = chain.size();
   const bool raven = n == 3 && chain.baseName().rfind("raven_", 0) == 0;

@@ -22,6 +22,7 @@
 #include "command_line.hpp"
 #include "channels.hpp"
 #include "controller_options.hpp"
+#include "gravcomp/urdf.hpp"
 #include "latest_value.hpp"
 #include "lcm_common.hpp"
 #include "run_summary.hpp"
@@ -139,7 +140,7 @@ int run(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
   auto last_state = started;
   bool seen_state = false, warned_size = false, answered_any = false;
-  std::printf("gravcomp-controller: %s on %s, %d joints, mode %s\n", options.lcm_url.c_str(), chain.baseName().c_str(),
+  std::printf("gravcomp-controller: %s on %s, %d joints, mode %s\n", options.lcm_url.c_str(), gravcomp::printable(chain.baseName()).c_str(),
               chain.size(), modeName(options.config.mode));
   std::fflush(stdout);
 

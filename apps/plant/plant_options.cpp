@@ -14,7 +14,8 @@ using cli::UsageError;
 using Options = cli::CommandLine;
 
 const char* kUsage =
-    "usage: gravcomp-plant [--urdf FILE] [--tip LINK] [--base LINK] [--strict] [--lcm-url URL] [--realtime | --lockstep]\n"
+    "usage: gravcomp-plant [--urdf FILE] [--tip LINK] [--base LINK] [--strict] [--folded NAME=VALUE,...]\n"
+    "       [--lcm-url URL] [--realtime | --lockstep]\n"
     "       [--motion 'SPEC; SPEC...'] [--scenario FILE]   base motions (see base_motion.hpp), default still\n"
     "       [--duration S] [--rate HZ] [--accel-rate HZ] [--accel-noise M/S2] [--accel-range M/S2]\n"
     "       [--gyro-noise RAD/S] [--truth-rate HZ] [--sensor-pos x,y,z] [--sensor-rpy r,p,y] [--seed N]\n"
@@ -50,10 +51,10 @@ const char* plantUsage() { return kUsage; }
 
 PlantAppOptions parsePlantOptions(int argc, char** argv) {
   const Options o = cli::parseOptions(argc, argv,
-      {"urdf", "tip", "base", "strict", "lcm-url", "realtime", "lockstep", "motion", "scenario", "duration", "rate", "accel-rate",
+      {"urdf", "tip", "base", "strict", "folded", "lcm-url", "realtime", "lockstep", "motion", "scenario", "duration", "rate", "accel-rate",
        "accel-noise", "accel-range", "gyro-noise", "truth-rate", "sensor-pos", "sensor-rpy", "seed", "rotor-inertia",
        "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "help"},
-      {"realtime", "lockstep", "no-rotors", "strict"});
+      {"realtime", "lockstep", "no-rotors", "strict"}, {"folded"});
   PlantAppOptions out;
   if (o.count("help")) {
     out.help = true;
@@ -87,6 +88,7 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   out.plant.tip = urdf_options.tip;
   out.plant.base = urdf_options.base;
   out.plant.strict = urdf_options.strict;
+  out.plant.folded = cli::foldedPositions(o);
   out.plant.viscous = list(o, "viscous");
   out.plant.coulomb = list(o, "coulomb");
   out.plant.max_torque = list(o, "max-torque");
@@ -94,7 +96,8 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   out.q0 = list(o, "q0");
   // The same rule as the controller's: a RAVEN arm is a 3-joint chain whose root is raven_*.
   const ChainSpec spec = specFromUrdfFile(out.urdf, urdf_options);
-  const Chain<double, Dynamic> chain(spec);
+  Chain<double, Dynamic> chain(spec);
+  cli::applyFoldedPositions(chain, out.plant.folded);  // refuses names that are not folded joints here
   out.raven = chain.size() == 3 && chain.baseName().rfind("raven_", 0) == 0;
   out.zero_pose = Eigen::VectorXd::Zero(chain.size()).cwiseMax(chain.lowerLimits()).cwiseMin(chain.upperLimits());
   // Rotor inertia: RAVEN arms by default through their coupled transmission; another robot

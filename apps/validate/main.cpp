@@ -176,8 +176,8 @@ int run(int argc, char** argv) {
   if (options.count("scenario"))
     motions.push_back({"scenario " + options.at("scenario"), gravcomp::sim::loadScenario(options.at("scenario"))});
 
-  std::printf("# gravcomp-validate: %s (%d joints", urdf.c_str(), chain.size());
-  for (const auto& name : chain.jointNames()) std::printf(" %s", name.c_str());
+  std::printf("# gravcomp-validate: %s (%d joints", gravcomp::printable(urdf).c_str(), chain.size());
+  for (const auto& name : chain.jointNames()) std::printf(" %s", gravcomp::printable(name).c_str());
   std::printf("); sensor at [%g, %g, %g] m in the base frame\n", sweep.sensor.position.x(), sweep.sensor.position.y(),
               sweep.sensor.position.z());
 

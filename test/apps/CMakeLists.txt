@@ -15,6 +15,8 @@ target_compile_definitions(test_apps_e2e PRIVATE
 add_dependencies(test_apps_e2e gravcomp-hub gravcomp-plant gravcomp-controller gravcomp-log)
 target_compile_options(test_tick_allocation PRIVATE -Wno-mismatched-new-delete)
 
+gravcomp_add_test(test_command_line SOURCES command_line_test.cpp LIBS gravcomp_cli)
+
 # Every tool that reads a URDF, as processes.
 gravcomp_add_test(test_urdf_tools SOURCES urdf_tools_test.cpp LIBS)
 target_compile_definitions(test_urdf_tools PRIVATE

@@ -15,6 +15,7 @@
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/simbody/harness.hpp"
 #include "gravcomp/urdf.hpp"
+#include "torque_compare.hpp"
 
 namespace {
 using gravcomp::sim::SimbodyArm;
@@ -23,12 +24,8 @@ using DynChain = gravcomp::Chain<double, gravcomp::Dynamic>;
 const std::string kMobile = GRAVCOMP_SOURCE_DIR "/test/urdf/robots/mobile_manipulator.urdf";
 const std::string kDualArm = GRAVCOMP_SOURCE_DIR "/test/urdf/robots/dual_arm_torso.urdf";
 
-::testing::AssertionResult agree(const Eigen::VectorXd& tau, const Eigen::VectorXd& ref, const char* what) {
-  const double scale = std::max(1.0, ref.cwiseAbs().maxCoeff());
-  const double error = (tau - ref).cwiseAbs().maxCoeff();
-  if (error <= 1e-9 * scale) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << what << ": error " << error << " > 1e-9 * " << scale << "\n  gravcomp " << tau.transpose()
-                                       << "\n  simbody  " << ref.transpose();
+::testing::AssertionResult agree(const Eigen::VectorXd& tau, const Eigen::VectorXd& simbody, const char* what) {
+  return gravcomp_test::torquesAgree(tau, simbody, 1e-9) << " (" << what << ")";
 }
 
 double uniform(std::mt19937& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
