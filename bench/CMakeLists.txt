@@ -3,7 +3,7 @@
 #
 # Flags: the project's own (CMAKE_BUILD_TYPE=Release: -O3 -DNDEBUG), as libgravcomp is built; no
 # -ffast-math, no -march=native. The Simbody harness keeps Simbody's headers out of this code
-# (DESIGN §4), so -DNDEBUG is safe here.
+# (docs/design.md §4), so -DNDEBUG is safe here.
 
 find_package(benchmark REQUIRED)
 

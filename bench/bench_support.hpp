@@ -48,7 +48,7 @@ inline double& worstRelativeError() {
   return worst;
 }
 
-/// DESIGN §2: max_i |a_i - ref_i| <= tol * max(1, max_i |ref_i|). Empty string when they agree.
+/// docs/design.md §2: max_i |a_i - ref_i| <= tol * max(1, max_i |ref_i|). Empty string when they agree.
 inline std::string disagreement(const Eigen::VectorXd& a, const Eigen::VectorXd& ref, double tolerance = 1e-9) {
   if (a.size() != ref.size()) return "sizes " + std::to_string(a.size()) + " vs " + std::to_string(ref.size());
   if (!a.allFinite() || !ref.allFinite()) return "non-finite torques";

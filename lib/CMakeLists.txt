@@ -16,7 +16,8 @@ target_compile_options(gravcomp PRIVATE -Wall -Wextra)
 add_library(gravcomp_urdf src/urdf_loader.cpp src/urdf_parse.cpp src/urdf_tree.cpp)
 add_library(gravcomp::urdf ALIAS gravcomp_urdf)
 set_target_properties(gravcomp_urdf PROPERTIES EXPORT_NAME urdf)
-target_link_libraries(gravcomp_urdf PUBLIC gravcomp PRIVATE urdfdom::urdfdom_model)
+find_package(Threads REQUIRED)  # the parser runs urdfdom on a thread with a large stack
+target_link_libraries(gravcomp_urdf PUBLIC gravcomp PRIVATE urdfdom::urdfdom_model Threads::Threads)
 target_include_directories(gravcomp_urdf PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_options(gravcomp_urdf PRIVATE -Wall -Wextra)
 
@@ -38,7 +39,7 @@ add_library(gravcomp::simbody ALIAS gravcomp_simbody)
 set_target_properties(gravcomp_simbody PROPERTIES EXPORT_NAME simbody)
 target_link_libraries(gravcomp_simbody PUBLIC gravcomp PRIVATE gravcomp_urdf ${Simbody_LIBRARIES} urdfdom::urdfdom_model)
 target_include_directories(gravcomp_simbody PRIVATE ${Simbody_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
-# Debian's Simbody is built without NDEBUG and its State layout depends on it (DESIGN §4).
+# Debian's Simbody is built without NDEBUG and its State layout depends on it (docs/design.md §4).
 set_source_files_properties(src/simbody/harness.cpp src/simbody/plant.cpp src/simbody/simbody_model.cpp
                             PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 target_compile_options(gravcomp_simbody PRIVATE -Wall -Wextra)

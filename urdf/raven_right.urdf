@@ -4,7 +4,7 @@
   Kinematics: modified DH, seed (Lewis 2013) Tables 2.1-2.2, with the RAVEN II software's joint
   offsets (th1 = J1 + 25 deg, th2 = J2).
   Each joint origin is RotX(alpha_{i-1}) TransX(a_{i-1}) RotZ(theta_offset) TransZ(d), joint 1
-  premultiplied by R_B0 = R_0B^T. Root link = frame B of DESIGN.md section 3 (origin at the
+  premultiplied by R_B0 = R_0B^T. Root link = frame B of docs/design.md §3 (origin at the
   remote centre of motion, z up when the robot is level). Link frames link1..link3 are the DH frames;
   tool_tip is the tool point d4 = -0.47 m along z3. Joint values are the software's J coordinates.
   Masses and centres of mass: thesis Table 2.3 (the software's COMs differ slightly; see raven.cpp).

@@ -33,9 +33,9 @@ inline std::map<std::string, double> foldedPositions(const CommandLine& options)
       const std::string item = text.substr(start, comma - start);
       const std::size_t equals = item.rfind('=');
       if (equals == std::string::npos || equals == 0)
-        throw UsageError("--folded: '" + item + "' is not NAME=VALUE (a joint off the chain and its position, rad or m)");
+        throw UsageError("--folded: '" + printable(item) + "' is not NAME=VALUE (a joint off the chain and its position, rad or m)");
       const std::string name = item.substr(0, equals);
-      if (out.count(name)) throw UsageError("--folded: joint '" + name + "' is given twice");
+      if (out.count(name)) throw UsageError("--folded: joint '" + printable(name) + "' is given twice");
       out[name] = parseNumbers("folded", item.substr(equals + 1), 1)[0];
       start = comma + 1;
     }
@@ -51,12 +51,13 @@ void applyFoldedPositions(Chain& chain, const std::map<std::string, double>& pos
     const int index = chain.foldedIndex(name);
     if (index < 0) {
       std::string known;
-      for (int k = 0; k < chain.foldedCount() && k < 20; ++k) known += (k ? ", " : "") + chain.foldedName(k);
-      throw UsageError("--folded: '" + name + "' is not a movable joint off the chain (folded joints: " +
+      for (int k = 0; k < chain.foldedCount() && k < 20; ++k) known += (k ? ", " : "") + printable(chain.foldedName(k));
+      if (chain.foldedCount() > 20) known += ", ...";
+      throw UsageError("--folded: '" + printable(name) + "' is not a movable joint off the chain (folded joints: " +
                        (known.empty() ? std::string("none") : known) + ")");
     }
-    if (chain.foldedIsMimic(index)) throw UsageError("--folded: '" + name + "' is a mimic joint; set its master instead");
-    if (chain.setFoldedJoint(index, value) != Status::Ok) throw UsageError("--folded: bad value for '" + name + "'");
+    if (chain.foldedIsMimic(index)) throw UsageError("--folded: '" + printable(name) + "' is a mimic joint; set its master instead");
+    if (chain.setFoldedJoint(index, value) != Status::Ok) throw UsageError("--folded: bad value for '" + printable(name) + "'");
   }
 }
 

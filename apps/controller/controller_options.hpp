@@ -1,6 +1,6 @@
 #pragma once
 // gravcomp-controller's command line: the robot, the mode, the gains, the target and the sensor
-// handling. RAVEN II arms get the RAVEN software's motor-space gains by default (DESIGN §3).
+// handling. RAVEN II arms get the RAVEN software's motor-space gains by default (docs/design.md §3).
 
 #include <memory>
 #include <string>

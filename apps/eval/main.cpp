@@ -84,21 +84,42 @@ gravcomp::BaseMotionState<double> baseMotion(const gravcomp::cli::CommandLine& o
   return base;
 }
 
-// A JSON string literal: quotes, backslashes and control characters escaped.
+// The length of the well-formed UTF-8 sequence starting at text[i], or 0 if there is none.
+std::size_t utf8Length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u; };
+  const unsigned lead = byte(i);
+  const std::size_t length = lead < 0x80 ? 1 : lead >= 0xc2 && lead <= 0xdf ? 2 : lead >= 0xe0 && lead <= 0xef ? 3
+                             : lead >= 0xf0 && lead <= 0xf4 ? 4 : 0;
+  for (std::size_t k = 1; k < length; ++k)
+    if ((byte(i + k) & 0xc0) != 0x80) return 0;
+  if (length == 3 && ((lead == 0xe0 && byte(i + 1) < 0xa0) || (lead == 0xed && byte(i + 1) >= 0xa0))) return 0;
+  if (length == 4 && ((lead == 0xf0 && byte(i + 1) < 0x90) || (lead == 0xf4 && byte(i + 1) >= 0x90))) return 0;
+  return length;
+}
+
+// A JSON string literal: quotes, backslashes and control characters escaped, bytes that are not
+// UTF-8 replaced by U+FFFD, so the output always parses.
 std::string jsonString(const std::string& text) {
   std::string out = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    const std::size_t length = utf8Length(text, i);
+    if (length == 0) {
+      out += "\\ufffd";
+      ++i;
+      continue;
+    }
+    if (byte == '"' || byte == '\\') {
       out += '\\';
-      out += c;
+      out += text[i];
     } else if (byte < 0x20 || byte == 0x7f) {
       char escaped[8];
       std::snprintf(escaped, sizeof escaped, "\\u%04x", byte);
       out += escaped;
     } else {
-      out += c;
+      out.append(text, i, length);
     }
+    i += length;
   }
   return out + "\"";
 }
@@ -141,7 +162,7 @@ int run(int argc, char** argv) {
   const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(q_values.data(), chain.size());
   for (int i = 0; i < chain.size(); ++i) {
     if (q[i] < chain.lowerLimits()[i] || q[i] > chain.upperLimits()[i])
-      std::cerr << "gravcomp-eval: warning: joint '" << chain.jointNames()[static_cast<std::size_t>(i)] << "' at " << q[i]
+      std::cerr << "gravcomp-eval: warning: joint '" << gravcomp::printable(chain.jointNames()[static_cast<std::size_t>(i)]) << "' at " << q[i]
                 << " is outside its limits [" << chain.lowerLimits()[i] << ", " << chain.upperLimits()[i]
                 << "]; computed anyway\n";
   }

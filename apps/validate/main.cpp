@@ -21,7 +21,7 @@ namespace {
 using gravcomp::cli::UsageError;
 using gravcomp::validation::Errors;
 
-constexpr double kExact = 1e-9;  // DESIGN §2: agreement to 1e-9 relative
+constexpr double kExact = 1e-9;  // docs/design.md §2: agreement to 1e-9 relative
 
 const char* kUsage =
     "usage: gravcomp-validate [--urdf FILE] [--tip LINK] [--base LINK] [--strict] [--folded NAME=VALUE,...]\n"

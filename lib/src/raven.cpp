@@ -1,4 +1,4 @@
-// RAVEN II positioning-arm data (thesis Tables 2.1-2.3; RAVEN II software; DESIGN §3).
+// RAVEN II positioning-arm data (thesis Tables 2.1-2.3; RAVEN II software; docs/design.md §3).
 
 #include "gravcomp/raven.hpp"
 
@@ -25,13 +25,13 @@ constexpr double kLower[3] = {deg(0.0), deg(45.0), 0.23};
 constexpr double kUpper[3] = {deg(90.0), deg(135.0), 0.56};
 
 Eigen::Vector3d com(Arm arm, ComSource source, int link) {
-  // Seed Table 2.3 is the default; the software's values differ slightly (DESIGN §3).
-  static const Eigen::Vector3d seed_left[3] = {{0.007, 0.097, -0.138}, {-0.002, -0.183, -0.231}, {0, 0, 0}};
-  static const Eigen::Vector3d seed_right[3] = {{-0.007, -0.097, 0.138}, {0.002, -0.183, 0.231}, {0, 0, 0}};
+  // Seed Table 2.3 is the default; the software's values differ slightly (docs/design.md §3).
+  static const Eigen::Vector3d thesis_left[3] = {{0.007, 0.097, -0.138}, {-0.002, -0.183, -0.231}, {0, 0, 0}};
+  static const Eigen::Vector3d thesis_right[3] = {{-0.007, -0.097, 0.138}, {0.002, -0.183, 0.231}, {0, 0, 0}};
   static const Eigen::Vector3d software_left[3] = {{0.0065, 0.09775, -0.13771}, {-0.002, -0.18274, -0.23053}, {0, 0, 0}};
   static const Eigen::Vector3d software_right[3] = {{-0.007, -0.097, 0.138}, {-0.002, -0.183, 0.231}, {0, 0, 0}};
-  if (arm == Arm::Left) return source == ComSource::Seed ? seed_left[link] : software_left[link];
-  return source == ComSource::Seed ? seed_right[link] : software_right[link];
+  if (arm == Arm::Left) return source == ComSource::Thesis ? thesis_left[link] : software_left[link];
+  return source == ComSource::Thesis ? thesis_right[link] : software_right[link];
 }
 }  // namespace
 

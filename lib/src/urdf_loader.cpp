@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -108,11 +110,12 @@ class ChainBuilder {
 
     for (std::size_t b = 0; b < body_links.size(); ++b) {
       std::vector<MassPart> parts;
-      collect(body_links[b], static_cast<int>(b), -1, parts, spec.joints[b].merged_links, spec);
+      collect(body_links[b], static_cast<int>(b), -1, parts, spec.joints[b].merged_links);
       spec.joints[b].link = combine(parts);
     }
     foldPending(spec);
     resolveMimics(spec);
+    warnAboutFolds(spec);
     for (const std::string& warning : warnings_) spec.warnings.push_back(printable(warning));
     try {
       validate(spec);
@@ -193,7 +196,7 @@ class ChainBuilder {
       fail("it has more than one movable branch below '" + tree_.name(base) + "'; name the tip link (--tip), one of: " +
            candidateTips(base));
     int tip = deepest;
-    while (tree_.node(tip).children.size() == 1 && !isMovable(*tree_.node(tree_.node(tip).children[0]).joint))
+    while (tree_.node(tip).children.size() == 1 && tree_.node(tree_.node(tip).children[0]).joint->type == urdf::Joint::FIXED)
       tip = tree_.node(tip).children[0];
     return tip;
   }
@@ -236,7 +239,7 @@ class ChainBuilder {
   // Adds the rigid body made of `seeds` (links at poses in the body frame) and every link fixed
   // below them off the path. Movable joints met become pending folded bodies.
   void collect(const std::vector<std::pair<int, Pose>>& seeds, int chain_link, int folded_parent,
-               std::vector<MassPart>& parts, std::vector<std::string>& merged, const ChainSpec& spec) {
+               std::vector<MassPart>& parts, std::vector<std::string>& merged) {
     std::vector<std::pair<int, Pose>> stack(seeds.rbegin(), seeds.rend());
     while (!stack.empty()) {
       const auto [index, pose] = stack.back();
@@ -250,7 +253,6 @@ class ChainBuilder {
         const Pose origin = pose * toPose(joint.parent_to_joint_origin_transform);
         if (isMovable(joint)) {
           pending_.push_back({&joint, child, chain_link, folded_parent, origin});
-          if (folded_parent < 0) fold_roots_.emplace_back(joint.name, spec.joints[static_cast<std::size_t>(chain_link)].link_name);
         } else {
           if (isFreeJoint(joint))
             warnings_.push_back("joint '" + joint.name + "' is " + detail::jointTypeName(joint.type) +
@@ -273,54 +275,85 @@ class ChainBuilder {
       spec.folded.push_back(folded);
       std::vector<MassPart> parts;
       std::vector<std::string> merged;
-      collect({{fold.child, Pose::Identity()}}, fold.chain_link, index, parts, merged, spec);
+      collect({{fold.child, Pose::Identity()}}, fold.chain_link, index, parts, merged);
       spec.folded[static_cast<std::size_t>(index)].link = combine(parts);
       spec.folded[static_cast<std::size_t>(index)].merged_links = std::move(merged);
     }
-    for (const auto& [joint, link] : fold_roots_) {
-      int below = 0;
-      for (const PendingFold& fold : pending_) below += fold.joint->name != joint && isBelowJoint(fold, joint) ? 1 : 0;
-      warnings_.push_back("joint '" + joint + "' is off the chain" +
-                          (below ? " (with " + std::to_string(below) + (below == 1 ? " movable joint" : " movable joints") + " below it)" : std::string()) +
-                          ": folded as a rigid body hanging from link '" + link +
-                          "' at position 0; move it with Chain::setFoldedJoint (gravcomp-eval --folded)");
+  }
+
+  // One warning per folded subtree hanging from the chain, after the mimics are resolved.
+  void warnAboutFolds(const ChainSpec& spec) {
+    std::vector<int> below(spec.folded.size(), 0);  // movable joints below each folded joint
+    for (std::size_t f = spec.folded.size(); f-- > 0;)
+      if (spec.folded[f].parent >= 0) below[static_cast<std::size_t>(spec.folded[f].parent)] += 1 + below[f];
+    for (std::size_t f = 0; f < spec.folded.size(); ++f) {
+      const FoldedJointSpec& fold = spec.folded[f];
+      if (fold.parent >= 0) continue;
+      const int n = below[f];
+      std::ostringstream text;
+      text << "joint '" << fold.name << "' is off the chain";
+      if (n) text << " (with " << n << (n == 1 ? " movable joint" : " movable joints") << " below it)";
+      text << ": folded as a rigid body hanging from link '" << spec.joints[static_cast<std::size_t>(fold.chain_link)].link_name
+           << "' at position " << fold.value << "; move it with Chain::setFoldedJoint (gravcomp-eval --folded)";
+      warnings_.push_back(text.str());
     }
   }
 
-  bool isBelowJoint(const PendingFold& fold, const std::string& joint) const {
-    for (int link = fold.child; link >= 0 && tree_.node(link).joint; link = tree_.node(link).parent)
-      if (tree_.node(link).joint->name == joint) return true;
-    return false;
-  }
-
-  // A folded mimic joint follows its first master when that is folded too.
+  // A folded mimic joint follows its master; a mimic of a mimic follows the first master that is
+  // set on its own. A master on the chain would make the folded body move with q, which a folded
+  // body cannot: refused. So are loops of mimics.
   void resolveMimics(ChainSpec& spec) {
-    for (std::size_t f = 0; f < spec.folded.size(); ++f) {
-      const urdf::Joint& joint = *pending_[f].joint;
-      if (!joint.mimic) continue;
-      double multiplier = joint.mimic->multiplier, offset = joint.mimic->offset;
-      std::string master = joint.mimic->joint_name;
-      for (int hops = 0; hops < 64; ++hops) {  // a mimic of a mimic: compose down to the first master
-        const auto it = model_.joints_.find(master);
-        if (it == model_.joints_.end() || !it->second->mimic || master == joint.name) break;
-        offset = multiplier * it->second->mimic->offset + offset;
-        multiplier *= it->second->mimic->multiplier;
-        master = it->second->mimic->joint_name;
+    std::unordered_map<std::string, int> folded_index;
+    for (std::size_t f = 0; f < spec.folded.size(); ++f) folded_index.emplace(spec.folded[f].name, static_cast<int>(f));
+    std::unordered_set<std::string> chain_joints;
+    for (const JointSpec& joint : spec.joints) chain_joints.insert(joint.name);
+    enum State { kOpen, kVisiting, kDone };
+    std::vector<State> state(spec.folded.size(), kOpen);
+    for (std::size_t start = 0; start < spec.folded.size(); ++start) {
+      // Follow masters until a joint that is resolved already or set on its own.
+      std::vector<int> trail;
+      for (int k = static_cast<int>(start); state[static_cast<std::size_t>(k)] != kDone;) {
+        if (state[static_cast<std::size_t>(k)] == kVisiting) fail("mimic joints form a loop through '" + spec.folded[static_cast<std::size_t>(k)].name + "'");
+        state[static_cast<std::size_t>(k)] = kVisiting;
+        trail.push_back(k);
+        const urdf::Joint& joint = *pending_[static_cast<std::size_t>(k)].joint;
+        if (!joint.mimic) break;
+        const std::string& master = joint.mimic->joint_name;
+        if (chain_joints.count(master))
+          fail("joint '" + joint.name + "', off the chain, mimics '" + master +
+               "' on the chain: its body would move with that joint, which a folded body cannot (choose another tip)");
+        const auto found = folded_index.find(master);
+        if (found == folded_index.end()) {
+          warnings_.push_back("folded joint '" + joint.name + "' mimics '" + master +
+                              "', which is not a movable joint below the chain; it is set on its own");
+          break;
+        }
+        k = found->second;
       }
-      FoldedJointSpec& follower = spec.folded[f];
-      int found = -1;
-      for (std::size_t m = 0; m < spec.folded.size(); ++m)
-        if (spec.folded[m].name == master && m != f) found = static_cast<int>(m);
-      if (found >= 0 && !pending_[static_cast<std::size_t>(found)].joint->mimic) {
-        follower.mimic_of = found;
-        follower.multiplier = multiplier;
-        follower.offset = offset;
-        follower.value = multiplier * spec.folded[static_cast<std::size_t>(found)].value + offset;
-      } else {
-        follower.value = offset;
-        warnings_.push_back("folded joint '" + joint.name + "' mimics '" + master +
-                            "', which is not a folded joint here; it is set on its own, starting at its offset " +
-                            std::to_string(offset));
+      // Back along the trail: each joint follows the next one's master.
+      for (std::size_t t = trail.size(); t-- > 0;) {
+        const auto k = static_cast<std::size_t>(trail[t]);
+        FoldedJointSpec& joint = spec.folded[k];
+        state[k] = kDone;
+        const urdf::Joint& urdf_joint = *pending_[k].joint;
+        const bool follows = urdf_joint.mimic && folded_index.count(urdf_joint.mimic->joint_name);
+        if (!follows) {
+          if (urdf_joint.mimic) joint.value = urdf_joint.mimic->offset;  // as if its absent master were at 0
+          continue;
+        }
+        const int next = folded_index.at(urdf_joint.mimic->joint_name);
+        const FoldedJointSpec& master = spec.folded[static_cast<std::size_t>(next)];
+        const double multiplier = urdf_joint.mimic->multiplier, offset = urdf_joint.mimic->offset;
+        if (master.mimic_of < 0) {
+          joint.mimic_of = next;
+          joint.multiplier = multiplier;
+          joint.offset = offset;
+        } else {
+          joint.mimic_of = master.mimic_of;
+          joint.multiplier = multiplier * master.multiplier;
+          joint.offset = multiplier * master.offset + offset;
+        }
+        joint.value = joint.multiplier * spec.folded[static_cast<std::size_t>(joint.mimic_of)].value + joint.offset;
       }
     }
   }
@@ -369,7 +402,6 @@ class ChainBuilder {
   UrdfTree tree_;
   std::vector<bool> on_path_;
   std::vector<PendingFold> pending_;
-  std::vector<std::pair<std::string, std::string>> fold_roots_;  // (joint, chain link) hanging from the chain
   std::vector<std::string> warnings_;
 };
 

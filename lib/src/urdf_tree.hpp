@@ -18,7 +18,7 @@ class UrdfTree {
     const urdf::Link* link = nullptr;
     int parent = -1;                              ///< -1 for the root
     const urdf::Joint* joint = nullptr;           ///< the joint from the parent; nullptr for the root
-    std::vector<int> children;                    ///< in the URDF's joint order
+    std::vector<int> children;                    ///< in urdfdom's order of the joints (by name)
   };
 
   /// Throws gravcomp::UrdfError ("URDF <source>: ...", one line) for a joint from a link to

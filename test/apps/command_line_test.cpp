@@ -41,6 +41,7 @@ TEST(CommandLine, OtherOptionsAreGivenOnce) {
   EXPECT_THROW(parse({"--bogus", "1"}), UsageError);
   EXPECT_THROW(parse({"stray"}), UsageError);
   EXPECT_THROW(parse({"--q"}), UsageError);
+  EXPECT_THROW(parse({"--strict=no"}), UsageError) << "a flag takes no value";
 }
 
 TEST(CommandLine, DenormalsAreNumbersOverflowIsNot) {

@@ -243,7 +243,7 @@ TEST(ControllerCore, ExactModeUsesTheGyroRateAndItsDerivative) {
 TEST(ControllerCore, RavenGainsMatchTheSoftwareInJointSpace) {
   Eigen::MatrixXd kp, kd;
   ravenJointGains(kp, kd);
-  // DESIGN §3: about 454 N m/rad, 361 N m/rad, 57 000 N/m from the diagonal ratios alone; the
+  // docs/design.md §3: about 454 N m/rad, 361 N m/rad, 57 000 N/m from the diagonal ratios alone; the
   // cable coupling adds a few per cent to the shoulder (elbow and insertion cables cross it).
   EXPECT_NEAR(kp(1, 1), 361.0 * (1 + 0.008077387 * 0.008077387 * 0.15 * 2158.6 * 2158.6 / (0.3 * 121.5 * 121.5)), 5.0);
   EXPECT_NEAR(kp(2, 2), 57000.0, 600.0);

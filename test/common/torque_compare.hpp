@@ -1,5 +1,5 @@
 #pragma once
-// DESIGN §2's comparison of torque vectors: "agrees to tol relative" means
+// docs/design.md §2's comparison of torque vectors: "agrees to tol relative" means
 //   max_i |tau_i - ref_i| <= tol * max(1, max_i |ref_i|)   (N m or N).
 // On failure both vectors are printed with round-trip precision (%.17g).
 
@@ -32,7 +32,7 @@ std::string listValues(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>
   return out;
 }
 
-/// The scale DESIGN uses: max(1, max_i |ref_i|).
+/// The scale docs/design.md §2 uses: max(1, max_i |ref_i|).
 template <typename B>
 double torqueScale(const Eigen::MatrixBase<B>& reference) {
   double scale = 1.0;

@@ -76,7 +76,7 @@ void expectChainMatchesSeedMethod(const gravcomp::ChainSpec& spec, gravcomp_test
 }
 
 // The same at the chain level: joint axes 3.6e-8 rad off z give the torques of those axes, to the
-// 1e-9 of DESIGN §2 (the snapping bug gave ~1e-7).
+// 1e-9 of docs/design.md §2 (the snapping bug gave ~1e-7).
 TEST(AxisToZ, NearlyZAxisInAChain) {
   gravcomp_test::RandomChainGenerator random(8100);
   gravcomp::ChainSpec spec = random.chain(4);

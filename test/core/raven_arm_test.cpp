@@ -1,4 +1,4 @@
-// The built-in RAVEN II arms against a hand transcription of the thesis's Tables 2.1-2.3 (DESIGN §3):
+// The built-in RAVEN II arms against a hand transcription of the thesis's Tables 2.1-2.3 (docs/design.md §3):
 // modified DH T = RotX(alpha) TransX(a) RotZ(theta) TransZ(d), the software's joint offsets, the base
 // rotation R_0B, and the thesis's O(N^2) gravity torques, over a grid across the joint limits and
 // base tilts. Nothing here goes through specFromModifiedDH() or the library's kinematics.
@@ -54,7 +54,7 @@ struct HandModel {
 
 enum class Coms { Seed, Software };
 
-// Tables 2.1 / 2.2 with DESIGN §3's joint offsets; Table 2.3 (or the software's) COMs.
+// Tables 2.1 / 2.2 with docs/design.md §3's joint offsets; Table 2.3 (or the software's) COMs.
 HandModel handModel(Arm arm, const Eigen::Vector3d& j, Coms coms = Coms::Seed) {
   const double la12 = deg(75), la23 = deg(52);
   HandModel m;
@@ -143,8 +143,8 @@ void gridAgainstHand(Arm arm, raven::ComSource source, Coms coms) {
   EXPECT_EQ(cases, 5 * 5 * 5 * 5 * 4);
 }
 
-TEST(RavenArm, LeftGravityMatchesHandTranscription) { gridAgainstHand(Arm::Left, raven::ComSource::Seed, Coms::Seed); }
-TEST(RavenArm, RightGravityMatchesHandTranscription) { gridAgainstHand(Arm::Right, raven::ComSource::Seed, Coms::Seed); }
+TEST(RavenArm, LeftGravityMatchesHandTranscription) { gridAgainstHand(Arm::Left, raven::ComSource::Thesis, Coms::Seed); }
+TEST(RavenArm, RightGravityMatchesHandTranscription) { gridAgainstHand(Arm::Right, raven::ComSource::Thesis, Coms::Seed); }
 TEST(RavenArm, SoftwareComsLeft) { gridAgainstHand(Arm::Left, raven::ComSource::Software, Coms::Software); }
 TEST(RavenArm, SoftwareComsRight) { gridAgainstHand(Arm::Right, raven::ComSource::Software, Coms::Software); }
 

@@ -1,4 +1,4 @@
-// RAVEN II transmissions (DESIGN §3): the rotor ratios are the 12.25 gearbox times the capstan
+// RAVEN II transmissions (docs/design.md §3): the rotor ratios are the 12.25 gearbox times the capstan
 // ratios, the cable coupling is the software's, and the software's diagonal gravity mapping divides
 // the joint torque by the capstan ratio.
 
@@ -22,7 +22,7 @@ TEST(RavenTransmission, DiagonalIsGearboxTimesCapstan) {
     EXPECT_NEAR(t(i, i), published[i], 1e-9 * published[i]) << i;
     EXPECT_NEAR(12.25 * capstan(i, i), published[i], 1e-3 * published[i]) << i;
   }
-  // Capstans from the pulley radii (DESIGN §3).
+  // Capstans from the pulley radii (docs/design.md §3).
   EXPECT_NEAR(capstan(0, 0), 63.095 / 5.675, 1e-12);
   EXPECT_NEAR(capstan(1, 1), (41.445 / 6.195) * (8.415 / 5.675), 1e-12);
   EXPECT_NEAR(capstan(2, 2), 1.0 / 5.675e-3, 1e-9);

@@ -1,7 +1,7 @@
 // The library's O(N) backward recursion against a plain transcription of the thesis's O(N^2) method
 // (thesis §2.1; reference_model.hpp): for each joint, every distal COM transformed into its frame,
 // sum m_j C_j, crossed with the gravity in that frame, component along the axis, negated.
-// DESIGN §2: agree to 1e-9 relative, max_i |tau_i - ref_i| <= 1e-9 max(1, max_i |ref_i|).
+// docs/design.md §2: agree to 1e-9 relative, max_i |tau_i - ref_i| <= 1e-9 max(1, max_i |ref_i|).
 
 #include <cstdint>
 

@@ -6,6 +6,7 @@
 // HarnessOptions::folded; DG must match Simbody's hold torque on translating and tilted bases and
 // the exact term on rotating ones (it uses the repaired inertias, as the harness does).
 
+#include <fstream>
 #include <map>
 #include <random>
 #include <string>
@@ -181,4 +182,25 @@ TEST(ChosenBase, StrictRefusesTheMobileManipulator) {
   EXPECT_THROW(SimbodyArm(kMobile, gravcomp::sim::BaseMotion{}, harness), gravcomp::sim::HarnessError);
 }
 
+}  // namespace
+
+namespace {
+TEST(ChosenBase, TheHarnessReadsWhatTheLoaderReads) {
+  // A link fixed to the base with a negative mass (the base's, so not read) and a massless link
+  // with an inertia (nothing to turn) are accepted by both, with the same torques.
+  const std::string path = ::testing::TempDir() + "/harness_reads.urdf";
+  std::ofstream(path) << "<robot name=\"r\"><link name=\"base\"/>"
+                         "<link name=\"plate\"><inertial><mass value=\"-1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>"
+                         "<joint name=\"mount\" type=\"fixed\"><parent link=\"base\"/><child link=\"plate\"/></joint>"
+                         "<link name=\"l1\"><inertial><origin xyz=\"0.2 0 0\"/><mass value=\"1.5\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>"
+                         "<joint name=\"j1\" type=\"revolute\"><parent link=\"plate\"/><child link=\"l1\"/><axis xyz=\"0 1 0\"/>"
+                         "<limit lower=\"-2\" upper=\"2\" effort=\"1\" velocity=\"1\"/></joint>"
+                         "<link name=\"ghost\"><inertial><mass value=\"0\"/><inertia ixx=\"0.5\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>"
+                         "<joint name=\"tag\" type=\"fixed\"><parent link=\"l1\"/><child link=\"ghost\"/></joint></robot>";
+  const DynChain chain(gravcomp::specFromUrdfFile(path));
+  SimbodyArm truth(path, gravcomp::sim::parseMotion("tilt axis=x deg=30"));
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.6);
+  const auto reading = truth.sensor(0.0, gravcomp::sim::SensorMount{});
+  EXPECT_TRUE(agree(gravcomp::compensation(chain, q, Eigen::Vector3d(-reading.specific_force)), truth.holdTorque(0.0, q), "base body"));
+}
 }  // namespace

@@ -465,6 +465,13 @@ TEST(EvalCli, NamesWithControlCharactersAreValidJson) {
   const Result r = run({"--urdf", file.path(), "--q", "1e-320", "--gravity", "0,0,-9.81"});  // a denormal is a number
   ASSERT_TRUE(succeeded(r)) << describe(r);
   EXPECT_TRUE(contains(r.out, "\"tab\\u0009and\\u000anewline\"")) << r.out;
+  // Bytes that are not UTF-8 become U+FFFD; UTF-8 passes as it is.
+  const TempFile latin1("latin1.urdf", "<?xml version=\"1.0\" encoding=\"UTF-8\"?><robot name=\"r\"><link name=\"base\"/><link name=\"l1\"/>"
+                                       "<joint name=\"gelenk_\xe9_\xc3\xa9\" type=\"continuous\"><parent link=\"base\"/><child link=\"l1\"/>"
+                                       "<axis xyz=\"0 1 0\"/></joint></robot>");
+  const Result bytes = run({"--urdf", latin1.path(), "--q", "0", "--gravity", "0,0,-9.81"});
+  ASSERT_TRUE(succeeded(bytes)) << describe(bytes);
+  EXPECT_TRUE(contains(bytes.out, "\"gelenk_\\ufffd_\xc3\xa9\"")) << bytes.out;
   for (const char c : r.out.substr(0, r.out.size() - 1)) EXPECT_GE(static_cast<unsigned char>(c), 0x20) << r.out;
 }
 }  // namespace

@@ -26,7 +26,7 @@ std::string urdfPath(Arm arm) {
 }
 const char* armName(Arm arm) { return arm == Arm::Left ? "left" : "right"; }
 
-// DESIGN §2: max_i |tau_i - ref_i| <= 1e-9 * max(1, max_i |ref_i|).
+// docs/design.md §2: max_i |tau_i - ref_i| <= 1e-9 * max(1, max_i |ref_i|).
 template <typename A, typename B>
 ::testing::AssertionResult agreeRelative(const A& tau, const B& ref, double tolerance = 1e-9) {
   if (tau.size() != ref.size()) return ::testing::AssertionFailure() << "sizes differ: " << tau.size() << " vs " << ref.size();

@@ -222,6 +222,37 @@ TEST(UrdfLoops, AHundredThousandLinkFixedSideBranchLoads) {
   EXPECT_NEAR(tau[0], -10.0 * first_moment, 1e-6);  // about y: x out, gravity down
 }
 
+// A 300 000-link line, written tersely. urdfdom's links own their children, so releasing such a
+// model naively nests one call per link; a bad joint at the end makes urdfdom itself release a
+// half-built one.
+std::string longLine(int links, const std::string& last_joint) {
+  std::string xml = "<robot name=\"line\">" + link("base") + link("l1", inertial(1.0, "0.01 0.01 0.01")) +
+                    joint("j1", "revolute", "base", "l1");
+  xml.reserve(xml.size() + static_cast<std::size_t>(links) * 90);
+  std::string parent = "l1";
+  for (int k = 0; k < links; ++k) {
+    const std::string name = "s" + std::to_string(k);
+    xml += "<link name=\"" + name + "\"/><joint name=\"f" + std::to_string(k) + "\" type=\"fixed\"><parent link=\"" + parent +
+           "\"/><child link=\"" + name + "\"/></joint>\n";
+    parent = name;
+  }
+  return xml + last_joint + "</robot>\n";
+}
+
+TEST(UrdfLoops, AThreeHundredThousandLinkLineIsReleasedWithoutRecursion) {
+  EXPECT_EQ(gravcomp::specFromUrdfString(longLine(300000, ""), {}, "line.urdf").joints.size(), 1u);
+  const std::string broken = longLine(300000, "<joint name=\"bad\" type=\"fixed\"><parent link=\"s7\"/><child link=\"nowhere\"/></joint>");
+  EXPECT_TRUE(contains(errorOf(broken), "nowhere"));
+}
+
+TEST(UrdfFiles, DeeplyNestedXmlIsRefusedBeforeTheXmlParserRecursesIntoIt) {
+  std::string xml = "<robot name=\"x\">";
+  for (int k = 0; k < 50000; ++k) xml += "<x>";
+  for (int k = 0; k < 50000; ++k) xml += "</x>";
+  const std::string message = errorOf(xml + "</robot>");
+  EXPECT_TRUE(contains(message, "nests 50001 elements")) << message;
+}
+
 TEST(UrdfFiles, ADeviceThatNeverEndsIsRefusedAtOnce) {
   EXPECT_TRUE(contains(errorOfFile("/dev/zero"), "NUL"));
   EXPECT_TRUE(contains(errorOfFile(tempFile("nul.urdf", std::string("<robot name=\"x\">\0</robot>", 25))), "offset 16"));
@@ -312,7 +343,7 @@ TEST(UrdfFolded, AFoldedJointMovedEqualsThatJointWeldedThere) {
   base.specific_force = Eigen::Vector3d(1.0, 2.0, 9.0);
   base.angular_velocity = Eigen::Vector3d(0.3, -0.2, 0.5);
   base.angular_acceleration = Eigen::Vector3d(-1.0, 0.4, 0.2);
-  for (const Eigen::Vector2d q : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.7, -1.3), Eigen::Vector2d(-2.0, 0.4)}) {
+  for (const Eigen::Vector2d& q : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.7, -1.3), Eigen::Vector2d(-2.0, 0.4)}) {
     gravcomp::compensation(moving, ws_moving, q, Eigen::Vector3d(0.5, -1.0, -9.8), a);
     gravcomp::compensation(reference, ws_reference, q, Eigen::Vector3d(0.5, -1.0, -9.8), b);
     EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-12) << a.transpose() << " vs " << b.transpose();
@@ -325,6 +356,42 @@ TEST(UrdfFolded, AFoldedJointMovedEqualsThatJointWeldedThere) {
   EXPECT_EQ(moving.setFoldedJoint(7, 0.1), gravcomp::Status::BadIndex);
   EXPECT_EQ(moving.setFoldedJoint("side_joint", std::nan("")), gravcomp::Status::BadValue);
   EXPECT_EQ(moving.foldedValue(0), 0.8);
+}
+
+TEST(UrdfFolded, MimicsFollowTheirFirstMasterAndLoopsAreRefused) {
+  const auto mimic = [](const std::string& name, const std::string& parent, const std::string& child, const std::string& master,
+                        const std::string& multiplier, const std::string& offset) {
+    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+           "\"/><origin xyz=\"0.1 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-2\" upper=\"2\" effort=\"1\" velocity=\"1\"/>"
+           "<mimic joint=\"" + master + "\" multiplier=\"" + multiplier + "\" offset=\"" + offset + "\"/></joint>\n";
+  };
+  // m2 is set on its own; m1 = 2 m2 + 0.1; f = -1 m1 + 0.3 = -2 m2 + 0.2.
+  const std::string body = kTwoLinkArm + joint("m2", "revolute", "l2", "a", "0 0 1", "0.1 0 0") + massive("a") +
+                           mimic("m1", "l2", "b", "m2", "2", "0.1") + massive("b") + mimic("f", "l2", "c", "m1", "-1", "0.3") + massive("c");
+  const UrdfOptions to_l2{"l2", "", false};
+  const ChainSpec spec = gravcomp::specFromUrdfString(robot(body), to_l2);
+  DynChain chain(spec);
+  ASSERT_EQ(chain.foldedCount(), 3);
+  EXPECT_EQ(chain.setFoldedJoint("m2", 0.5), gravcomp::Status::Ok);
+  EXPECT_DOUBLE_EQ(chain.foldedValue(chain.foldedIndex("m1")), 1.1);
+  EXPECT_DOUBLE_EQ(chain.foldedValue(chain.foldedIndex("f")), -0.8);
+  EXPECT_EQ(chain.setFoldedJoint("m1", 0.0), gravcomp::Status::BadIndex);
+  // A mimic of a chain joint, of itself, or a loop of mimics: refused, naming the joint.
+  EXPECT_TRUE(contains(errorOf(robot(kTwoLinkArm + mimic("follows_j2", "l1", "d", "j2", "1", "0") + massive("d")), to_l2), "follows_j2"));
+  EXPECT_TRUE(contains(errorOf(robot(kTwoLinkArm + mimic("me", "l2", "d", "me", "1", "0.4") + massive("d")), to_l2), "loop"));
+  EXPECT_TRUE(contains(errorOf(robot(kTwoLinkArm + mimic("ja", "l2", "d", "jb", "1", "0") + massive("d") +
+                                     mimic("jb", "l2", "e", "ja", "1", "0.2") + massive("e")), to_l2), "loop"));
+}
+
+TEST(UrdfFolded, TheDefaultTipStopsAtAFloatingJoint) {
+  // A floating object hangs from the last link: held rigid with a warning, not followed as the tip.
+  const ChainSpec spec = gravcomp::specFromUrdfString(
+      robot(kTwoLinkArm + "<joint name=\"held\" type=\"floating\"><parent link=\"l2\"/><child link=\"object\"/></joint>" +
+            massive("object")));
+  EXPECT_EQ(spec.tip_name, "l2");
+  ASSERT_EQ(spec.warnings.size(), 1u);
+  EXPECT_TRUE(contains(spec.warnings[0], "held"));
+  EXPECT_NEAR(spec.joints[1].link.mass, 2.0, 1e-15);
 }
 
 TEST(UrdfFolded, TheOtherArmOfATorsoIsKeptAsNestedBodies) {

@@ -1,5 +1,5 @@
 #pragma once
-// Gravity compensation G(q, g_B) in O(N) (thesis §2.1, DESIGN §2).
+// Gravity compensation G(q, g_B) in O(N) (thesis §2.1, docs/design.md §2).
 //
 // Sign conventions, used everywhere in gravcomp:
 //  * g_B is the APPARENT gravity in the base frame B, m/s^2: what a plumb line feels. On a level,

@@ -1,5 +1,5 @@
 #pragma once
-// Chains from a modified (Craig) Denavit-Hartenberg table (thesis §2.2, DESIGN §2):
+// Chains from a modified (Craig) Denavit-Hartenberg table (thesis §2.2, docs/design.md §2):
 //   T(i-1, i) = RotX(alpha_{i-1}) * TransX(a_{i-1}) * RotZ(theta_i) * TransZ(d_i)
 // Joint i moves about / along z_i. Its variable q_i adds to theta_i (revolute) or d_i (prismatic),
 // so theta / d in the row are the offsets at q_i = 0.

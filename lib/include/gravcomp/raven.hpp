@@ -1,5 +1,5 @@
 #pragma once
-// RAVEN II positioning arms (thesis Tables 2.1-2.3, DESIGN §3), built in.
+// RAVEN II positioning arms (thesis Tables 2.1-2.3, docs/design.md §3), built in.
 //
 // Joint coordinates are the RAVEN software's J: shoulder J1 (rad), elbow J2 (rad), insertion d3 (m).
 // The base frame is B: origin at the remote centre of motion (RCM), z up when the robot is level,
@@ -16,15 +16,15 @@ enum class Arm { Left, Right };  ///< left = gold, right = green
 
 /// Where the centres of mass come from: the thesis's Table 2.3 (default) or the RAVEN software's
 /// constants (which differ in the third decimal, and for the right arm's link 2 in the sign of x).
-enum class ComSource { Seed, Software };
+enum class ComSource { Thesis, Software, Seed = Thesis };  ///< Seed: the earlier name of Thesis, kept for callers
 
 inline constexpr int kJoints = 3;
 inline constexpr double kToolOffset = -0.47;  ///< d4, m along z3
 
 /// The arm as a ChainSpec (DH frames as link frames; base frame B).
-ChainSpec spec(Arm arm, ComSource com_source = ComSource::Seed);
+ChainSpec spec(Arm arm, ComSource com_source = ComSource::Thesis);
 /// The arm compiled, ready for compensation().
-Chain<double, kJoints> chain(Arm arm, ComSource com_source = ComSource::Seed);
+Chain<double, kJoints> chain(Arm arm, ComSource com_source = ComSource::Thesis);
 
 /// Home pose in J: 30 deg, 90 deg, 0.40 m.
 Eigen::Vector3d home();

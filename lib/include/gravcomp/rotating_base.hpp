@@ -1,5 +1,5 @@
 #pragma once
-// Exact hold torques on a base that rotates as well as translates (DESIGN §2, thesis §7.1.1).
+// Exact hold torques on a base that rotates as well as translates (docs/design.md §2, thesis §7.1.1).
 //
 // With the arm still relative to its base (qdot = qddot = 0), each link j moves rigidly with the
 // base, so its centre of mass r_j has the specific force

@@ -1,5 +1,5 @@
 #pragma once
-// From an accelerometer reading to the apparent gravity the compensation needs (DESIGN §2).
+// From an accelerometer reading to the apparent gravity the compensation needs (docs/design.md §2).
 //
 // An accelerometer measures the specific force f = a - g (m/s^2): at rest on a level table it
 // reads about +9.81 *up*. The apparent gravity is its opposite, g_app = -f, and in the base frame

@@ -67,25 +67,6 @@ SimTK::UnitVec3 unitAxis(const urdf::Vector3& axis) {
   return SimTK::UnitVec3(axis.x / largest, axis.y / largest, axis.z / largest);
 }
 
-// Where a movable joint off the chain sits: the caller's value, else a mimic's rule applied to
-// its master's position (masters off the chain only; a chain joint counts as 0), else 0.
-double foldedPosition(const urdf::ModelInterface& model, const std::string& name,
-                      const std::map<std::string, double>& folded, const std::set<std::string>& chain_joints) {
-  double multiplier = 1.0, offset = 0.0;
-  std::string current = name;
-  for (int hops = 0; hops < 64; ++hops) {
-    const auto given = folded.find(current);
-    if (given != folded.end()) return multiplier * given->second + offset;
-    const auto joint = model.joints_.find(current);
-    if (joint == model.joints_.end() || !joint->second->mimic || chain_joints.count(current)) break;
-    offset += multiplier * joint->second->mimic->offset;
-    multiplier *= joint->second->mimic->multiplier;
-    current = joint->second->mimic->joint_name;
-    if (chain_joints.count(current)) break;
-  }
-  return offset;
-}
-
 SimTK::Transform jointMotion(const urdf::Joint& joint, double position) {
   const SimTK::UnitVec3 axis = unitAxis(joint.axis);
   if (joint.type == urdf::Joint::PRISMATIC) return SimTK::Transform(position * SimTK::Vec3(axis));
@@ -94,7 +75,9 @@ SimTK::Transform jointMotion(const urdf::Joint& joint, double position) {
 
 }  // namespace
 
-void SimbodyModel::fail(const std::string& what) const { throw HarnessError("harness: URDF " + source + ": " + what); }
+void SimbodyModel::fail(const std::string& what) const {
+  throw HarnessError(printable("harness: URDF " + source + ": " + what));
+}
 
 // Ground -> translation carrier -> one Pin per rotation stage -> the base body.
 void SimbodyModel::buildBase() {
@@ -117,6 +100,8 @@ SimTK::MassProperties SimbodyModel::massProperties(const urdf::Link& link) const
   if (!link.inertial) return SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0));
   const urdf::Inertial& in = *link.inertial;
   if (!std::isfinite(in.mass) || in.mass < 0) fail("link '" + link.name + "' has a negative or non-finite mass");
+  // A massless body has nothing to turn: its inertia is zero, as the loader combines it.
+  if (in.mass == 0) return SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0));
   const SimTK::Transform frame = toSimTK(in.origin);
   const SimTK::Mat33 about_com_inertial(in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz);
   if (!about_com_inertial.isFinite()) fail("link '" + link.name + "' has a non-finite inertia");
@@ -142,7 +127,6 @@ SimTK::MassProperties SimbodyModel::massProperties(const urdf::Link& link) const
 // their folded positions). The base's own links and side branches are the base: not added.
 void SimbodyModel::addBodies(const urdf::ModelInterface& model, const std::string& base_link,
                              const std::vector<std::string>& path_links, const std::map<std::string, double>& folded) {
-  const std::set<std::string> chain_joints(names.begin(), names.end());
   const std::set<std::string> on_path(path_links.begin(), path_links.end());
   struct Pending {
     urdf::LinkConstSharedPtr link;
@@ -158,7 +142,10 @@ void SimbodyModel::addBodies(const urdf::ModelInterface& model, const std::strin
       const urdf::LinkConstSharedPtr& child = link.child_links[c];
       const urdf::Joint& joint = *link.child_joints[c];
       if (pending.in_base && !on_path.count(child->name)) continue;
-      const SimTK::Body::Rigid body(massProperties(*child));
+      // Links of the base's own body are the base: their masses are not read (nor by the loader).
+      const bool base_body = pending.in_base && !isMovable(joint);
+      const SimTK::Body::Rigid body(base_body ? SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0))
+                                              : massProperties(*child));
       const SimTK::Transform origin = toSimTK(joint.parent_to_joint_origin_transform);
       SimTK::MobilizedBody mobod;
       const auto position = std::find(names.begin(), names.end(), joint.name);
@@ -176,11 +163,12 @@ void SimbodyModel::addBodies(const urdf::ModelInterface& model, const std::strin
         chain[index] = mobod;
         slides[index] = prismatic;
       } else {  // fixed (floating and planar too, at their origin), or movable off the chain
+        const auto position = folded.find(joint.name);
         const SimTK::Transform placed =
-            isMovable(joint) ? origin * jointMotion(joint, foldedPosition(model, joint.name, folded, chain_joints)) : origin;
+            isMovable(joint) && position != folded.end() ? origin * jointMotion(joint, position->second) : origin;
         mobod = SimTK::MobilizedBody::Weld(pending.parent, placed, body, SimTK::Transform());
       }
-      stack.push_back({child, mobod, pending.in_base && !isMovable(joint)});
+      stack.push_back({child, mobod, base_body});
     }
   }
 }
@@ -203,11 +191,21 @@ void SimbodyModel::build(const std::string& urdf_path, const BaseMotion& base_mo
   } catch (const UrdfError& e) {
     throw HarnessError(std::string("harness: ") + e.what());
   }
+  // Where each folded joint sits: the caller's position, else the loader's; a mimic follows its
+  // master by the loader's rule (the bodies and their placement are this code's own).
+  std::map<std::string, double> positions;
+  for (const FoldedJointSpec& joint : spec.folded) positions[joint.name] = joint.value;
   for (const auto& [name, value] : choice.folded) {
-    const bool known = std::any_of(spec.folded.begin(), spec.folded.end(), [&](const FoldedJointSpec& f) { return f.name == name; });
-    if (!known) fail("'" + gravcomp::printable(name) + "' is not a movable joint off the chain (folded joints: " + std::to_string(spec.folded.size()) + ")");
+    const auto it = std::find_if(spec.folded.begin(), spec.folded.end(), [&](const FoldedJointSpec& f) { return f.name == name; });
+    if (it == spec.folded.end())
+      fail("'" + name + "' is not a movable joint off the chain (folded joints: " + std::to_string(spec.folded.size()) + ")");
+    if (it->mimic_of >= 0) fail("folded joint '" + name + "' is a mimic joint; set its master instead");
     if (!std::isfinite(value)) fail("folded joint '" + name + "' has a non-finite position");
+    positions[name] = value;
   }
+  for (const FoldedJointSpec& joint : spec.folded)
+    if (joint.mimic_of >= 0)
+      positions[joint.name] = joint.multiplier * positions.at(spec.folded[static_cast<std::size_t>(joint.mimic_of)].name) + joint.offset;
   names.clear();
   for (const JointSpec& joint : spec.joints) names.push_back(joint.name);
   // The path from the base to the tip, by climbing urdfdom's parents from the tip (the loader
@@ -220,7 +218,7 @@ void SimbodyModel::build(const std::string& urdf_path, const BaseMotion& base_mo
   buildBase();
   chain.assign(names.size(), SimTK::MobilizedBody());
   slides.assign(names.size(), false);
-  addBodies(*model, spec.base_name, path_links, choice.folded);
+  addBodies(*model, spec.base_name, path_links, positions);
   for (std::size_t i = 0; i < chain.size(); ++i)
     if (chain[i].isEmptyHandle()) fail("joint '" + names[i] + "' of the loader's chain was not found below the base");
   gravity = SimTK::Force::Gravity(forces, matter, SimTK::UnitVec3(0, 0, -1), gravity_magnitude);

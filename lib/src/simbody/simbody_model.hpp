@@ -1,7 +1,7 @@
 #pragma once
 // Private to the harness: a URDF tree as a Simbody multibody on a prescribed moving base, built
 // by this code straight from urdfdom. SimbodyArm (ground truth) and SimbodyPlant (dynamics)
-// both start from it. Include only from files compiled without NDEBUG (DESIGN §4).
+// both start from it. Include only from files compiled without NDEBUG (docs/design.md §4).
 
 #include <map>
 #include <string>

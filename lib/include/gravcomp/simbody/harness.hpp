@@ -7,7 +7,7 @@
 // (at their folded positions), each link's full mass properties. It does not use libgravcomp's
 // model, so the two are independent; only the choice of chain (base, tip, which joints) comes
 // from the URDF loader, so the two always describe the same chain. Simbody's headers stay inside
-// the .cpp files (Debian's Simbody is built without NDEBUG; see DESIGN §4).
+// the .cpp files (Debian's Simbody is built without NDEBUG; see docs/design.md §4).
 
 #include <map>
 #include <memory>

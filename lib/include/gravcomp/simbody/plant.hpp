@@ -5,7 +5,7 @@
 //
 // Rotor inertia: a rotor body per motor on a Pin on the base, tied to the joints by
 // Simbody's CoordinateCoupler as m = T q (the transmission, cable coupling included); without it
-// the RAVEN's own high gains cannot run (DESIGN §3).
+// the RAVEN's own high gains cannot run (docs/design.md §3).
 
 #include <memory>
 #include <string>
