@@ -17,26 +17,10 @@ target_compile_options(compensation_bench PRIVATE -Wall -Wextra)
 set_target_properties(compensation_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # --- Orocos KDL + kdl_parser (optional) -----------------------------------------------------------
-# As in test/urdf/CMakeLists.txt: orocos_kdl's plain CMake config, and kdl_parser's header and
-# library found directly (its catkin-style config find_package()s urdf, which can stop the whole
-# configure with a FATAL_ERROR through ament_cmake_core).
-find_package(orocos_kdl QUIET)
-find_path(GRAVCOMP_BENCH_KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp)
-find_library(GRAVCOMP_BENCH_KDL_PARSER_LIBRARY kdl_parser)
-find_path(GRAVCOMP_BENCH_TINYXML_INCLUDE_DIR tinyxml.h)    # kdl_parser.hpp includes tinyxml.h and tinyxml2.h
-find_path(GRAVCOMP_BENCH_TINYXML2_INCLUDE_DIR tinyxml2.h)
-mark_as_advanced(GRAVCOMP_BENCH_KDL_PARSER_INCLUDE_DIR GRAVCOMP_BENCH_KDL_PARSER_LIBRARY
-                 GRAVCOMP_BENCH_TINYXML_INCLUDE_DIR GRAVCOMP_BENCH_TINYXML2_INCLUDE_DIR)
-if(orocos_kdl_FOUND AND GRAVCOMP_BENCH_KDL_PARSER_INCLUDE_DIR AND GRAVCOMP_BENCH_KDL_PARSER_LIBRARY
-   AND GRAVCOMP_BENCH_TINYXML_INCLUDE_DIR AND GRAVCOMP_BENCH_TINYXML2_INCLUDE_DIR)
+include(${PROJECT_SOURCE_DIR}/cmake/GravcompKDL.cmake)
+if(TARGET gravcomp_kdl)
   target_compile_definitions(compensation_bench PRIVATE GRAVCOMP_BENCH_HAVE_KDL)
-  target_link_libraries(compensation_bench PRIVATE ${GRAVCOMP_BENCH_KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES})
-  target_include_directories(compensation_bench SYSTEM PRIVATE
-    ${orocos_kdl_INCLUDE_DIRS} ${GRAVCOMP_BENCH_KDL_PARSER_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS}
-    ${GRAVCOMP_BENCH_TINYXML_INCLUDE_DIR} ${GRAVCOMP_BENCH_TINYXML2_INCLUDE_DIR})
-else()
-  message(STATUS "gravcomp: Orocos KDL or kdl_parser not found (liborocos-kdl-dev, libkdl-parser-dev): "
-                 "compensation_bench runs without the KDL cases")
+  target_link_libraries(compensation_bench PRIVATE gravcomp_kdl)
 endif()
 
 # --- the controller tick and the LCM round trip ---------------------------------------------------

@@ -27,7 +27,7 @@ static_assert((kPoolSize & kPoolMask) == 0, "kPoolSize must be a power of two");
 
 /// Gravity of every case: Simbody's harness pulls along Ground's -z and its "still" base is
 /// Ground, so the apparent gravity in B is (0, 0, -9.81) for all three implementations.
-inline const Eigen::Vector3d kGravity(0.0, 0.0, -9.81);
+inline const Eigen::Vector3d kGravity(0.0, 0.0, -gravcomp::kStandardGravity);
 
 inline std::string num(double x) {
   char text[40];

@@ -12,6 +12,9 @@ option(GRAVCOMP_BUILD_LCM_JAVA "Build the Java classes of the LCM types (for lcm
 find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp DOC "directory holding lcm/lcm-cpp.hpp")
 find_library(LCM_LIBRARY NAMES lcm DOC "liblcm")
 find_program(LCM_GEN_EXECUTABLE lcm-gen DOC "LCM's code generator")
+# Debian's lcm-logger first: a `pip install lcm` puts a Python lcm-logger earlier on the PATH that
+# runs the real one in a subprocess, so a SIGINT to it kills the logger mid-write.
+find_program(LCM_LOGGER_EXECUTABLE lcm-logger PATHS /usr/bin NO_DEFAULT_PATH DOC "LCM's logger (optional: tests use it)")
 find_program(LCM_LOGGER_EXECUTABLE lcm-logger DOC "LCM's logger (optional: tests use it)")
 if(NOT LCM_INCLUDE_DIR OR NOT LCM_LIBRARY OR NOT LCM_GEN_EXECUTABLE)
   message(FATAL_ERROR

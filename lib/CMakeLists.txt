@@ -3,6 +3,7 @@ add_library(gravcomp
   src/chain_spec.cpp
   src/dh.cpp
   src/instantiations.cpp
+  src/number_list.cpp
   src/raven.cpp)
 add_library(gravcomp::gravcomp ALIAS gravcomp)
 target_include_directories(gravcomp PUBLIC

@@ -1,11 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Every test program's main: a temporary directory of its own per process (test_main.cpp).
+add_library(gravcomp_test_main STATIC common/test_main.cpp)
+target_link_libraries(gravcomp_test_main PUBLIC GTest::gtest)
+
 # gravcomp_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable, each TEST a ctest test.
 function(gravcomp_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} gravcomp_test_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test/common)
   target_compile_definitions(${name} PRIVATE GRAVCOMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              GRAVCOMP_BINARY_DIR="${PROJECT_BINARY_DIR}")

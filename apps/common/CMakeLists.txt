@@ -1,6 +1,7 @@
 # Command-line parsing shared by every app (no LCM).
 add_library(gravcomp_cli STATIC command_line.cpp)
 target_include_directories(gravcomp_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gravcomp_cli PUBLIC gravcomp::gravcomp)
 target_compile_options(gravcomp_cli PRIVATE -Wall -Wextra)
 
 # Helpers shared by the LCM apps: openLcm(), utimeNow(), channel names (channels.hpp).

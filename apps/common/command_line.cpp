@@ -1,9 +1,8 @@
 #include "command_line.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
+
+#include "gravcomp/number_list.hpp"
 
 namespace gravcomp::cli {
 
@@ -53,23 +52,9 @@ CommandLine parseOptions(int argc, char** argv, const std::vector<std::string>& 
 
 std::vector<double> parseNumbers(const std::string& option, const std::string& text, std::size_t count) {
   std::vector<double> numbers;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const std::size_t first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
-    item = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(item.c_str(), &end);
-    // strtod sets ERANGE for an underflow too (1e-320, a denormal): that is still a finite number.
-    const bool overflow = errno == ERANGE && std::abs(value) == HUGE_VAL;
-    if (item.empty() || end != item.c_str() + item.size() || overflow || !std::isfinite(value))
-      throw UsageError("--" + option + ": '" + item + "' is not a finite number (expected a comma-separated list)");
-    numbers.push_back(value);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  std::string bad;
+  if (!parseNumberList(text, numbers, bad))
+    throw UsageError("--" + option + ": '" + bad + "' is not a finite number (expected a comma-separated list)");
   if (count > 0 && numbers.size() != count)
     throw UsageError("--" + option + " needs " + std::to_string(count) + " numbers, got " + std::to_string(numbers.size()));
   return numbers;

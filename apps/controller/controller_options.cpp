@@ -95,7 +95,7 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   cli::applyFoldedPositions(*out.chain, cli::foldedPositions(o));
   const auto& chain = *out.chain;
   const int n = chain.size();
-  const bool raven = n == 3 && chain.baseName().rfind("raven_", 0) == 0;
+  const bool raven = raven::isRavenArm(chain);
   ControllerConfig& c = out.config;
   c.mode = parseMode(o.count("mode") ? o.at("mode") : "pd+dg");
 
@@ -156,11 +156,11 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   a.position = vector3(o, "sensor-pos", Eigen::Vector3d::Zero());
   const Eigen::Vector3d rpy = vector3(o, "sensor-rpy", Eigen::Vector3d::Zero());
   a.rotation_base_sensor = rotationFromRpy(rpy[0], rpy[1], rpy[2]);
-  a.range = positive(o, "accel-range", 2.0 * 9.81);
+  a.range = positive(o, "accel-range", 2.0 * kStandardGravity);
   a.stale_after = positive(o, "stale-after", 0.1);
   a.ramp_time = positive(o, "ramp-time", 1.0, true);
   a.lowpass_hz = positive(o, "lowpass-hz", 0.0, true);
-  a.level_gravity = positive(o, "level-gravity", 9.81);
+  a.level_gravity = positive(o, "level-gravity", kStandardGravity);
   c.gyro.rotation_base_sensor = a.rotation_base_sensor;
   c.gyro.stale_after = a.stale_after;
 

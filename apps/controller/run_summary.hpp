@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gravcomp_lcm/lcmt_controller_status.hpp"
+#include "gravcomp_lcm/lcmt_joint_state.hpp"
 
 namespace gravcomp::controller {
 
@@ -24,7 +25,8 @@ class RunSummary {
   std::int64_t first_utime_ = -1;
   long samples_ = 0, ticks_ = 0, gaps_ = 0;
   std::int64_t longest_gap_ = 0;
-  double error_sq_[16] = {}, pd_sq_[16] = {}, total_sq_[16] = {};
+  static constexpr int kMaxJoints = gravcomp_lcm::lcmt_joint_state::MAX_JOINTS;  // the size of every joint array in the messages
+  double error_sq_[kMaxJoints] = {}, pd_sq_[kMaxJoints] = {}, total_sq_[kMaxJoints] = {};
 };
 
 }  // namespace gravcomp::controller

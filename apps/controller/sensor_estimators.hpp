@@ -13,15 +13,17 @@
 
 #include <Eigen/Core>
 
+#include "gravcomp/types.hpp"
+
 namespace gravcomp::controller {
 
 struct AccelerometerConfig {
   Eigen::Matrix3d rotation_base_sensor = Eigen::Matrix3d::Identity();  ///< R_BS
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, sensor in the base frame (exact term)
-  double range = 2.0 * 9.81;         ///< m/s^2 per axis: readings beyond are rejected (BMA180 at +-2 g)
+  double range = 2.0 * kStandardGravity;         ///< m/s^2 per axis: readings beyond are rejected (BMA180 at +-2 g)
   double stale_after = 0.1;          ///< s
   double ramp_time = 1.0;            ///< s, from the last good reading to level gravity
-  double level_gravity = 9.81;       ///< m/s^2
+  double level_gravity = kStandardGravity;       ///< m/s^2
   double lowpass_hz = 0.0;           ///< cutoff; 0 = no filter
 };
 

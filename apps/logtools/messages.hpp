@@ -16,7 +16,7 @@
 
 namespace gravcomp::logtools {
 
-inline constexpr int MAX_JOINTS = 16;  // the size of every joint array in the messages
+inline constexpr int MAX_JOINTS = gravcomp_lcm::lcmt_joint_state::MAX_JOINTS;  // every joint array's size
 
 inline const char* const XYZ[] = {"x", "y", "z"};
 inline const char* const WXYZ[] = {"w", "x", "y", "z"};

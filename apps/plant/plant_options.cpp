@@ -70,7 +70,7 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   out.rate = number(o, "rate", 1000.0, true);
   out.accel_rate = number(o, "accel-rate", 100.0, true);
   out.accel_noise = number(o, "accel-noise", 0.0, false);
-  out.accel_range = number(o, "accel-range", 2.0 * 9.81, true);
+  out.accel_range = number(o, "accel-range", 2.0 * kStandardGravity, true);
   out.gyro_noise = number(o, "gyro-noise", 0.0, false);
   out.truth_rate = number(o, "truth-rate", 100.0, true);
   out.wait_limit = number(o, "wait-limit", 10.0, false);
@@ -98,7 +98,7 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   const ChainSpec spec = specFromUrdfFile(out.urdf, urdf_options);
   Chain<double, Dynamic> chain(spec);
   cli::applyFoldedPositions(chain, out.plant.folded);  // refuses names that are not folded joints here
-  out.raven = chain.size() == 3 && chain.baseName().rfind("raven_", 0) == 0;
+  out.raven = raven::isRavenArm(chain);
   out.zero_pose = Eigen::VectorXd::Zero(chain.size()).cwiseMax(chain.lowerLimits()).cwiseMin(chain.upperLimits());
   // Rotor inertia: RAVEN arms by default through their coupled transmission; another robot
   // through an identity transmission when --rotor-inertia is given.

@@ -21,7 +21,7 @@ struct PlantAppOptions {
   double rate = 1000.0;       ///< Hz: joint states and plant steps
   double accel_rate = 100.0;  ///< Hz (the thesis's BMA180)
   double accel_noise = 0.0;   ///< m/s^2, standard deviation per axis
-  double accel_range = 2.0 * 9.81;  ///< m/s^2 per axis: the sensor clips beyond it
+  double accel_range = 2.0 * kStandardGravity;  ///< m/s^2 per axis: the sensor clips beyond it
   double gyro_noise = 0.0;    ///< rad/s
   double truth_rate = 100.0;  ///< Hz
   double wait_limit = 10.0;   ///< lockstep: s of wall time to wait for a command before giving up; 0: forever

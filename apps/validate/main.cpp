@@ -183,7 +183,7 @@ int run(int argc, char** argv) {
 
   const bool ok = motionTable(chain, urdf, harness, motions, sweep);
   rockingTable(chain, urdf, harness, sweep);
-  const bool raven = chain.baseName().rfind("raven_", 0) == 0 && chain.size() == 3;
+  const bool raven = gravcomp::raven::isRavenArm(chain);
   if (raven) ravenTiltTable(chain, urdf, harness, sweep);
   std::printf("\n%s: DG exact when the base does not turn, the exact term under every motion (limit %.0e relative)\n",
               ok ? "PASS" : "FAIL", kExact);

@@ -23,7 +23,7 @@ struct Sweep {
   std::vector<Eigen::VectorXd> poses;  ///< joint positions
   std::vector<double> times;           ///< s
   sim::SensorMount sensor;             ///< where the accelerometer and gyro sit on the base
-  double level_gravity = 9.81;         ///< SG's assumed magnitude
+  double level_gravity = kStandardGravity;         ///< SG's assumed magnitude
 };
 
 /// Seeded random poses inside the chain's limits (where a limit is infinite: +-pi rad, +-0.5 m).

@@ -26,6 +26,13 @@ ChainSpec spec(Arm arm, ComSource com_source = ComSource::Thesis);
 /// The arm compiled, ready for compensation().
 Chain<double, kJoints> chain(Arm arm, ComSource com_source = ComSource::Thesis);
 
+/// Whether a loaded chain is a RAVEN II arm: three joints from a base link named raven_* (the
+/// shipped urdf/raven_*.urdf files). The apps give such arms the RAVEN's gains, rotors and home.
+template <typename Scalar, int N>
+bool isRavenArm(const Chain<Scalar, N>& chain) {
+  return chain.size() == kJoints && chain.baseName().rfind("raven_", 0) == 0;
+}
+
 /// Home pose in J: 30 deg, 90 deg, 0.40 m.
 Eigen::Vector3d home();
 

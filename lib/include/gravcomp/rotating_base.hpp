@@ -23,7 +23,7 @@ namespace gravcomp {
 /// What the base's sensors say, all expressed in the base frame B.
 template <typename Scalar>
 struct BaseMotionState {
-  Vector3<Scalar> specific_force = Vector3<Scalar>(Scalar(0), Scalar(0), Scalar(9.81));  ///< f_s, m/s^2
+  Vector3<Scalar> specific_force = Vector3<Scalar>(Scalar(0), Scalar(0), Scalar(kStandardGravity));  ///< f_s, m/s^2
   Vector3<Scalar> sensor_position = Vector3<Scalar>::Zero();       ///< s, m: where f_s is measured
   Vector3<Scalar> angular_velocity = Vector3<Scalar>::Zero();      ///< w, rad/s
   Vector3<Scalar> angular_acceleration = Vector3<Scalar>::Zero();  ///< alpha, rad/s^2

@@ -18,8 +18,6 @@
 
 namespace gravcomp {
 
-inline constexpr double kStandardGravity = 9.81;  // m/s^2
-
 /// SG: apparent gravity of a level base at rest, z up (m/s^2).
 template <typename Scalar = double>
 Vector3<Scalar> levelGravity(Scalar magnitude = Scalar(kStandardGravity)) noexcept {

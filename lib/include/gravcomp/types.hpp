@@ -10,6 +10,9 @@
 
 namespace gravcomp {
 
+/// Standard gravity, m/s^2: the default magnitude wherever one is assumed (the thesis used 9.8).
+inline constexpr double kStandardGravity = 9.81;
+
 /// Use as the link count N when the chain length is known only at run time.
 inline constexpr int Dynamic = Eigen::Dynamic;
 

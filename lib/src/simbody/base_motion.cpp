@@ -2,7 +2,9 @@
 
 #include "gravcomp/simbody/base_motion.hpp"
 
-#include <cerrno>
+#include "gravcomp/number_list.hpp"
+#include "gravcomp/types.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -14,7 +16,7 @@ namespace gravcomp::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kG = 9.81;
+constexpr double kG = kStandardGravity;
 double radians(double degrees) { return degrees * kPi / 180.0; }
 
 // key=value pairs of one spec, with typed getters that check ranges and record what was used.
@@ -33,19 +35,8 @@ class Parameters {
       text = text.substr(1, text.size() - 2);
     }
     std::vector<double> out;
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t comma = text.find(',', start);
-      const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(item.c_str(), &end);
-      if (item.empty() || end != item.c_str() + item.size() || errno == ERANGE || !std::isfinite(v))
-        fail(key, "'" + item + "', which is not a finite number");
-      out.push_back(v);
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
+    std::string bad;
+    if (!parseNumberList(text, out, bad)) fail(key, "'" + bad + "', which is not a finite number");
     return out;
   }
 

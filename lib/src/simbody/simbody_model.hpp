@@ -38,7 +38,7 @@ struct SimbodyModel {
   std::vector<SimTK::MobilizedBody> chain;  ///< root to tip
   std::vector<bool> slides;                 ///< per chain joint: prismatic
   std::vector<std::string> names;           ///< chain joint names
-  double gravity_magnitude = 9.81;
+  double gravity_magnitude = kStandardGravity;
 
   /// Builds the base, the chain with what hangs from it, and gravity (not yet realized). The
   /// chain (base link, joints, tip) is the URDF loader's choice. Throws HarnessError.

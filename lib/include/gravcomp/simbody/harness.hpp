@@ -19,6 +19,7 @@
 #include <Eigen/Geometry>
 
 #include "gravcomp/simbody/base_motion.hpp"
+#include "gravcomp/types.hpp"
 
 namespace gravcomp::sim {
 
@@ -39,7 +40,7 @@ struct ChainChoice {
 };
 
 struct HarnessOptions : ChainChoice {
-  double gravity = 9.81;     ///< m/s^2, along Ground's -z
+  double gravity = kStandardGravity;  ///< m/s^2, along Ground's -z
 };
 
 /// Where a sensor sits on the base: its origin and axes expressed in the base frame B.

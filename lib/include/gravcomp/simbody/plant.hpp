@@ -19,7 +19,7 @@
 namespace gravcomp::sim {
 
 struct PlantOptions : ChainChoice {
-  double gravity = 9.81;         ///< m/s^2 along Ground's -z
+  double gravity = kStandardGravity;  ///< m/s^2 along Ground's -z
   Eigen::MatrixXd transmission;  ///< T (motors x joints): rotor angle m = T q; empty: no rotors
   Eigen::VectorXd rotor_inertia; ///< kg m^2 per motor, about its axis
   Eigen::VectorXd viscous;       ///< per joint: N m s/rad or N s/m (empty: none)
