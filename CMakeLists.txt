@@ -17,10 +17,13 @@ option(GRAVCOMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRAVCOMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 include(GNUInstallDirs)
+set(GRAVCOMP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gravcomp)
+# Eigen is the one dependency the core needs. Everything else is found if present; what needs a
+# missing one is skipped with one message (the README's scripts install them all).
 if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 endif()
-find_package(urdfdom REQUIRED)
+find_package(urdfdom QUIET)
 
 add_subdirectory(lib)
 add_subdirectory(lcmtypes)
@@ -36,9 +39,9 @@ if(GRAVCOMP_BUILD_TESTS)
 endif()
 
 # --- the installed CMake package: find_package(gravcomp CONFIG REQUIRED) --------------------------
+# Each component installs its own targets file (lib/*/CMakeLists.txt); the config includes those
+# that were built.
 include(CMakePackageConfigHelpers)
-set(GRAVCOMP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gravcomp)
-install(EXPORT gravcompTargets NAMESPACE gravcomp:: DESTINATION ${GRAVCOMP_CMAKE_DIR})
 configure_package_config_file(cmake/gravcompConfig.cmake.in ${PROJECT_BINARY_DIR}/gravcompConfig.cmake
                               INSTALL_DESTINATION ${GRAVCOMP_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/gravcompConfigVersion.cmake COMPATIBILITY SameMinorVersion)

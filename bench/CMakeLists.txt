@@ -5,7 +5,14 @@
 # -ffast-math, no -march=native. The Simbody harness keeps Simbody's headers out of this code
 # (docs/design.md §4), so -DNDEBUG is safe here.
 
-find_package(benchmark REQUIRED)
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "gravcomp: Google Benchmark not found (libbenchmark-dev): no benchmarks")
+  return()
+endif()
+if(NOT TARGET gravcomp_simbody)
+  return()  # the comparison needs the URDF loader and Simbody (said above when they are missing)
+endif()
 
 add_executable(compensation_bench compensation_bench.cpp)
 target_link_libraries(compensation_bench PRIVATE gravcomp::gravcomp gravcomp::urdf gravcomp::simbody benchmark::benchmark)

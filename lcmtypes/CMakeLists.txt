@@ -17,10 +17,10 @@ find_program(LCM_GEN_EXECUTABLE lcm-gen DOC "LCM's code generator")
 find_program(LCM_LOGGER_EXECUTABLE lcm-logger PATHS /usr/bin NO_DEFAULT_PATH DOC "LCM's logger (optional: tests use it)")
 find_program(LCM_LOGGER_EXECUTABLE lcm-logger DOC "LCM's logger (optional: tests use it)")
 if(NOT LCM_INCLUDE_DIR OR NOT LCM_LIBRARY OR NOT LCM_GEN_EXECUTABLE)
-  message(FATAL_ERROR
-    "LCM not found (header lcm/lcm-cpp.hpp: ${LCM_INCLUDE_DIR}; library liblcm: ${LCM_LIBRARY}; "
-    "lcm-gen: ${LCM_GEN_EXECUTABLE}). On Debian: apt-get install liblcm-dev liblcm-bin liblcm-java, "
-    "or point LCM_INCLUDE_DIR, LCM_LIBRARY and LCM_GEN_EXECUTABLE at an LCM install.")
+  message(STATUS
+    "gravcomp: LCM not found (liblcm-dev liblcm-bin; or set LCM_INCLUDE_DIR, LCM_LIBRARY, LCM_GEN_EXECUTABLE): "
+    "skipping the LCM types, the hub, the plant, the controller and the log tools")
+  return()
 endif()
 
 # C++: --cpp-std c++11 makes the int8 constants (lcmt_controller_status::MODE_*) `static constexpr`,

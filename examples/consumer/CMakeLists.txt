@@ -3,13 +3,17 @@
 cmake_minimum_required(VERSION 3.16)
 project(gravcomp_consumer LANGUAGES CXX)
 
-find_package(gravcomp 0.1 CONFIG REQUIRED)
+find_package(gravcomp 0.1 CONFIG REQUIRED COMPONENTS ${GRAVCOMP_COMPONENTS})  # e.g. urdf simbody
 
 add_executable(hold_raven hold_raven.cpp)           # the core alone: Eigen, nothing else
 target_link_libraries(hold_raven PRIVATE gravcomp::gravcomp)
 
-add_executable(hold_urdf hold_urdf.cpp)             # plus the URDF loader
-target_link_libraries(hold_urdf PRIVATE gravcomp::urdf)
+if(TARGET gravcomp::urdf)                           # installed when urdfdom was there
+  add_executable(hold_urdf hold_urdf.cpp)           # plus the URDF loader
+  target_link_libraries(hold_urdf PRIVATE gravcomp::urdf)
+endif()
 
-add_executable(check_on_simbody check_on_simbody.cpp)   # plus the Simbody validation harness
-target_link_libraries(check_on_simbody PRIVATE gravcomp::simbody gravcomp::urdf)
+if(TARGET gravcomp::simbody)                        # installed when Simbody was there
+  add_executable(check_on_simbody check_on_simbody.cpp)   # plus the Simbody validation harness
+  target_link_libraries(check_on_simbody PRIVATE gravcomp::simbody gravcomp::urdf)
+endif()

@@ -5,6 +5,8 @@ add_test(NAME packaging.installed_consumer
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${PROJECT_BINARY_DIR}/packaging-test
     -DGENERATOR=${CMAKE_GENERATOR}
+    -DWITH_URDF=$<TARGET_EXISTS:gravcomp_urdf>
+    -DWITH_SIMBODY=$<TARGET_EXISTS:gravcomp_simbody>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_consumer.cmake)
 set_tests_properties(packaging.installed_consumer PROPERTIES TIMEOUT 300)
 
@@ -13,6 +15,6 @@ get_target_property(EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 add_test(NAME packaging.core_header_is_eigen_only
   COMMAND ${CMAKE_COMMAND}
     -DCXX=${CMAKE_CXX_COMPILER}
-    -DINCLUDES=${PROJECT_SOURCE_DIR}/lib/include|${EIGEN_INCLUDES}
+    -DINCLUDES=${PROJECT_SOURCE_DIR}/lib/core/include|${EIGEN_INCLUDES}
     -DHEADER=gravcomp/gravcomp.hpp
     -P ${CMAKE_CURRENT_SOURCE_DIR}/header_dependencies.cmake)

@@ -8,7 +8,7 @@
 #include <map>
 #include <set>
 
-#include "../urdf_parse.hpp"
+#include "urdf_parse.hpp"  // the urdf layer's quiet parser (a private include path)
 #include "gravcomp/urdf.hpp"
 
 namespace gravcomp::sim::detail {
