@@ -13,7 +13,7 @@
 //   gravcomp_exact    gravcomp::exactCompensation (rotating-base term, fixed N), with a rocking
 //                     and turning base's sensor readings, one per configuration
 //   gravcomp_poses    gravcomp::compensationFromPoses (fixed N) from link poses computed beforehand
-//   simbody           gravcomp::sim::SimbodyArm::gravityCompensation (J^T of gravity body forces)
+//   simbody           gravcomp::simbody::SimbodyArm::gravityCompensation (J^T of gravity body forces)
 //   kdl               KDL::ChainDynParam::JntToGravity (when KDL and kdl_parser were found)
 // N = 3, 6, 7 (and Dynamic) are compiled into libgravcomp (extern templates); the other fixed N are
 // instantiated in this file, so they can inline. N = 4 and 5 are there to show that difference.
@@ -90,7 +90,7 @@ struct Prepared {
   std::vector<Eigen::VectorXd> reference;          // Simbody, still base, kGravity
   std::vector<gravcomp::BaseMotionState<double>> rotating_state;  // sensor readings, rocking base
   std::vector<Eigen::VectorXd> rotating_reference;  // Simbody hold torques, rocking base
-  std::unique_ptr<gravcomp::sim::SimbodyArm> simbody;
+  std::unique_ptr<gravcomp::simbody::SimbodyArm> simbody;
 #ifdef GRAVCOMP_BENCH_HAVE_KDL
   KDL::Chain kdl_chain;
   std::unique_ptr<KDL::ChainDynParam> kdl;
@@ -114,10 +114,10 @@ Prepared& prepare(const Robot& robot) {
   p->pool = configurationPool(p->spec, robot.seed);
 
   // Simbody, on a still base: the ground truth.
-  gravcomp::sim::HarnessOptions harness_options;
+  gravcomp::simbody::HarnessOptions harness_options;
   harness_options.tip = robot.tip;
   harness_options.gravity = -kGravity.z();
-  p->simbody = std::make_unique<gravcomp::sim::SimbodyArm>(robot.urdf_path, gravcomp::sim::parseMotion("still"), harness_options);
+  p->simbody = std::make_unique<gravcomp::simbody::SimbodyArm>(robot.urdf_path, gravcomp::simbody::parseMotion("still"), harness_options);
   if (p->simbody->jointCount() != n) abortBench(robot.urdf_path + ": Simbody found " + std::to_string(p->simbody->jointCount()) + " joints");
   for (int i = 0; i < n; ++i)
     if (p->simbody->jointNames()[static_cast<std::size_t>(i)] != p->spec.joints[static_cast<std::size_t>(i)].name)
@@ -133,10 +133,10 @@ Prepared& prepare(const Robot& robot) {
 
   // A rocking, turning base: sensor readings and hold torques for the exact rotating-base term.
   {
-    gravcomp::sim::SimbodyArm rocking(robot.urdf_path, gravcomp::sim::parseMotions(kRotatingMotion), harness_options);
+    gravcomp::simbody::SimbodyArm rocking(robot.urdf_path, gravcomp::simbody::parseMotions(kRotatingMotion), harness_options);
     for (int k = 0; k < kPoolSize; ++k) {
       const double t = 0.0371 * k;
-      const gravcomp::sim::SensorReading reading = rocking.sensor(t, gravcomp::sim::SensorMount{});  // at B's origin, B's axes
+      const gravcomp::simbody::SensorReading reading = rocking.sensor(t, gravcomp::simbody::SensorMount{});  // at B's origin, B's axes
       gravcomp::BaseMotionState<double> state;
       state.specific_force = reading.specific_force;
       state.angular_velocity = reading.angular_velocity;
@@ -227,7 +227,7 @@ void registerFixed(const Prepared& p) {
     checkStatus(gravcomp::forwardKinematics(data->chain, data->ws, q), "forwardKinematics", robot);
     Poses poses{};
     gravcomp::detail::sizePerJoint<typename Chain::Isometry, N>(poses, N);
-    gravcomp::linkPoses(data->chain, data->ws, poses);
+    checkStatus(gravcomp::linkPoses(data->chain, data->ws, poses), "linkPoses", robot);
     checkStatus(gravcomp::compensationFromPoses(data->chain, poses, kGravity, tau), "compensationFromPoses", robot);
     check("gravcomp compensationFromPoses and Simbody", robot, k, tau, ref);
     data->poses.push_back(poses);

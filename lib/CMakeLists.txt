@@ -1,5 +1,5 @@
 # The library's layers, each a folder with its own include root, each depending only on those
-# before it: core (Eigen) <- urdf (urdfdom) <- sim (Simbody). (control, the control law, comes
+# before it: core (Eigen) <- urdf (urdfdom) <- simbody (Simbody). (control, the control law, comes
 # between core and urdf.) A layer whose dependency is missing is skipped with one message.
 add_subdirectory(core)
 if(urdfdom_FOUND)
@@ -11,7 +11,7 @@ endif()
 if(TARGET gravcomp_urdf)
   find_package(Simbody QUIET)
   if(Simbody_FOUND)
-    add_subdirectory(sim)
+    add_subdirectory(simbody)
   else()
     message(STATUS "gravcomp: Simbody not found (libsimbody-dev): skipping the Simbody harness, "
                    "gravcomp-validate and the plant")

@@ -11,9 +11,4 @@ inline constexpr const char* GRAVCOMP_STATUS = "GRAVCOMP_STATUS";            // 
 inline constexpr const char* GRAVCOMP_TRUTH = "GRAVCOMP_TRUTH";              // lcmt_plant_truth, plant
 inline constexpr const char* GRAVCOMP_DESCRIPTION = "GRAVCOMP_DESCRIPTION";  // lcmt_robot_description, plant
 
-// Every channel above, in that order.
-inline constexpr const char* ALL[] = {GRAVCOMP_JOINT_STATE, GRAVCOMP_ACCEL,  GRAVCOMP_GYRO,
-                                      GRAVCOMP_COMMAND,     GRAVCOMP_STATUS, GRAVCOMP_TRUTH,
-                                      GRAVCOMP_DESCRIPTION};
-
 }  // namespace gravcomp::channels

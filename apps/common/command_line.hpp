@@ -6,12 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "gravcomp/types.hpp"
+
 namespace gravcomp::cli {
 
 /// A bad command line; the message is one line for stderr.
-class UsageError : public std::runtime_error {
+class UsageError : public gravcomp::Error {
  public:
-  using std::runtime_error::runtime_error;
+  using gravcomp::Error::Error;
 };
 
 /// The options given, by name (without "--"); a repeatable option keeps every value in order.

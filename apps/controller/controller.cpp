@@ -134,14 +134,15 @@ bool Controller::tick(const gravcomp_lcm::lcmt_joint_state& state, std::int64_t 
 
   const GravityEstimator::Estimate g = gravity_.at(state.utime);
   const GyroEstimator::Estimate w = gyro_.at(state.utime);
-  compensation(chain_, workspace_, q_, levelGravity(config_.accel.level_gravity), sg_);
-  compensation(chain_, workspace_, q_, g.gravity, dg_);
   BaseMotionState<double> base;
   base.specific_force = -g.gravity;
   base.sensor_position = config_.accel.position;
   base.angular_velocity = w.angular_velocity;
   base.angular_acceleration = w.angular_acceleration;
-  exactCompensation(chain_, workspace_, q_, base, exact_);
+  // The states were checked; a term that still fails (an overflow) is zero, and flagged.
+  const bool terms_ok = (compensation(chain_, workspace_, q_, levelGravity(config_.accel.level_gravity), sg_) == gravcomp::Status::Ok) &
+                        (compensation(chain_, workspace_, q_, g.gravity, dg_) == gravcomp::Status::Ok) &
+                        (exactCompensation(chain_, workspace_, q_, base, exact_) == gravcomp::Status::Ok);
 
   switch (config_.mode) {
     case Mode::PD: total_ = pd_; break;
@@ -171,12 +172,14 @@ bool Controller::tick(const gravcomp_lcm::lcmt_joint_state& state, std::int64_t 
   copyOut(total_, status.total);
   for (int k = 0; k < 3; ++k) status.gravity[k] = g.gravity[k];
   status.sensor_age = g.age;
-  forwardKinematics(chain_, workspace_, q_);
-  const Eigen::Vector3d tool = toolPosition(chain_, workspace_);
+  const Eigen::Vector3d tool = forwardKinematics(chain_, workspace_, q_) == gravcomp::Status::Ok
+                                   ? toolPosition(chain_, workspace_)
+                                   : Eigen::Vector3d::Constant(std::nan(""));
   for (int k = 0; k < 3; ++k) {
     status.tool_position[k] = tool[k];
     status.tool_target[k] = target_.toolTarget()[k];
   }
+  if (!terms_ok) status.flags |= Status::FLAG_TERM_FAILED;
   if (g.none) status.flags |= Status::FLAG_NO_SENSOR;
   if (g.stale) status.flags |= Status::FLAG_SENSOR_STALE;
   if (g.ramping) status.flags |= Status::FLAG_GRAVITY_RAMP;

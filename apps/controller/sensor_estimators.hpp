@@ -42,7 +42,6 @@ class GravityEstimator {
     bool none = true, stale = false, ramping = false;
   };
   Estimate at(std::int64_t now_utime) const noexcept;
-  const AccelerometerConfig& config() const noexcept { return config_; }
   /// Forgets every reading (a plant restarted its clock).
   void reset() noexcept { have_ = false; }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/LU>
@@ -25,7 +26,8 @@ TargetGenerator::TargetGenerator(const Chain<double, Dynamic>& chain, const Targ
       if (k > 0 && !(config_.waypoints[k][0] > config_.waypoints[k - 1][0])) throw std::runtime_error("waypoint times must increase");
     }
   }
-  forwardKinematics(chain_, workspace_, config_.home);
+  if (forwardKinematics(chain_, workspace_, config_.home) != Status::Ok)
+    throw std::runtime_error("the home pose is not a finite pose of this chain");
   home_tool_ = toolPosition(chain_, workspace_);
   tool_target_ = home_tool_;
   if (config_.kind == TargetConfig::Kind::Cartesian) {
@@ -42,16 +44,6 @@ TargetGenerator::TargetGenerator(const Chain<double, Dynamic>& chain, const Targ
   }
 }
 
-double TargetGenerator::duration() const noexcept {
-  switch (config_.kind) {
-    case TargetConfig::Kind::Hold: return 0.0;
-    case TargetConfig::Kind::JointWaypoints: return config_.waypoints.back()[0];
-    case TargetConfig::Kind::JointSine: return config_.period;
-    case TargetConfig::Kind::Cartesian: return 3.0 * config_.cycles * config_.period;
-  }
-  return 0.0;
-}
-
 Eigen::Vector3d TargetGenerator::cartesianPoint(double t, double amplitude) const noexcept {
   const double leg = config_.cycles * config_.period;
   Eigen::Vector3d point = home_tool_;
@@ -64,11 +56,11 @@ Eigen::Vector3d TargetGenerator::cartesianPoint(double t, double amplitude) cons
 double TargetGenerator::solveIk(const Eigen::Vector3d& point, Eigen::Ref<Eigen::VectorXd> q, int iterations) noexcept {
   double distance = 0.0;
   for (int k = 0; k < iterations; ++k) {
-    forwardKinematics(chain_, workspace_, q);
+    if (forwardKinematics(chain_, workspace_, q) != Status::Ok) return std::numeric_limits<double>::infinity();
     const Eigen::Vector3d error = point - toolPosition(chain_, workspace_);
     distance = error.norm();
     if (distance < 1e-9) break;
-    toolJacobian(chain_, workspace_, jacobian_);
+    if (toolJacobian(chain_, workspace_, jacobian_) != Status::Ok) return std::numeric_limits<double>::infinity();
     // dq = J^T (J J^T + lambda^2 I)^-1 e, J the 3 x n position rows.
     const auto j = jacobian_.topRows<3>();
     const Eigen::Matrix3d jjt = j * j.transpose() + 1e-6 * Eigen::Matrix3d::Identity();

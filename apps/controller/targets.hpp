@@ -36,8 +36,6 @@ class TargetGenerator {
   const Eigen::Vector3d& toolTarget() const noexcept { return tool_target_; }
   bool ikLimited() const noexcept { return ik_limited_; }
   double usedAmplitude() const noexcept { return amplitude_; }
-  /// Total duration of the trajectory (s); 0 for Hold.
-  double duration() const noexcept;
 
  private:
   Eigen::Vector3d cartesianPoint(double t, double amplitude) const noexcept;

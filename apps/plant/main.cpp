@@ -86,11 +86,11 @@ int run(int argc, char** argv) {
     std::cout << plant::plantUsage();
     return 0;
   }
-  sim::SimbodyPlant robot(o.urdf, o.motion, o.plant);
-  sim::HarnessOptions truth_options;
-  static_cast<sim::ChainChoice&>(truth_options) = o.plant;  // the same chain as the plant's
+  simbody::SimbodyPlant robot(o.urdf, o.motion, o.plant);
+  simbody::HarnessOptions truth_options;
+  static_cast<simbody::ChainChoice&>(truth_options) = o.plant;  // the same chain as the plant's
   truth_options.gravity = o.plant.gravity;
-  sim::SimbodyArm truth(o.urdf, o.motion, truth_options);
+  simbody::SimbodyArm truth(o.urdf, o.motion, truth_options);
   const int n = robot.jointCount();
   if (n > gravcomp_lcm::lcmt_joint_state::MAX_JOINTS) throw std::runtime_error("more joints than the messages carry");
   if (o.q0.size() == 0) o.q0 = o.raven ? Eigen::VectorXd(raven::home()) : o.zero_pose;
@@ -131,7 +131,7 @@ int run(int argc, char** argv) {
       send(*lcm, channels::GRAVCOMP_DESCRIPTION, description);
     }
     if (ticks % accel_every == 0) {
-      const sim::SensorReading reading = robot.sensor(o.sensor);
+      const simbody::SensorReading reading = robot.sensor(o.sensor);
       gravcomp_lcm::lcmt_accelerometer accel{};
       accel.utime = utime;
       for (int k = 0; k < 3; ++k)
@@ -145,7 +145,7 @@ int run(int argc, char** argv) {
       send(*lcm, channels::GRAVCOMP_GYRO, gyro);
     }
     if (ticks % truth_every == 0) {
-      const sim::BaseState base = robot.base();
+      const simbody::BaseState base = robot.base();
       gravcomp_lcm::lcmt_plant_truth message{};
       message.utime = utime;
       const Eigen::Quaterniond orientation(base.pose.linear());

@@ -64,8 +64,8 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   out.lcm_url = o.count("lcm-url") ? o.at("lcm-url") : apps::DEFAULT_LCM_URL;
   if (o.count("realtime") && o.count("lockstep")) throw UsageError("give one of --realtime or --lockstep");
   out.lockstep = o.count("lockstep") > 0;
-  out.motion = sim::parseMotions(splitSpecs(o.count("motion") ? o.at("motion") : "still"));
-  if (o.count("scenario")) out.motion += sim::loadScenario(o.at("scenario"));
+  out.motion = simbody::parseMotions(splitSpecs(o.count("motion") ? o.at("motion") : "still"));
+  if (o.count("scenario")) out.motion += simbody::loadScenario(o.at("scenario"));
   out.duration = number(o, "duration", 0.0, false);
   out.rate = number(o, "rate", 1000.0, true);
   out.accel_rate = number(o, "accel-rate", 100.0, true);

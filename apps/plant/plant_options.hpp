@@ -14,8 +14,8 @@ namespace gravcomp::plant {
 struct PlantAppOptions {
   bool help = false;
   std::string urdf, lcm_url;
-  sim::BaseMotion motion;
-  sim::PlantOptions plant;
+  simbody::BaseMotion motion;
+  simbody::PlantOptions plant;
   bool lockstep = false;
   double duration = 0.0;      ///< s of simulated time; 0: until SIGINT / SIGTERM
   double rate = 1000.0;       ///< Hz: joint states and plant steps
@@ -29,7 +29,7 @@ struct PlantAppOptions {
   bool raven = false;         ///< the URDF is a RAVEN II arm (its root link is named raven_*)
   Eigen::VectorXd zero_pose;  ///< zeros clipped into the joint limits
   unsigned seed = 1;
-  sim::SensorMount sensor;
+  simbody::SensorMount sensor;
   Eigen::VectorXd q0;         ///< empty: the RAVEN home, or zeros within the limits
 };
 

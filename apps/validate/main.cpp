@@ -32,7 +32,7 @@ const char* kUsage =
 
 struct NamedMotion {
   std::string spec;
-  gravcomp::sim::BaseMotion motion;
+  gravcomp::simbody::BaseMotion motion;
 };
 
 std::vector<NamedMotion> standardMotions() {
@@ -40,7 +40,7 @@ std::vector<NamedMotion> standardMotions() {
   for (const char* spec : {"still", "accel a=[2,-1,3]", "vehicle", "elevator", "heave", "parabolic",
                            "tilt axis=x deg=20", "tilt axis=y deg=20", "rock axis=x min=10 max=20 freq=1",
                            "turn rate=0.3 radius=5", "ship"})
-    out.push_back({spec, gravcomp::sim::parseMotion(spec)});
+    out.push_back({spec, gravcomp::simbody::parseMotion(spec)});
   return out;
 }
 
@@ -66,7 +66,7 @@ int positiveInt(const gravcomp::cli::CommandLine& options, const std::string& na
 
 // Motions of the main table; returns false when a required check failed.
 bool motionTable(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const std::string& urdf,
-                 const gravcomp::sim::HarnessOptions& harness, const std::vector<NamedMotion>& motions,
+                 const gravcomp::simbody::HarnessOptions& harness, const std::vector<NamedMotion>& motions,
                  gravcomp::validation::Sweep sweep) {
   sweep.times = {0.0, 0.25, 0.8, 1.7, 3.1, 6.4, 11.3, 27.9, 41.6};
   std::printf("\n## Largest error against Simbody's hold torque (%zu poses x %zu times per motion)\n\n",
@@ -75,7 +75,7 @@ bool motionTable(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const 
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   bool ok = true;
   for (const NamedMotion& m : motions) {
-    gravcomp::sim::SimbodyArm truth(urdf, m.motion, harness);
+    gravcomp::simbody::SimbodyArm truth(urdf, m.motion, harness);
     const Errors e = gravcomp::validation::compare(chain, truth, sweep);
     const bool turns = m.motion.turns();
     // DG must be exact when the base does not turn (translation, static tilt); the exact term always.
@@ -91,7 +91,7 @@ bool motionTable(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const 
 }
 
 void rockingTable(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const std::string& urdf,
-                  const gravcomp::sim::HarnessOptions& harness, gravcomp::validation::Sweep sweep) {
+                  const gravcomp::simbody::HarnessOptions& harness, gravcomp::validation::Sweep sweep) {
   const std::vector<double> frequencies = {0.1, 0.25, 0.5, 1.0, 2.0};
   const std::vector<double> amplitudes = {1.0, 2.5, 5.0, 10.0};
   if (sweep.poses.size() > 6) sweep.poses.resize(6);
@@ -106,7 +106,7 @@ void rockingTable(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const
     for (double f : frequencies) {
       char spec[128];
       std::snprintf(spec, sizeof spec, "rock axis=x min=%.17g max=%.17g freq=%.17g", 15.0 - a, 15.0 + a, f);
-      gravcomp::sim::SimbodyArm truth(urdf, gravcomp::sim::parseMotion(spec), harness);
+      gravcomp::simbody::SimbodyArm truth(urdf, gravcomp::simbody::parseMotion(spec), harness);
       sweep.times.clear();
       for (int k = 0; k < 8; ++k) sweep.times.push_back(k / (8.0 * f));
       const Errors e = gravcomp::validation::compare(chain, truth, sweep);
@@ -119,7 +119,7 @@ void rockingTable(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const
 
 // The simulated counterpart of thesis Figs. 5.1-5.2: the RAVEN at home on a static tilt.
 void ravenTiltTable(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const std::string& urdf,
-                    const gravcomp::sim::HarnessOptions& harness, gravcomp::validation::Sweep sweep) {
+                    const gravcomp::simbody::HarnessOptions& harness, gravcomp::validation::Sweep sweep) {
   sweep.poses = {gravcomp::raven::home()};
   sweep.times = {0.0};
   std::printf("\n## RAVEN II at home on a static tilt: hold torque and the SG error (thesis Figs. 5.1-5.2)\n\n");
@@ -130,12 +130,15 @@ void ravenTiltTable(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, con
   for (const char* axis : {"x", "y"}) {
     for (int deg : {0, 5, 10, 15, 20, 25}) {
       const std::string spec = std::string("tilt axis=") + axis + " deg=" + std::to_string(deg);
-      gravcomp::sim::SimbodyArm truth(urdf, gravcomp::sim::parseMotion(spec), harness);
+      gravcomp::simbody::SimbodyArm truth(urdf, gravcomp::simbody::parseMotion(spec), harness);
       const Eigen::VectorXd hold = truth.holdTorque(0.0, gravcomp::raven::home());
       const auto reading = truth.sensor(0.0, sweep.sensor);
-      gravcomp::compensation(chain, workspace, gravcomp::raven::home(), gravcomp::levelGravity(sweep.level_gravity), sg);
-      gravcomp::compensation(chain, workspace, gravcomp::raven::home(),
-                             gravcomp::apparentGravity<double>(reading.specific_force, sweep.sensor.rotation), dg);
+      const gravcomp::Status sg_status = gravcomp::compensation(chain, workspace, gravcomp::raven::home(),
+                                                                 gravcomp::levelGravity(sweep.level_gravity), sg);
+      const gravcomp::Status dg_status = gravcomp::compensation(
+          chain, workspace, gravcomp::raven::home(), gravcomp::apparentGravity<double>(reading.specific_force, sweep.sensor.rotation), dg);
+      if (sg_status != gravcomp::Status::Ok || dg_status != gravcomp::Status::Ok)
+        throw std::runtime_error("cannot compute the RAVEN's torques on a " + std::to_string(deg) + " deg tilt");
       const Eigen::VectorXd err = sg - hold;
       const double rms_ratio = hold.norm() > 0 ? err.norm() / hold.norm() : 0.0;
       std::printf("| %s | %d deg | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.1f %% | %.1e |\n", axis, deg, hold[0], hold[1],
@@ -156,7 +159,7 @@ int run(int argc, char** argv) {
   }
   const std::string urdf = options.count("urdf") ? options.at("urdf") : GRAVCOMP_DEFAULT_URDF;
   const gravcomp::UrdfOptions urdf_options = gravcomp::cli::urdfOptions(options);
-  gravcomp::sim::HarnessOptions harness;  // the harness asks the loader for the same chain
+  gravcomp::simbody::HarnessOptions harness;  // the harness asks the loader for the same chain
   harness.tip = urdf_options.tip;
   harness.base = urdf_options.base;
   harness.strict = urdf_options.strict;
@@ -172,9 +175,9 @@ int run(int argc, char** argv) {
   sweep.sensor.rotation = gravcomp::rotationFromRpy(rpy[0], rpy[1], rpy[2]);
 
   std::vector<NamedMotion> motions = standardMotions();
-  if (options.count("motion")) motions.push_back({options.at("motion"), gravcomp::sim::parseMotion(options.at("motion"))});
+  if (options.count("motion")) motions.push_back({options.at("motion"), gravcomp::simbody::parseMotion(options.at("motion"))});
   if (options.count("scenario"))
-    motions.push_back({"scenario " + options.at("scenario"), gravcomp::sim::loadScenario(options.at("scenario"))});
+    motions.push_back({"scenario " + options.at("scenario"), gravcomp::simbody::loadScenario(options.at("scenario"))});
 
   std::printf("# gravcomp-validate: %s (%d joints", gravcomp::printable(urdf).c_str(), chain.size());
   for (const auto& name : chain.jointNames()) std::printf(" %s", gravcomp::printable(name).c_str());

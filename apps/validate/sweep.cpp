@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "gravcomp/compensation.hpp"
 #include "gravcomp/rotating_base.hpp"
@@ -36,12 +38,12 @@ std::vector<Eigen::VectorXd> randomPoses(const Chain<double, Dynamic>& chain, in
   return poses;
 }
 
-Errors compare(const Chain<double, Dynamic>& chain, sim::SimbodyArm& truth, const Sweep& sweep) {
+Errors compare(const Chain<double, Dynamic>& chain, simbody::SimbodyArm& truth, const Sweep& sweep) {
   Workspace<double, Dynamic> workspace(chain);
   Eigen::VectorXd sg(chain.size()), dg(chain.size()), exact(chain.size());
   Errors errors;
   for (double t : sweep.times) {
-    const sim::SensorReading reading = truth.sensor(t, sweep.sensor);
+    const simbody::SensorReading reading = truth.sensor(t, sweep.sensor);
     const Matrix3<double>& r = sweep.sensor.rotation;
     BaseMotionState<double> base;
     base.specific_force = r * reading.specific_force;
@@ -51,9 +53,11 @@ Errors compare(const Chain<double, Dynamic>& chain, sim::SimbodyArm& truth, cons
     const Eigen::Vector3d dg_gravity = apparentGravity<double>(reading.specific_force, r);
     for (const Eigen::VectorXd& q : sweep.poses) {
       const Eigen::VectorXd hold = truth.holdTorque(t, q);
-      compensation(chain, workspace, q, levelGravity(sweep.level_gravity), sg);
-      compensation(chain, workspace, q, dg_gravity, dg);
-      exactCompensation(chain, workspace, q, base, exact);
+      const Status statuses[] = {compensation(chain, workspace, q, levelGravity(sweep.level_gravity), sg),
+                                 compensation(chain, workspace, q, dg_gravity, dg),
+                                 exactCompensation(chain, workspace, q, base, exact)};
+      for (const Status status : statuses)
+        if (status != Status::Ok) throw std::runtime_error(std::string("cannot compute the torques: ") + toString(status));
       const double scale = std::max(1.0, hold.cwiseAbs().maxCoeff());
       Errors one;
       one.sg = (sg - hold).cwiseAbs().maxCoeff();

@@ -22,7 +22,7 @@ struct Errors {
 struct Sweep {
   std::vector<Eigen::VectorXd> poses;  ///< joint positions
   std::vector<double> times;           ///< s
-  sim::SensorMount sensor;             ///< where the accelerometer and gyro sit on the base
+  simbody::SensorMount sensor;             ///< where the accelerometer and gyro sit on the base
   double level_gravity = kStandardGravity;         ///< SG's assumed magnitude
 };
 
@@ -30,6 +30,6 @@ struct Sweep {
 std::vector<Eigen::VectorXd> randomPoses(const Chain<double, Dynamic>& chain, int count, unsigned seed);
 
 /// Compares the three terms with Simbody over every pose and time of the sweep.
-Errors compare(const Chain<double, Dynamic>& chain, sim::SimbodyArm& truth, const Sweep& sweep);
+Errors compare(const Chain<double, Dynamic>& chain, simbody::SimbodyArm& truth, const Sweep& sweep);
 
 }  // namespace gravcomp::validation

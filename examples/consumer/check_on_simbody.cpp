@@ -14,15 +14,16 @@ int main(int argc, char** argv) {
   }
   try {
     const auto chain = gravcomp::loadUrdf<double, gravcomp::Dynamic>(argv[1]);
-    gravcomp::sim::SimbodyArm truth(argv[1], gravcomp::sim::parseMotion("tilt axis=x deg=20"));
+    gravcomp::simbody::SimbodyArm truth(argv[1], gravcomp::simbody::parseMotion("tilt axis=x deg=20"));
     gravcomp::Workspace<double, gravcomp::Dynamic> workspace(chain);
     Eigen::VectorXd tau(chain.size());
     double worst = 0.0;
     for (int k = 0; k < 5; ++k) {
       const Eigen::VectorXd q = Eigen::VectorXd::Constant(chain.size(), 0.1 * k)
                                     .cwiseMax(chain.lowerLimits()).cwiseMin(chain.upperLimits());
-      const auto reading = truth.sensor(0.0, gravcomp::sim::SensorMount{});
-      gravcomp::compensation(chain, workspace, q, Eigen::Vector3d(-reading.specific_force), tau);
+      const auto reading = truth.sensor(0.0, gravcomp::simbody::SensorMount{});
+      if (gravcomp::compensation(chain, workspace, q, Eigen::Vector3d(-reading.specific_force), tau) != gravcomp::Status::Ok)
+        return 1;
       worst = std::max(worst, (tau - truth.holdTorque(0.0, q)).cwiseAbs().maxCoeff());
     }
     std::printf("largest difference from Simbody: %.3g\n", worst);

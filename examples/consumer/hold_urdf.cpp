@@ -14,7 +14,12 @@ int main(int argc, char** argv) {
     const auto chain = gravcomp::loadUrdf<double, gravcomp::Dynamic>(argv[1]);
     gravcomp::Workspace<double, gravcomp::Dynamic> workspace(chain);
     Eigen::VectorXd tau(chain.size());
-    gravcomp::compensation(chain, workspace, Eigen::VectorXd::Zero(chain.size()), gravcomp::levelGravity(), tau);
+    const gravcomp::Status status =
+        gravcomp::compensation(chain, workspace, Eigen::VectorXd::Zero(chain.size()), gravcomp::levelGravity(), tau);
+    if (status != gravcomp::Status::Ok) {
+      std::cerr << "cannot compute: " << gravcomp::toString(status) << "\n";
+      return 1;
+    }
     for (int i = 0; i < chain.size(); ++i) std::printf("%s %.6f\n", chain.jointNames()[i].c_str(), tau[i]);
   } catch (const gravcomp::Error& e) {
     std::cerr << e.what() << "\n";

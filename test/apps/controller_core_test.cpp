@@ -64,9 +64,9 @@ TEST(ControllerCore, EveryModeComputesEveryTermAndAppliesItsOwn) {
   Eigen::Vector3d dg, sg;
   gravcomp::Workspace<double, gravcomp::Dynamic> ws(raven());
   Eigen::VectorXd tmp(3);
-  gravcomp::compensation(raven(), ws, Eigen::VectorXd(kQ), g, tmp);
+  EXPECT_EQ(gravcomp::compensation(raven(), ws, Eigen::VectorXd(kQ), g, tmp), gravcomp::Status::Ok);
   dg = tmp;
-  gravcomp::compensation(raven(), ws, Eigen::VectorXd(kQ), gravcomp::levelGravity(), tmp);
+  EXPECT_EQ(gravcomp::compensation(raven(), ws, Eigen::VectorXd(kQ), gravcomp::levelGravity(), tmp), gravcomp::Status::Ok);
   sg = tmp;
   for (Mode mode : {Mode::PD, Mode::PD_SG, Mode::PD_DG, Mode::DG, Mode::PD_EXACT}) {
     SCOPED_TRACE(modeName(mode));
@@ -235,7 +235,7 @@ TEST(ControllerCore, ExactModeUsesTheGyroRateAndItsDerivative) {
   base.angular_acceleration = Eigen::Vector3d(10.0, 0, 0);  // (0.6 - 0.5) / 0.01 s
   gravcomp::Workspace<double, gravcomp::Dynamic> ws(raven());
   Eigen::VectorXd exact(3);
-  gravcomp::exactCompensation(raven(), ws, Eigen::VectorXd(kQ), base, exact);
+  EXPECT_EQ(gravcomp::exactCompensation(raven(), ws, Eigen::VectorXd(kQ), base, exact), gravcomp::Status::Ok);
   EXPECT_TRUE(term(st.exact).isApprox(exact, 1e-12));
   EXPECT_TRUE(term(cmd.torque).isApprox(term(st.pd) + exact, 1e-12));
 }
@@ -262,20 +262,28 @@ TEST(ControllerCore, CartesianTargetFollowsTheSeedPathWithinTheLimits) {
   gravcomp_lcm::lcmt_torque_command cmd{};
   Status st{};
   const double leg = 2 * 4.0;  // two cycles of 4 s per axis
-  for (double t : {1.0, 2.0, leg + 1.0, 2 * leg + 3.0}) {
+  gravcomp::Workspace<double, gravcomp::Dynamic> home_ws(raven());
+  ASSERT_EQ(gravcomp::forwardKinematics(raven(), home_ws, Eigen::VectorXd(gravcomp::raven::home())), gravcomp::Status::Ok);
+  const Eigen::Vector3d home_tool = gravcomp::toolPosition(raven(), home_ws);
+  const double first = 1.0;  // the trajectory's clock starts at the first joint state
+  for (double t : {first, first + 1.0, first + leg + 1.0, first + 2 * leg + 3.0}) {
     c.tick(state(static_cast<std::int64_t>(t * 1e6), gravcomp::raven::home()), 0, cmd, st);
-    const int axis = static_cast<int>(t / leg);
+    const double trajectory_time = t - first;
+    const int axis = static_cast<int>(trajectory_time / leg);
     const Eigen::Vector3d q_target = term(st.target);
     gravcomp::Workspace<double, gravcomp::Dynamic> ws(raven());
-    gravcomp::forwardKinematics(raven(), ws, Eigen::VectorXd(q_target));
+    EXPECT_EQ(gravcomp::forwardKinematics(raven(), ws, Eigen::VectorXd(q_target)), gravcomp::Status::Ok);
     const Eigen::Vector3d reached = gravcomp::toolPosition(raven(), ws);
     const Eigen::Vector3d wanted = term(st.tool_target);
     EXPECT_LT((reached - wanted).norm(), 2e-3) << t;  // IK tracks within a few iterations a tick
+    // Each leg moves the tool target sinusoidally along one base axis: x, then y, then z.
+    const double phase = 2.0 * M_PI * (trajectory_time - axis * leg) / 4.0;
+    const Eigen::Vector3d expected = amplitude * std::sin(phase) * Eigen::Vector3d::Unit(axis);
+    EXPECT_LT((wanted - home_tool - expected).norm(), 1e-12) << "t = " << t << ": " << (wanted - home_tool).transpose();
     for (int i = 0; i < 3; ++i) {
       EXPECT_GE(q_target[i], raven().lowerLimits()[i]);
       EXPECT_LE(q_target[i], raven().upperLimits()[i]);
     }
-    (void)axis;
   }
 }
 

@@ -27,7 +27,8 @@ TEST(LatestValue, ConsumerSeesWholeIncreasingValues) {
     ++seen;
   }
   producer.join();
-  EXPECT_GT(seen, 0);
+  EXPECT_EQ(last, kCount) << "the newest value must arrive";
+  EXPECT_LE(seen, kCount);
   EXPECT_FALSE(box.take(p));  // nothing new after the last one was taken
 }
 }  // namespace

@@ -123,7 +123,7 @@ void fromPosesMatches(const gravcomp::ChainSpec& spec, const Eigen::VectorXd& q_
   gravcomp::detail::PerJoint<Isometry, N> poses{};
   gravcomp::detail::sizePerJoint<Isometry, N>(poses, chain.size());
   ASSERT_EQ(gravcomp::forwardKinematics(chain, ws, q), Status::Ok);
-  gravcomp::linkPoses(chain, ws, poses);
+  EXPECT_EQ(gravcomp::linkPoses(chain, ws, poses), gravcomp::Status::Ok);
   ASSERT_EQ(gravcomp::compensationFromPoses(chain, poses, g, from_poses), Status::Ok);
   EXPECT_TRUE(gravcomp_test::torquesAgree(from_poses, direct, tolerance));
 

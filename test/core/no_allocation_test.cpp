@@ -249,7 +249,7 @@ void perTickPathIsAllocationFree(int n, std::uint64_t seed, const char* what) {
     const Vec3 g = gravcomp::apparentGravity(reading, gravcomp::rotationFromRpy(Scalar(1e-3) * Scalar(tick), Scalar(0.1), Scalar(0)));
     failures += gravcomp::compensation(chain, ws, q, g, tau) != Status::Ok;
     failures += gravcomp::forwardKinematics(chain, ws, q) != Status::Ok;
-    gravcomp::linkPoses(chain, ws, poses);
+    failures += gravcomp::linkPoses(chain, ws, poses) != Status::Ok;
     failures += gravcomp::compensationFromPoses(chain, poses, g, tau_poses) != Status::Ok;
     checksum += gravcomp::toolPosition(chain, ws).sum() + gravcomp::linkPose(chain, ws, n - 1).translation().x();
     failures += gravcomp::toolJacobian(chain, ws, jacobian) != Status::Ok;

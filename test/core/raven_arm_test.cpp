@@ -207,9 +207,14 @@ TEST(RavenArm, JointsAndLimits) {
     EXPECT_TRUE(gravcomp_test::matricesAgree(chain.lowerLimits(), Eigen::Vector3d(0, deg(45), 0.23), 1e-15));
     EXPECT_TRUE(gravcomp_test::matricesAgree(chain.upperLimits(), Eigen::Vector3d(deg(90), deg(135), 0.56), 1e-15));
     EXPECT_NEAR(chain.mass(0) + chain.mass(1) + chain.mass(2), 0.494 + 0.750 + 0.231, 1e-15);
-    const gravcomp::ChainSpec spec = raven::spec(arm);
-    EXPECT_NEAR(spec.tool_point.z(), raven::kToolOffset, 0.0);
-    EXPECT_EQ(raven::kToolOffset, -0.47);
+    // The tool point lies 0.47 m along -z3 from frame 3's origin, at every pose.
+    gravcomp::Workspace<double, 3> ws(chain);
+    for (const Eigen::Vector3d& q : {raven::home(), Eigen::Vector3d(deg(10), deg(60), 0.3), Eigen::Vector3d(deg(80), deg(120), 0.5)}) {
+      ASSERT_EQ(gravcomp::forwardKinematics(chain, ws, q), gravcomp::Status::Ok);
+      const Eigen::Isometry3d frame3 = gravcomp::linkPose(chain, ws, 2);
+      const Eigen::Vector3d expected = frame3.translation() - 0.47 * frame3.linear().col(2);
+      EXPECT_TRUE(gravcomp_test::matricesAgree(gravcomp::toolPosition(chain, ws), expected, 1e-15));
+    }
   }
 }
 

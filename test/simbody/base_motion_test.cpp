@@ -7,9 +7,9 @@
 #include "gravcomp/simbody/base_motion.hpp"
 
 namespace {
-using gravcomp::sim::BaseMotion;
-using gravcomp::sim::MotionError;
-using gravcomp::sim::parseMotion;
+using gravcomp::simbody::BaseMotion;
+using gravcomp::simbody::MotionError;
+using gravcomp::simbody::parseMotion;
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -88,7 +88,7 @@ TEST(BaseMotion, TurnYawsAboutAVerticalAxisOffsetByTheRadius) {
 }
 
 TEST(BaseMotion, CompositionAddsTranslationsAndChainsRotations) {
-  const BaseMotion m = gravcomp::sim::parseMotions({"accel a=[1,0,0]", "accel a=[0.5,0,2]", "tilt axis=x deg=5", "rock axis=y"});
+  const BaseMotion m = gravcomp::simbody::parseMotions({"accel a=[1,0,0]", "accel a=[0.5,0,2]", "tilt axis=x deg=5", "rock axis=y"});
   EXPECT_NEAR(m.translation[0].acceleration(1.0), 1.5, 1e-15);
   EXPECT_NEAR(m.translation[2].acceleration(1.0), 2.0, 1e-15);
   EXPECT_EQ(m.rotations.size(), 2u);
@@ -98,16 +98,16 @@ TEST(BaseMotion, CompositionAddsTranslationsAndChainsRotations) {
 TEST(BaseMotion, ScenarioFileSkipsCommentsAndCombines) {
   const std::string path = ::testing::TempDir() + "/scenario.txt";
   std::ofstream(path) << "# a ship in a turn\n\nship\n  turn rate=0.1 radius=50\n";
-  const BaseMotion m = gravcomp::sim::loadScenario(path);
+  const BaseMotion m = gravcomp::simbody::loadScenario(path);
   EXPECT_EQ(m.rotations.size(), 3u);
-  EXPECT_THROW(gravcomp::sim::loadScenario(path + ".missing"), MotionError);
+  EXPECT_THROW(gravcomp::simbody::loadScenario(path + ".missing"), MotionError);
   const std::string empty = ::testing::TempDir() + "/empty_scenario.txt";
   std::ofstream(empty) << "# nothing\n";
-  EXPECT_THROW(gravcomp::sim::loadScenario(empty), MotionError);
+  EXPECT_THROW(gravcomp::simbody::loadScenario(empty), MotionError);
   const std::string bad = ::testing::TempDir() + "/bad_scenario.txt";
   std::ofstream(bad) << "tilt deg=5\nwobble\n";
   try {
-    gravcomp::sim::loadScenario(bad);
+    gravcomp::simbody::loadScenario(bad);
     FAIL() << "a scenario with an unknown motion loaded";
   } catch (const MotionError& e) {
     EXPECT_NE(std::string(e.what()).find("bad_scenario.txt"), std::string::npos) << e.what();

@@ -19,7 +19,7 @@
 #include "torque_compare.hpp"
 
 namespace {
-using gravcomp::sim::SimbodyArm;
+using gravcomp::simbody::SimbodyArm;
 using DynChain = gravcomp::Chain<double, gravcomp::Dynamic>;
 
 const std::string kMobile = GRAVCOMP_SOURCE_DIR "/test/urdf/robots/mobile_manipulator.urdf";
@@ -70,18 +70,18 @@ void checkAgainstSimbody(const Case& c, unsigned seed) {
   for (const char* motion : {"still", "tilt axis=[1,0.4,0] deg=22", "vehicle axis=[1,1,0] accel=3 brake=6",
                              "rock axis=[0.3,1,0] min=-10 max=15 freq=0.8 pivot=[0.2,0,-0.3]", "turn rate=0.6 radius=2"}) {
     SCOPED_TRACE(motion);
-    const bool turns = gravcomp::sim::parseMotion(motion).turns();
+    const bool turns = gravcomp::simbody::parseMotion(motion).turns();
     for (int trial = 0; trial < 3; ++trial) {
-      gravcomp::sim::HarnessOptions harness;
+      gravcomp::simbody::HarnessOptions harness;
       harness.base = c.base;
       harness.tip = c.tip;
       harness.folded = moveFoldedJoints(chain, spec, rng);
-      SimbodyArm truth(c.urdf, gravcomp::sim::parseMotion(motion), harness);
+      SimbodyArm truth(c.urdf, gravcomp::simbody::parseMotion(motion), harness);
       ASSERT_EQ(truth.jointNames(), chain.jointNames());
       Eigen::VectorXd q(chain.size());
       for (int i = 0; i < chain.size(); ++i) q[i] = inside(rng, chain.lowerLimits()[i], chain.upperLimits()[i]);
       const double t = uniform(rng, 0.0, 5.0);
-      gravcomp::sim::SensorMount mount;
+      gravcomp::simbody::SensorMount mount;
       mount.position = Eigen::Vector3d(0.1, -0.2, 0.05);
       mount.rotation = gravcomp::rotationFromRpy(0.2, -0.4, 1.0);
       const auto reading = truth.sensor(t, mount);
@@ -129,11 +129,11 @@ TEST(ChosenBase, MovingTheOtherArmChangesTheLoadAsSimbodySays) {
   const Eigen::VectorXd stretched = gravcomp::compensation(chain, q, tilted);
   EXPECT_GT(std::abs(stretched[0] - hanging[0]), 0.5) << "the waist must feel the other arm move";
 
-  gravcomp::sim::HarnessOptions harness;
+  gravcomp::simbody::HarnessOptions harness;
   harness.base = options.base;
   harness.tip = options.tip;
   harness.folded = {{"left_arm_2_joint", 1.4}, {"left_arm_4_joint", -0.9}};
-  SimbodyArm truth(kDualArm, gravcomp::sim::parseMotion("accel a=[-2,1,0]"), harness);
+  SimbodyArm truth(kDualArm, gravcomp::simbody::parseMotion("accel a=[-2,1,0]"), harness);
   EXPECT_TRUE(agree(stretched, truth.holdTorque(1.0, q), "other arm stretched"));
 }
 
@@ -150,36 +150,36 @@ TEST(ChosenBase, AMimicFingerFollowsItsMaster) {
   ASSERT_EQ(chain.setFoldedJoint(left, 0.035), gravcomp::Status::Ok);
   EXPECT_DOUBLE_EQ(chain.foldedValue(right), 0.035);
 
-  gravcomp::sim::HarnessOptions harness;
+  gravcomp::simbody::HarnessOptions harness;
   harness.base = options.base;
   harness.tip = options.tip;
   harness.folded = {{"finger_left_joint", 0.035}};  // the harness applies the mimic rule itself
-  SimbodyArm truth(kMobile, gravcomp::sim::parseMotion("tilt axis=y deg=35"), harness);
+  SimbodyArm truth(kMobile, gravcomp::simbody::parseMotion("tilt axis=y deg=35"), harness);
   const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0.1, 0.4, -1.0, 0.8, 1.2, -0.7, 0.5).finished();
-  const auto reading = truth.sensor(0.0, gravcomp::sim::SensorMount{});
+  const auto reading = truth.sensor(0.0, gravcomp::simbody::SensorMount{});
   EXPECT_TRUE(agree(gravcomp::compensation(chain, q, Eigen::Vector3d(-reading.specific_force)), truth.holdTorque(0.0, q),
                     "fingers open"));
 }
 
 TEST(ChosenBase, TheHarnessRefusesFoldedNamesThatAreNot) {
-  gravcomp::sim::HarnessOptions harness;
+  gravcomp::simbody::HarnessOptions harness;
   harness.base = "base_link";
   harness.tip = "tool_frame";
   harness.folded = {{"arm_2_joint", 0.3}};  // on the chain, not folded
   try {
-    SimbodyArm truth(kMobile, gravcomp::sim::BaseMotion{}, harness);
+    SimbodyArm truth(kMobile, gravcomp::simbody::BaseMotion{}, harness);
     ADD_FAILURE() << "no error";
-  } catch (const gravcomp::sim::HarnessError& e) {
+  } catch (const gravcomp::simbody::HarnessError& e) {
     EXPECT_NE(std::string(e.what()).find("arm_2_joint"), std::string::npos) << e.what();
   }
 }
 
 TEST(ChosenBase, StrictRefusesTheMobileManipulator) {
-  gravcomp::sim::HarnessOptions harness;
+  gravcomp::simbody::HarnessOptions harness;
   harness.base = "base_link";
   harness.tip = "tool_frame";
   harness.strict = true;
-  EXPECT_THROW(SimbodyArm(kMobile, gravcomp::sim::BaseMotion{}, harness), gravcomp::sim::HarnessError);
+  EXPECT_THROW(SimbodyArm(kMobile, gravcomp::simbody::BaseMotion{}, harness), gravcomp::simbody::HarnessError);
 }
 
 }  // namespace
@@ -198,9 +198,9 @@ TEST(ChosenBase, TheHarnessReadsWhatTheLoaderReads) {
                          "<link name=\"ghost\"><inertial><mass value=\"0\"/><inertia ixx=\"0.5\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>"
                          "<joint name=\"tag\" type=\"fixed\"><parent link=\"l1\"/><child link=\"ghost\"/></joint></robot>";
   const DynChain chain(gravcomp::specFromUrdfFile(path));
-  SimbodyArm truth(path, gravcomp::sim::parseMotion("tilt axis=x deg=30"));
+  SimbodyArm truth(path, gravcomp::simbody::parseMotion("tilt axis=x deg=30"));
   const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.6);
-  const auto reading = truth.sensor(0.0, gravcomp::sim::SensorMount{});
+  const auto reading = truth.sensor(0.0, gravcomp::simbody::SensorMount{});
   EXPECT_TRUE(agree(gravcomp::compensation(chain, q, Eigen::Vector3d(-reading.specific_force)), truth.holdTorque(0.0, q), "base body"));
 }
 }  // namespace

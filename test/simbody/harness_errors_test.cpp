@@ -6,8 +6,8 @@
 #include "gravcomp/simbody/harness.hpp"
 
 namespace {
-using gravcomp::sim::HarnessError;
-using gravcomp::sim::SimbodyArm;
+using gravcomp::simbody::HarnessError;
+using gravcomp::simbody::SimbodyArm;
 
 const std::string kRaven = GRAVCOMP_SOURCE_DIR "/urdf/raven_left.urdf";
 
@@ -17,9 +17,9 @@ std::string writeUrdf(const std::string& name, const std::string& body) {
   return path;
 }
 
-std::string harnessError(const std::string& path, const gravcomp::sim::HarnessOptions& options = {}) {
+std::string harnessError(const std::string& path, const gravcomp::simbody::HarnessOptions& options = {}) {
   try {
-    SimbodyArm arm(path, gravcomp::sim::BaseMotion{}, options);
+    SimbodyArm arm(path, gravcomp::simbody::BaseMotion{}, options);
   } catch (const HarnessError& e) {
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
     return e.what();
@@ -45,25 +45,25 @@ TEST(HarnessErrors, UnrepresentableOrBrokenUrdfs) {
   const std::string triangle = writeUrdf("triangle", "<link name=\"base\"/><link name=\"a\"><inertial><mass value=\"1\"/>"
       "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>"
       "<joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/></joint>\n");
-  gravcomp::sim::HarnessOptions strict;
+  gravcomp::simbody::HarnessOptions strict;
   strict.strict = true;
   EXPECT_NE(harnessError(triangle, strict).find("link 'a'"), std::string::npos);
   EXPECT_NE(harnessError(triangle, strict).find("triangle"), std::string::npos);
-  gravcomp::sim::HarnessOptions unknown_tip;
+  gravcomp::simbody::HarnessOptions unknown_tip;
   unknown_tip.tip = "nowhere";
   EXPECT_NE(harnessError(kRaven, unknown_tip).find("nowhere"), std::string::npos);
 }
 
 TEST(HarnessErrors, NonPhysicalParameters) {
-  gravcomp::sim::HarnessOptions options;
+  gravcomp::simbody::HarnessOptions options;
   options.gravity = std::nan("");
   EXPECT_NE(harnessError(kRaven, options).find("gravity"), std::string::npos);
   options.gravity = -1;
   EXPECT_NE(harnessError(kRaven, options).find("gravity"), std::string::npos);
-  EXPECT_THROW(gravcomp::sim::parseMotion("rock freq=0"), gravcomp::sim::MotionError);
-  EXPECT_THROW(gravcomp::sim::parseMotion("spin"), gravcomp::sim::MotionError);
+  EXPECT_THROW(gravcomp::simbody::parseMotion("rock freq=0"), gravcomp::simbody::MotionError);
+  EXPECT_THROW(gravcomp::simbody::parseMotion("spin"), gravcomp::simbody::MotionError);
 
-  SimbodyArm arm(kRaven, gravcomp::sim::parseMotion("still"));
+  SimbodyArm arm(kRaven, gravcomp::simbody::parseMotion("still"));
   EXPECT_THROW(arm.holdTorque(0.0, Eigen::VectorXd::Zero(2)), HarnessError);
   EXPECT_THROW(arm.holdTorque(0.0, Eigen::Vector3d(0.1, std::nan(""), 0.3)), HarnessError);
   EXPECT_THROW(arm.holdTorque(std::nan(""), Eigen::Vector3d(0.1, 0.2, 0.3)), HarnessError);

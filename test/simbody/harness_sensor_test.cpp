@@ -7,9 +7,9 @@
 #include "gravcomp/simbody/harness.hpp"
 
 namespace {
-using gravcomp::sim::parseMotion;
-using gravcomp::sim::SensorMount;
-using gravcomp::sim::SimbodyArm;
+using gravcomp::simbody::parseMotion;
+using gravcomp::simbody::SensorMount;
+using gravcomp::simbody::SimbodyArm;
 
 const std::string kRaven = GRAVCOMP_SOURCE_DIR "/urdf/raven_left.urdf";
 constexpr double kG = 9.81, kDeg = M_PI / 180.0;

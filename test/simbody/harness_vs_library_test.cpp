@@ -13,7 +13,7 @@
 #include "random_urdf.hpp"
 
 namespace {
-using gravcomp::sim::SimbodyArm;
+using gravcomp::simbody::SimbodyArm;
 using DynChain = gravcomp::Chain<double, gravcomp::Dynamic>;
 
 ::testing::AssertionResult agree(const Eigen::VectorXd& tau, const Eigen::VectorXd& ref, const char* what) {
@@ -69,13 +69,13 @@ std::string rotationSpec(std::mt19937& rng, int pick) {
 // Checks one robot under one motion at a few random times and poses.
 void checkMotion(const std::string& urdf, const DynChain& chain, const std::string& spec, std::mt19937& rng, bool turns) {
   SCOPED_TRACE("motion: " + spec);
-  SimbodyArm truth(urdf, gravcomp::sim::parseMotion(spec));
+  SimbodyArm truth(urdf, gravcomp::simbody::parseMotion(spec));
   ASSERT_EQ(truth.jointNames(), chain.jointNames());
   gravcomp::Workspace<double, gravcomp::Dynamic> workspace(chain);
   Eigen::VectorXd dg(chain.size()), exact(chain.size());
   for (int trial = 0; trial < 4; ++trial) {
     const double t = uniform(rng, 0.0, 12.0);
-    gravcomp::sim::SensorMount mount;
+    gravcomp::simbody::SensorMount mount;
     mount.position = Eigen::Vector3d::Random() * 0.5;
     mount.rotation = gravcomp::rotationFromRpy(uniform(rng, -3, 3), uniform(rng, -1.5, 1.5), uniform(rng, -3, 3));
     const auto reading = truth.sensor(t, mount);
@@ -121,13 +121,13 @@ TEST(HarnessVsLibrary, StaticTiltsAndTranslationsNeedNoGyro) {
   const DynChain chain(gravcomp::specFromUrdfFile(path));
   std::mt19937 rng(4242);
   const std::string spec = "tilt axis=[1,2,0] deg=17 pivot=[0.2,0,0.1]";
-  SimbodyArm truth(path, gravcomp::sim::parseMotions({spec, "vehicle axis=x"}));
+  SimbodyArm truth(path, gravcomp::simbody::parseMotions({spec, "vehicle axis=x"}));
   gravcomp::Workspace<double, gravcomp::Dynamic> workspace(chain);
   Eigen::VectorXd dg(chain.size());
   for (double t : {0.5, 2.0, 5.0, 8.0}) {
-    const auto reading = truth.sensor(t, gravcomp::sim::SensorMount{});
+    const auto reading = truth.sensor(t, gravcomp::simbody::SensorMount{});
     const Eigen::VectorXd q = Eigen::VectorXd::Random(chain.size());
-    gravcomp::compensation(chain, workspace, q, Eigen::Vector3d(-reading.specific_force), dg);
+    EXPECT_EQ(gravcomp::compensation(chain, workspace, q, Eigen::Vector3d(-reading.specific_force), dg), gravcomp::Status::Ok);
     EXPECT_TRUE(agree(dg, truth.holdTorque(t, q), "DG on a tilted vehicle")) << "t = " << t;
   }
 }
@@ -142,13 +142,13 @@ TEST(HarnessVsLibrary, RavenDhArmsMatchSimbodyFromTheirUrdf) {
     for (const char* spec : {"still", "tilt axis=x deg=20", "tilt axis=y deg=25", "rock axis=x min=10 max=20 freq=1", "ship",
                              "accel a=[1,-2,0.5]"}) {
       SCOPED_TRACE(spec);
-      SimbodyArm truth(path, gravcomp::sim::parseMotion(spec));
+      SimbodyArm truth(path, gravcomp::simbody::parseMotion(spec));
       ASSERT_EQ(truth.jointNames(), chain.jointNames());
       std::mt19937 rng(7);
       for (int k = 0; k < 10; ++k) {
         const Eigen::Vector3d q(uniform(rng, 0, M_PI / 2), uniform(rng, M_PI / 4, 3 * M_PI / 4), uniform(rng, 0.23, 0.56));
         const double t = uniform(rng, 0, 5);
-        gravcomp::sim::SensorMount mount;
+        gravcomp::simbody::SensorMount mount;
         mount.position = Eigen::Vector3d(0.1, -0.05, -0.2);
         const auto reading = truth.sensor(t, mount);
         gravcomp::BaseMotionState<double> base;
@@ -157,7 +157,7 @@ TEST(HarnessVsLibrary, RavenDhArmsMatchSimbodyFromTheirUrdf) {
         base.angular_velocity = reading.angular_velocity;
         base.angular_acceleration = reading.angular_acceleration;
         Eigen::Vector3d exact;
-        gravcomp::exactCompensation(chain, workspace, q, base, exact);
+        EXPECT_EQ(gravcomp::exactCompensation(chain, workspace, q, base, exact), gravcomp::Status::Ok);
         EXPECT_TRUE(agree(exact, truth.holdTorque(t, q), "RAVEN exact term"));
       }
     }
@@ -169,7 +169,7 @@ namespace {
 TEST(HarnessVsLibrary, SimbodyGravityForcesEqualTheHoldTorqueAtRest) {
   gravcomp::testing::RandomUrdfGenerator generator(31337);
   const std::string path = gravcomp::testing::RandomUrdfGenerator::write(generator.make(9), ::testing::TempDir() + "/gravity9.urdf");
-  SimbodyArm truth(path, gravcomp::sim::parseMotion("still"));
+  SimbodyArm truth(path, gravcomp::simbody::parseMotion("still"));
   const DynChain chain(gravcomp::specFromUrdfFile(path));
   Eigen::VectorXd tau(9), ours(9);
   gravcomp::Workspace<double, gravcomp::Dynamic> workspace(chain);
@@ -177,10 +177,10 @@ TEST(HarnessVsLibrary, SimbodyGravityForcesEqualTheHoldTorqueAtRest) {
     const Eigen::VectorXd q = Eigen::VectorXd::Random(9);
     truth.gravityCompensation(0.0, q, tau);
     EXPECT_TRUE(agree(tau, truth.holdTorque(0.0, q), "J^T gravity vs inverse dynamics"));
-    gravcomp::compensation(chain, workspace, q, gravcomp::levelGravity(), ours);
+    EXPECT_EQ(gravcomp::compensation(chain, workspace, q, gravcomp::levelGravity(), ours), gravcomp::Status::Ok);
     EXPECT_TRUE(agree(ours, tau, "gravcomp vs Simbody J^T gravity"));
   }
   Eigen::VectorXd wrong(3);
-  EXPECT_THROW(truth.gravityCompensation(0.0, Eigen::VectorXd::Zero(9), wrong), gravcomp::sim::HarnessError);
+  EXPECT_THROW(truth.gravityCompensation(0.0, Eigen::VectorXd::Zero(9), wrong), gravcomp::simbody::HarnessError);
 }
 }  // namespace

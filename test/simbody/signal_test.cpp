@@ -6,7 +6,7 @@
 #include "gravcomp/simbody/signal.hpp"
 
 namespace {
-using gravcomp::sim::Signal;
+using gravcomp::simbody::Signal;
 
 void expectDerivativesConsistent(const Signal& s, double t) {
   const double h = 1e-5;

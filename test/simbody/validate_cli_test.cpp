@@ -88,8 +88,8 @@ std::string csv(const Eigen::Vector3d& v) {
 TEST(EvalCli, RotatingBaseModeMatchesSimbody) {
   gravcomp::testing::RandomUrdfGenerator generator(515);
   const std::string path = gravcomp::testing::RandomUrdfGenerator::write(generator.make(6), ::testing::TempDir() + "/eval6.urdf");
-  gravcomp::sim::SimbodyArm truth(path, gravcomp::sim::parseMotion("rock axis=[1,2,0] min=-15 max=25 freq=0.8 pivot=[0.1,0,0.2]"));
-  gravcomp::sim::SensorMount mount;
+  gravcomp::simbody::SimbodyArm truth(path, gravcomp::simbody::parseMotion("rock axis=[1,2,0] min=-15 max=25 freq=0.8 pivot=[0.1,0,0.2]"));
+  gravcomp::simbody::SensorMount mount;
   mount.position = Eigen::Vector3d(0.2, -0.1, 0.05);
   const Eigen::Vector3d rpy(0.3, -0.4, 1.2);
   mount.rotation = gravcomp::rotationFromRpy(rpy.x(), rpy.y(), rpy.z());
@@ -97,8 +97,6 @@ TEST(EvalCli, RotatingBaseModeMatchesSimbody) {
     const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(6, -1.0, 0.8);
     const auto reading = truth.sensor(t, mount);
     const Eigen::VectorXd hold = truth.holdTorque(t, q);
-    std::string qs;
-    for (int i = 0; i < 6; ++i) qs += (i ? "," : "") + std::to_string(q[i]);
     char qtext[400];
     std::snprintf(qtext, sizeof qtext, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", q[0], q[1], q[2], q[3], q[4], q[5]);
     const auto tau = evalTau("--urdf " + path + " --q " + qtext + " --accel " + csv(reading.specific_force) + " --sensor-rpy " +

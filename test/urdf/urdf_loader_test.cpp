@@ -381,8 +381,8 @@ TEST(UrdfJoints, NonNormalizedAxesEqualUnitAxes) {
   // A prismatic q is metres along the unit axis: the tool moves 1:1.
   gravcomp::Workspace<double, gravcomp::Dynamic> ws_u(unit), ws_s(scaled);
   const Eigen::VectorXd q = Eigen::Vector3d(0.2, 0.35, -0.4);
-  gravcomp::forwardKinematics(unit, ws_u, q);
-  gravcomp::forwardKinematics(scaled, ws_s, q);
+  EXPECT_EQ(gravcomp::forwardKinematics(unit, ws_u, q), gravcomp::Status::Ok);
+  EXPECT_EQ(gravcomp::forwardKinematics(scaled, ws_s, q), gravcomp::Status::Ok);
   EXPECT_LT((gravcomp::toolPosition(unit, ws_u) - gravcomp::toolPosition(scaled, ws_s)).norm(), 1e-14);
 }
 

@@ -344,11 +344,11 @@ TEST(UrdfFolded, AFoldedJointMovedEqualsThatJointWeldedThere) {
   base.angular_velocity = Eigen::Vector3d(0.3, -0.2, 0.5);
   base.angular_acceleration = Eigen::Vector3d(-1.0, 0.4, 0.2);
   for (const Eigen::Vector2d& q : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.7, -1.3), Eigen::Vector2d(-2.0, 0.4)}) {
-    gravcomp::compensation(moving, ws_moving, q, Eigen::Vector3d(0.5, -1.0, -9.8), a);
-    gravcomp::compensation(reference, ws_reference, q, Eigen::Vector3d(0.5, -1.0, -9.8), b);
+    EXPECT_EQ(gravcomp::compensation(moving, ws_moving, q, Eigen::Vector3d(0.5, -1.0, -9.8), a), gravcomp::Status::Ok);
+    EXPECT_EQ(gravcomp::compensation(reference, ws_reference, q, Eigen::Vector3d(0.5, -1.0, -9.8), b), gravcomp::Status::Ok);
     EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-12) << a.transpose() << " vs " << b.transpose();
-    gravcomp::exactCompensation(moving, ws_moving, q, base, a);  // the inertia moves with the body too
-    gravcomp::exactCompensation(reference, ws_reference, q, base, b);
+    EXPECT_EQ(gravcomp::exactCompensation(moving, ws_moving, q, base, a), gravcomp::Status::Ok);  // the inertia moves with the body too
+    EXPECT_EQ(gravcomp::exactCompensation(reference, ws_reference, q, base, b), gravcomp::Status::Ok);
     EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-12) << a.transpose() << " vs " << b.transpose();
   }
   // Bad requests leave the chain as it was.

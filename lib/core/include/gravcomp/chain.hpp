@@ -82,8 +82,6 @@ class Chain {
   const Mat3& linkInertia(int i) const noexcept { return link_inertia_[i]; }
   Scalar linkMass(int i) const noexcept { return link_mass_[i]; }
   const Vec3& linkCom(int i) const noexcept { return link_com_[i]; }
-  /// Payload COM in J_i (m).
-  const Vec3& payloadCom(int i) const noexcept { return payload_com_[i]; }
   /// Rotation from the user's link frame L_i to J_i: v_J = linkRotation(i) * v_L.
   const Mat3& linkRotation(int i) const noexcept { return link_rotation_[i]; }
   /// Tool point in J_{n-1} (m).

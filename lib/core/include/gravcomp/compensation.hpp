@@ -36,14 +36,16 @@ Status compensationFromPoses(const Chain<Scalar, N>& chain,
                              const typename Chain<Scalar, N>::Vec3& gravity_base,
                              typename Chain<Scalar, N>::JointRef tau) noexcept;
 
-/// Convenience for a fixed N: no workspace to keep, still allocation-free.
+/// Convenience for scripts and tests: no workspace to keep. Allocation-free for a fixed N only
+/// (for Dynamic it builds a workspace and the result on the heap). On a bad input (a NaN, a wrong
+/// size) the torques are zero; call the workspace form to see the status.
 template <typename Scalar, int N>
 JointVector<Scalar, N> compensation(const Chain<Scalar, N>& chain,
                                     const typename Chain<Scalar, N>::ConstJointRef& q,
                                     const typename Chain<Scalar, N>::Vec3& gravity_base) {
   Workspace<Scalar, N> ws(chain);
-  JointVector<Scalar, N> tau(chain.size());
-  compensation(chain, ws, q, gravity_base, tau);
+  JointVector<Scalar, N> tau = JointVector<Scalar, N>::Zero(chain.size());
+  if (compensation(chain, ws, q, gravity_base, tau) != Status::Ok) tau.setZero();
   return tau;
 }
 

@@ -47,7 +47,7 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
   using Vec3 = Vector3<Scalar>;
   using Mat3 = Matrix3<Scalar>;
   // Forward: w, alpha and the specific force of each joint frame's origin, in that frame.
-  // ws.gravity[i] holds the origin's specific force.
+  // ws.specific_force[i] holds the origin's specific force.
   Vec3 w = base.angular_velocity, alpha = base.angular_acceleration;
   const Vec3 base_origin_offset = -base.sensor_position;
   Vec3 origin_force = base.specific_force + alpha.cross(base_origin_offset) + w.cross(w.cross(base_origin_offset));
@@ -60,7 +60,7 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
     origin_force = rotation.transpose() * origin_force;
     w = rotation.transpose() * w;
     alpha = rotation.transpose() * alpha;
-    ws.gravity[i] = origin_force;
+    ws.specific_force[i] = origin_force;
     ws.angular_velocity[i] = w;
     ws.angular_acceleration[i] = alpha;
   }
@@ -77,7 +77,7 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
     const Vec3& com = chain.centerOfMass(i);
     const Mat3& inertia = chain.inertia(i);
     const Vec3 link_force =
-        chain.mass(i) * (ws.gravity[i] + alphai.cross(com) + wi.cross(wi.cross(com)));
+        chain.mass(i) * (ws.specific_force[i] + alphai.cross(com) + wi.cross(wi.cross(com)));
     force += link_force;
     moment += com.cross(link_force) + inertia * alphai + wi.cross(inertia * wi);
     tau[i] = chain.jointType(i) == JointType::Revolute ? moment.z() : force.z();

@@ -18,8 +18,9 @@ inline constexpr int Dynamic = Eigen::Dynamic;
 
 enum class JointType { Revolute, Prismatic };
 
-/// Outcome of a per-tick computation. On anything but Ok the outputs are set to zero.
-enum class Status {
+/// Outcome of a per-tick computation ([[nodiscard]]: a status must be looked at). On anything
+/// but Ok the outputs that have the right size are set to zero; a wrong-size output is left alone.
+enum class [[nodiscard]] Status {
   Ok,
   SizeMismatch,      ///< a vector's length differs from the chain's joint count
   NonFiniteInput,    ///< q, gravity or another input holds NaN or infinity

@@ -25,6 +25,7 @@ struct Workspace {
     detail::sizePerJoint<Scalar, N>(sin_q, n);
     detail::sizePerJoint<Scalar, N>(q, n);
     detail::sizePerJoint<Vec3, N>(gravity, n);
+    detail::sizePerJoint<Vec3, N>(specific_force, n);
     detail::sizePerJoint<Mat3, N>(rotation, n);
     detail::sizePerJoint<Vec3, N>(position, n);
     detail::sizePerJoint<Vec3, N>(angular_velocity, n);
@@ -34,7 +35,8 @@ struct Workspace {
 
   // Filled by the algorithms; readable by the caller afterwards.
   detail::PerJoint<Scalar, N> cos_q{}, sin_q{}, q{};   ///< per joint: cos, sin (revolute), value
-  detail::PerJoint<Vec3, N> gravity{};                  ///< apparent gravity (or specific force) in J_i
+  detail::PerJoint<Vec3, N> gravity{};                  ///< apparent gravity in J_i, after compensation()
+  detail::PerJoint<Vec3, N> specific_force{};           ///< J_i origin's specific force, after exactCompensation()
   detail::PerJoint<Mat3, N> rotation{};                 ///< R_B_Ji after forwardKinematics()
   detail::PerJoint<Vec3, N> position{};                 ///< p_B_Ji (m) after forwardKinematics()
   detail::PerJoint<Vec3, N> angular_velocity{}, angular_acceleration{};  ///< base w, alpha in J_i

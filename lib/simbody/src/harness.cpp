@@ -7,7 +7,7 @@
 
 #include "simbody_model.hpp"
 
-namespace gravcomp::sim {
+namespace gravcomp::simbody {
 
 struct SimbodyArm::Impl {
   detail::SimbodyModel model;
@@ -45,7 +45,6 @@ SimbodyArm& SimbodyArm::operator=(SimbodyArm&&) noexcept = default;
 
 int SimbodyArm::jointCount() const { return static_cast<int>(impl_->model.chain.size()); }
 const std::vector<std::string>& SimbodyArm::jointNames() const { return impl_->model.names; }
-const BaseMotion& SimbodyArm::motion() const { return impl_->model.motion; }
 
 Eigen::VectorXd SimbodyArm::holdTorque(double t, const Eigen::VectorXd& q) {
   if (q.size() != jointCount())
@@ -89,4 +88,4 @@ BaseState SimbodyArm::base(double t) {
   return impl_->model.baseState(impl_->state);
 }
 
-}  // namespace gravcomp::sim
+}  // namespace gravcomp::simbody

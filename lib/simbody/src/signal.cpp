@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace gravcomp::sim {
+namespace gravcomp::simbody {
 namespace {
 constexpr double kTwoPi = 6.283185307179586476925;
 }
@@ -108,4 +108,4 @@ bool Signal::isConstant() const {
   return true;
 }
 
-}  // namespace gravcomp::sim
+}  // namespace gravcomp::simbody

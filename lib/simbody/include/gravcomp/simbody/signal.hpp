@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-namespace gravcomp::sim {
+namespace gravcomp::simbody {
 
 class Signal {
  public:
@@ -44,4 +44,4 @@ class Signal {
   std::vector<Term> terms_;
 };
 
-}  // namespace gravcomp::sim
+}  // namespace gravcomp::simbody

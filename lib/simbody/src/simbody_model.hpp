@@ -19,7 +19,7 @@ class Link;
 class ModelInterface;
 }
 
-namespace gravcomp::sim::detail {
+namespace gravcomp::simbody::detail {
 
 SimTK::Vec3 toSimTK(const Eigen::Vector3d& v);
 Eigen::Vector3d toEigen(const SimTK::Vec3& v);
@@ -56,4 +56,4 @@ struct SimbodyModel {
                  const std::map<std::string, double>& folded);
 };
 
-}  // namespace gravcomp::sim::detail
+}  // namespace gravcomp::simbody::detail

@@ -12,7 +12,7 @@
 #include <map>
 #include <set>
 
-namespace gravcomp::sim {
+namespace gravcomp::simbody {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -295,4 +295,4 @@ BaseMotion loadScenario(const std::string& path) {
   }
 }
 
-}  // namespace gravcomp::sim
+}  // namespace gravcomp::simbody

@@ -16,7 +16,7 @@
 #include "gravcomp/simbody/base_motion.hpp"
 #include "gravcomp/simbody/harness.hpp"
 
-namespace gravcomp::sim {
+namespace gravcomp::simbody {
 
 struct PlantOptions : ChainChoice {
   double gravity = kStandardGravity;  ///< m/s^2 along Ground's -z
@@ -46,7 +46,6 @@ class SimbodyPlant {
   const Eigen::VectorXd& positions() const;
   const Eigen::VectorXd& velocities() const;
   const Eigen::VectorXd& appliedTorque() const;  ///< the command after saturation
-  bool saturated() const;                        ///< whether the last command was clipped
 
   SensorReading sensor(const SensorMount& mount) const;  ///< at the current time
   BaseState base() const;
@@ -56,4 +55,4 @@ class SimbodyPlant {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace gravcomp::sim
+}  // namespace gravcomp::simbody

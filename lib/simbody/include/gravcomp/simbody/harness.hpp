@@ -21,12 +21,12 @@
 #include "gravcomp/simbody/base_motion.hpp"
 #include "gravcomp/types.hpp"
 
-namespace gravcomp::sim {
+namespace gravcomp::simbody {
 
 /// A URDF Simbody cannot represent here, or a bad harness parameter.
-class HarnessError : public std::runtime_error {
+class HarnessError : public gravcomp::Error {
  public:
-  using std::runtime_error::runtime_error;
+  using gravcomp::Error::Error;
 };
 
 /// Which chain of the URDF: chosen by gravcomp::urdf's loader with these options.
@@ -76,7 +76,6 @@ class SimbodyArm {
 
   int jointCount() const;
   const std::vector<std::string>& jointNames() const;  ///< root to tip
-  const BaseMotion& motion() const;
 
   /// Generalized forces (N m, N) the joints must apply at time t to hold positions q with the
   /// arm at rest relative to the base: Simbody's inverse dynamics with qdot = qddot = 0.
@@ -95,4 +94,4 @@ class SimbodyArm {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace gravcomp::sim
+}  // namespace gravcomp::simbody

@@ -7,7 +7,7 @@
 
 #include "simbody_model.hpp"
 
-namespace gravcomp::sim {
+namespace gravcomp::simbody {
 namespace {
 
 // Adds the commanded torques and the joint friction as mobility forces.
@@ -50,7 +50,6 @@ struct SimbodyPlant::Impl {
   Eigen::MatrixXd transmission;
   Eigen::VectorXd command, viscous, coulomb, max_torque;
   Eigen::VectorXd q, qdot;
-  bool clipped = false;
   std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator;
 
   void readBack() {
@@ -146,11 +145,9 @@ void SimbodyPlant::step(const Eigen::VectorXd& command, double dt) {
   Impl& p = *impl_;
   if (command.size() != jointCount()) throw HarnessError("plant: a command needs " + std::to_string(jointCount()) + " torques");
   if (!(dt > 0) || !std::isfinite(dt)) throw HarnessError("plant: the step must be a positive time");
-  p.clipped = false;
   for (int i = 0; i < jointCount(); ++i) {
     const double wanted = std::isfinite(command[i]) ? command[i] : 0.0;  // a NaN command applies nothing
     p.command[i] = std::clamp(wanted, -p.max_torque[i], p.max_torque[i]);
-    p.clipped = p.clipped || p.command[i] != command[i];
   }
   // The command lives outside the State: drop the cached forces and tell the integrator the
   // dynamics changed discontinuously here.
@@ -167,7 +164,6 @@ double SimbodyPlant::time() const { return impl_->integrator->getState().getTime
 const Eigen::VectorXd& SimbodyPlant::positions() const { return impl_->q; }
 const Eigen::VectorXd& SimbodyPlant::velocities() const { return impl_->qdot; }
 const Eigen::VectorXd& SimbodyPlant::appliedTorque() const { return impl_->command; }
-bool SimbodyPlant::saturated() const { return impl_->clipped; }
 
 SensorReading SimbodyPlant::sensor(const SensorMount& mount) const {
   const SimTK::State& s = impl_->integrator->getState();
@@ -181,4 +177,4 @@ BaseState SimbodyPlant::base() const {
   return impl_->model.baseState(s);
 }
 
-}  // namespace gravcomp::sim
+}  // namespace gravcomp::simbody

@@ -27,13 +27,14 @@
 #include <Eigen/Core>
 
 #include "gravcomp/simbody/signal.hpp"
+#include "gravcomp/types.hpp"
 
-namespace gravcomp::sim {
+namespace gravcomp::simbody {
 
 /// An unknown motion, an unknown or malformed parameter, or a non-physical value.
-class MotionError : public std::runtime_error {
+class MotionError : public gravcomp::Error {
  public:
-  using std::runtime_error::runtime_error;
+  using gravcomp::Error::Error;
 };
 
 struct RotationStage {
@@ -64,4 +65,4 @@ BaseMotion loadScenario(const std::string& path);
 /// The names parseMotion() knows.
 std::vector<std::string> motionNames();
 
-}  // namespace gravcomp::sim
+}  // namespace gravcomp::simbody

@@ -11,7 +11,7 @@
 #include "urdf_parse.hpp"  // the urdf layer's quiet parser (a private include path)
 #include "gravcomp/urdf.hpp"
 
-namespace gravcomp::sim::detail {
+namespace gravcomp::simbody::detail {
 
 SimTK::Vec3 toSimTK(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
@@ -248,4 +248,4 @@ BaseState SimbodyModel::baseState(const SimTK::State& s) const {
   return out;
 }
 
-}  // namespace gravcomp::sim::detail
+}  // namespace gravcomp::simbody::detail
