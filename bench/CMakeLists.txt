@@ -16,7 +16,8 @@ endif()
 
 add_executable(compensation_bench compensation_bench.cpp)
 target_link_libraries(compensation_bench PRIVATE gravcomp::gravcomp gravcomp::urdf gravcomp::simbody benchmark::benchmark)
-target_include_directories(compensation_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/test/common)
+target_include_directories(compensation_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(compensation_bench PRIVATE gravcomp_testing_support)
 target_compile_definitions(compensation_bench PRIVATE
   GRAVCOMP_RAVEN_LEFT_URDF="${PROJECT_SOURCE_DIR}/urdf/raven_left.urdf"
   GRAVCOMP_BENCH_URDF_DIR="${CMAKE_CURRENT_BINARY_DIR}/urdf")
@@ -34,7 +35,7 @@ endif()
 if(TARGET gravcomp_controller_core AND TARGET gravcomp-hub AND TARGET gravcomp-controller)
   add_executable(tick_bench tick_bench.cpp)
   target_link_libraries(tick_bench PRIVATE gravcomp_controller_core gravcomp::lcm_common benchmark::benchmark)
-  target_include_directories(tick_bench PRIVATE ${PROJECT_SOURCE_DIR}/test/lcm)
+  target_link_libraries(tick_bench PRIVATE gravcomp_testing_support)
   target_compile_definitions(tick_bench PRIVATE
     GRAVCOMP_HUB_EXE="$<TARGET_FILE:gravcomp-hub>" GRAVCOMP_CONTROLLER_EXE="$<TARGET_FILE:gravcomp-controller>")
   target_compile_options(tick_bench PRIVATE -Wall -Wextra)

@@ -16,7 +16,7 @@
 #include <Eigen/Core>
 
 #include "gravcomp/chain_spec.hpp"
-#include "random_urdf.hpp"  // test/common: the seeded random URDF generator
+#include "random_urdf.hpp"  // lib/testing: the seeded random URDF generator
 
 namespace gravcomp::bench {
 

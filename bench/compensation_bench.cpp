@@ -1,7 +1,7 @@
 // Cost of one gravity compensation: libgravcomp against Simbody and Orocos KDL on the same robots
 // and the same configurations.
 //
-// Robots: seeded random URDF chains (test/common/random_urdf.hpp, side branches stripped so that
+// Robots: seeded random URDF chains (lib/testing/random_urdf.hpp, side branches stripped so that
 // KDL's root-to-tip chain is the same robot) with N = 1, 3, 4, 5, 6, 7, 12, 20, 50 movable joints,
 // all from one seed, so nested (the N-joint robot is the first N joints of the 50-joint one), and
 // the RAVEN II left arm (N = 3). Per robot, one pool of kPoolSize random configurations

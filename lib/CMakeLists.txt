@@ -2,6 +2,7 @@
 # before it: core (Eigen) <- urdf (urdfdom) <- simbody (Simbody). (control, the control law, comes
 # between core and urdf.) A layer whose dependency is missing is skipped with one message.
 add_subdirectory(core)
+add_subdirectory(testing)  # shared by test/ and bench/, not part of the library
 if(urdfdom_FOUND)
   add_subdirectory(urdf)
 else()

@@ -13,7 +13,7 @@ target_link_libraries(gravcomp_test_main PUBLIC GTest::gtest)
 function(gravcomp_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} gravcomp_test_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} gravcomp_test_main gravcomp_testing_support)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test/common)
   target_compile_definitions(${name} PRIVATE GRAVCOMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              GRAVCOMP_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -218,8 +218,9 @@ class LogReader {
     }
   };
 
-  // Next event, or false at the end. Framing problems land in `problems`.
-  bool next(Event& ev, std::vector<std::string>& problems) {
+  // Next event, or false at the end. Framing problems land in `problems`; a partial last event
+  // (what a logger stopped mid-write leaves) lands in `truncated_end` instead.
+  bool next(Event& ev, std::vector<std::string>& problems, std::string& truncated_end) {
     if (ev.e) {
       lcm_eventlog_free_event(ev.e);
       ev.e = nullptr;
@@ -230,8 +231,14 @@ class LogReader {
       unsigned char h[HEADER_BYTES];
       const std::size_t got = std::fread(h, 1, sizeof h, log_->f);
       if (got < sizeof h) {
-        problems.push_back("offset " + std::to_string(pos) + ": " + std::to_string(size_ - pos) +
-                           " trailing bytes, not a whole event (truncated log?)");
+        // A logger stopped mid-write leaves the start of a header, which starts with the magic word.
+        const unsigned char magic[4] = {LOG_MAGIC >> 24, (LOG_MAGIC >> 16) & 0xff, (LOG_MAGIC >> 8) & 0xff, LOG_MAGIC & 0xff};
+        if (std::memcmp(h, magic, std::min<std::size_t>(got, 4)) == 0)
+          truncated_end = "offset " + std::to_string(pos) + ": the last " + std::to_string(got) +
+                          " bytes are the start of an event header";
+        else
+          problems.push_back("offset " + std::to_string(pos) + ": " + std::to_string(got) +
+                             " trailing bytes that are not an event");
         return false;
       }
       if (be32(h) != LOG_MAGIC) {
@@ -244,8 +251,14 @@ class LogReader {
       }
       const auto channelLen = static_cast<std::int32_t>(be32(h + 20));
       const auto dataLen = static_cast<std::int32_t>(be32(h + 24));
-      if (channelLen <= 0 || channelLen >= 1000 || dataLen < 0 ||
-          pos + HEADER_BYTES + channelLen + dataLen > size_) {
+      const bool sane = channelLen > 0 && channelLen < 1000 && dataLen >= 0;
+      if (sane && pos + HEADER_BYTES + channelLen + dataLen > size_) {
+        truncated_end = "offset " + std::to_string(pos) + ": the last event needs " +
+                        std::to_string(HEADER_BYTES + channelLen + dataLen) + " bytes, " + std::to_string(size_ - pos) +
+                        " are there";
+        return false;
+      }
+      if (!sane) {
         problems.push_back("offset " + std::to_string(pos) + ": event header with channel length " +
                            std::to_string(channelLen) + " and data length " + std::to_string(dataLen) +
                            " does not fit the file (truncated or corrupt); stopped reading");
@@ -324,6 +337,7 @@ struct Scan {
   std::vector<ChannelStats> stats = std::vector<ChannelStats>(channels.size());
   std::map<std::string, std::int64_t> unknown;
   std::vector<std::string> problems;
+  std::string truncated_end;  // a partial last event: a warning, not a problem
   std::int64_t events = 0;
   std::int64_t malformed = 0;  // events plus framing problems
   std::int64_t firstTimestamp = 0;
@@ -339,7 +353,7 @@ bool scan(const std::string& path, Scan& s) {
   LogReader reader(path);
   if (!reader.ok()) return false;
   LogReader::Event ev;
-  while (reader.next(ev, s.problems)) {
+  while (reader.next(ev, s.problems, s.truncated_end)) {
     if (s.events == 0) s.firstTimestamp = ev.e->timestamp;
     ++s.events;
     const int k = s.find(ev.e->channel);
@@ -381,6 +395,9 @@ int check(const std::string& path) {
                 static_cast<long long>(s.stats[i].events), static_cast<long long>(s.stats[i].malformed));
   for (const auto& [name, n] : s.unknown)
     std::printf("  %-22s %-24s %8lld\n", name.c_str(), "(unknown channel)", static_cast<long long>(n));
+  if (!s.truncated_end.empty())
+    std::printf("WARNING: the log ends in a partial event (%s), as a logger stopped mid-write leaves it; "
+                "ignored\n", s.truncated_end.c_str());
   if (s.malformed == 0) {
     std::printf("OK: every event on a known channel decodes exactly and is sane\n");
     return 0;
@@ -417,7 +434,8 @@ int csv(const std::string& path, const std::string& outDir) {
   LogReader reader(path);
   LogReader::Event ev;
   std::vector<std::string> ignored;  // reported by the scan already
-  while (reader.ok() && reader.next(ev, ignored)) {
+  std::string ignored_end;
+  while (reader.ok() && reader.next(ev, ignored, ignored_end)) {
     const int k = s.find(ev.e->channel);
     if (k < 0) continue;
     const auto i = static_cast<std::size_t>(k);

@@ -6,6 +6,7 @@ gravcomp_add_test(gravcomp_core_test
     closed_form_test.cpp
     compensation_properties_test.cpp
     dh_test.cpp
+    exact_compensation_test.cpp
     kinematics_test.cpp
     model_errors_test.cpp
     payload_test.cpp

@@ -385,10 +385,15 @@ TEST(LcmLog, CheckFailsOnBrokenFraming) {
     f << b;
   };
   EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "check", file}).status, 0);
-  write(bytes.substr(0, bytes.size() - 5));  // the last event cut short
+  // The last event cut short, as a logger killed mid-write leaves it: a warning, not corruption.
+  write(bytes.substr(0, bytes.size() - 5));
   RunResult r = run({GRAVCOMP_LOG_EXE, "check", file});
-  EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("does not fit"), std::string::npos) << r.out;
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("WARNING: the log ends in a partial event"), std::string::npos) << r.out;
+  write(bytes + std::string("\xED\xA1", 2));  // the first bytes of a next header
+  r = run({GRAVCOMP_LOG_EXE, "check", file});
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("start of an event header"), std::string::npos) << r.out;
   const std::size_t second = bytes.find("\xED\xA1\xDA\x01", 4);
   ASSERT_NE(second, std::string::npos);
   write(bytes.substr(0, second) + "junk!" + bytes.substr(second));  // garbage between events
