@@ -9,6 +9,7 @@
 #include "gravcomp/gravcomp.hpp"
 #include "random_chain.hpp"
 #include "reference_model.hpp"
+#include "chain_sizes.hpp"
 #include "torque_compare.hpp"
 
 namespace {
@@ -85,11 +86,14 @@ void fixedAgainstDynamic(std::uint64_t first_seed) {
   }
 }
 
-TEST(CompensationProperties, FixedSevenMatchesDynamic) { fixedAgainstDynamic<7>(700); }
-TEST(CompensationProperties, FixedThreeMatchesDynamic) { fixedAgainstDynamic<3>(710); }
-// Neither 4 nor 12 is compiled into the library: these instantiate the header templates here.
-TEST(CompensationProperties, FixedFourMatchesDynamic) { fixedAgainstDynamic<4>(720); }
-TEST(CompensationProperties, FixedTwelveMatchesDynamic) { fixedAgainstDynamic<12>(730); }
+// 3 and 7 are compiled into the library; 4 and 12 instantiate the header templates here.
+template <typename Size>
+class FixedSize : public ::testing::Test {};
+using FixedSizes = ::testing::Types<gravcomp_test::ChainSize<3>, gravcomp_test::ChainSize<4>, gravcomp_test::ChainSize<7>,
+                                    gravcomp_test::ChainSize<12>>;
+TYPED_TEST_SUITE(FixedSize, FixedSizes, gravcomp_test::ChainSizeName);
+
+TYPED_TEST(FixedSize, MatchesDynamic) { fixedAgainstDynamic<TypeParam::kN>(TypeParam::kSeed); }
 
 // Float: each operation rounds at ~6e-8; a few-link chain stays within ~1e-5 of the double result.
 TEST(CompensationProperties, FloatMatchesDouble) {

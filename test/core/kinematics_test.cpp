@@ -10,6 +10,7 @@
 #include "gravcomp/gravcomp.hpp"
 #include "random_chain.hpp"
 #include "reference_model.hpp"
+#include "chain_sizes.hpp"
 #include "torque_compare.hpp"
 
 namespace {
@@ -44,10 +45,11 @@ void posesMatch(std::uint64_t first_seed, int n) {
   }
 }
 
-TEST(Kinematics, LinkPosesAndToolMatchIndependentFkDynamic) { posesMatch<Dynamic>(2000, 11); }
-TEST(Kinematics, LinkPosesAndToolMatchIndependentFkFixed7) { posesMatch<7>(2100, 7); }
-TEST(Kinematics, LinkPosesAndToolMatchIndependentFkFixed3) { posesMatch<3>(2200, 3); }
-TEST(Kinematics, LinkPosesAndToolMatchIndependentFkLong) { posesMatch<Dynamic>(2300, 50); }
+template <typename Size>
+class KinematicsBySize : public ::testing::Test {};
+TYPED_TEST_SUITE(KinematicsBySize, gravcomp_test::CompiledSizes, gravcomp_test::ChainSizeName);
+
+TYPED_TEST(KinematicsBySize, LinkPosesAndToolMatchIndependentFk) { posesMatch<TypeParam::kN>(TypeParam::kSeed, TypeParam::kLinks); }
 
 // Joint frames in the workspace: their z is the joint axis in B and their origin is the link origin.
 TEST(Kinematics, WorkspaceJointFramesCarryTheAxes) {
@@ -112,9 +114,9 @@ void jacobianMatchesFiniteDifferences(std::uint64_t first_seed, int n) {
   }
 }
 
-TEST(Kinematics, ToolJacobianMatchesFiniteDifferencesDynamic) { jacobianMatchesFiniteDifferences<Dynamic>(2500, 9); }
-TEST(Kinematics, ToolJacobianMatchesFiniteDifferencesFixed7) { jacobianMatchesFiniteDifferences<7>(2600, 7); }
-TEST(Kinematics, ToolJacobianMatchesFiniteDifferencesFixed3) { jacobianMatchesFiniteDifferences<3>(2700, 3); }
+TYPED_TEST(KinematicsBySize, ToolJacobianMatchesFiniteDifferences) {
+  jacobianMatchesFiniteDifferences<TypeParam::kN>(TypeParam::kSeed + 500, TypeParam::kLinks);
+}
 
 TEST(Kinematics, BadInputIsReported) {
   RandomChainGenerator random(2800);

@@ -15,6 +15,7 @@
 
 #include "gravcomp/gravcomp.hpp"
 #include "random_chain.hpp"
+#include "chain_sizes.hpp"
 #include "torque_compare.hpp"
 
 namespace {
@@ -65,9 +66,11 @@ void payloadEqualsMergedMass(std::uint64_t first_seed, int n) {
   }
 }
 
-TEST(Payload, EqualsMassMergedIntoTheLinkDynamic) { payloadEqualsMergedMass<Dynamic>(1200, 9); }
-TEST(Payload, EqualsMassMergedIntoTheLinkFixed7) { payloadEqualsMergedMass<7>(1300, 7); }
-TEST(Payload, EqualsMassMergedIntoTheLinkFixed3) { payloadEqualsMergedMass<3>(1400, 3); }
+template <typename Size>
+class PayloadBySize : public ::testing::Test {};
+TYPED_TEST_SUITE(PayloadBySize, gravcomp_test::CompiledSizes, gravcomp_test::ChainSizeName);
+
+TYPED_TEST(PayloadBySize, EqualsMassMergedIntoTheLink) { payloadEqualsMergedMass<TypeParam::kN>(TypeParam::kSeed, TypeParam::kLinks); }
 
 // A payload on a massless link: the merged COM is the payload's own.
 TEST(Payload, OnAMasslessLink) {

@@ -1,0 +1,95 @@
+// SimbodyPlant on one joint in free motion, against closed forms: the rotor inertia reflected
+// through the transmission (I + T^T J T), viscous and Coulomb friction, torque saturation.
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gravcomp/simbody/plant.hpp"
+
+namespace {
+using gravcomp::simbody::SimbodyPlant;
+
+constexpr double kMass = 2.0, kRadius = 0.3, kIzz = 0.05;  // the link about the joint's z axis
+constexpr double kLinkInertia = kIzz + kMass * kRadius * kRadius;
+
+// One revolute joint about z, the link's COM 0.3 m out along x: gravity (along -z) never loads it.
+std::string oneJoint() {
+  const std::string path = ::testing::TempDir() + "/plant_one_joint.urdf";
+  std::ofstream(path) << "<robot name=\"r\"><link name=\"base\"/><link name=\"l1\"><inertial><origin xyz=\"0.3 0 0\"/>"
+                         "<mass value=\"2\"/><inertia ixx=\"0.02\" ixy=\"0\" ixz=\"0\" iyy=\"0.04\" iyz=\"0\" izz=\"0.05\"/>"
+                         "</inertial></link><joint name=\"j\" type=\"continuous\"><parent link=\"base\"/><child link=\"l1\"/>"
+                         "<axis xyz=\"0 0 1\"/></joint></robot>";
+  return path;
+}
+
+gravcomp::simbody::PlantOptions precise() {
+  gravcomp::simbody::PlantOptions options;
+  options.accuracy = 1e-10;
+  return options;
+}
+
+// Holds `torque` for `seconds` from rest at q = 0, in 1 ms steps.
+void push(SimbodyPlant& plant, double torque, double seconds) {
+  plant.reset(0.0, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1));
+  const int steps = static_cast<int>(std::lround(seconds / 1e-3));
+  for (int k = 0; k < steps; ++k) plant.step(Eigen::VectorXd::Constant(1, torque), 1e-3);
+}
+
+TEST(SimbodyPlant, AConstantTorqueAcceleratesTheLinkAlone) {
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, precise());
+  push(plant, 0.4, 0.5);
+  EXPECT_NEAR(plant.positions()[0], 0.5 * 0.4 / kLinkInertia * 0.25, 1e-8);
+  EXPECT_NEAR(plant.velocities()[0], 0.4 / kLinkInertia * 0.5, 1e-8);
+}
+
+TEST(SimbodyPlant, RotorInertiaIsReflectedThroughTheTransmission) {
+  // A motor geared 50:1 with a rotor of 2e-5 kg m^2 adds 50^2 * 2e-5 = 0.05 kg m^2.
+  gravcomp::simbody::PlantOptions options = precise();
+  options.transmission = Eigen::MatrixXd::Constant(1, 1, 50.0);
+  options.rotor_inertia = Eigen::VectorXd::Constant(1, 2e-5);
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+  push(plant, 0.4, 0.5);
+  const double inertia = kLinkInertia + 50.0 * 50.0 * 2e-5;
+  EXPECT_NEAR(plant.positions()[0], 0.5 * 0.4 / inertia * 0.25, 1e-8);
+  EXPECT_GT(std::abs(plant.positions()[0] - 0.5 * 0.4 / kLinkInertia * 0.25), 1e-3) << "the rotor must be felt";
+}
+
+TEST(SimbodyPlant, ViscousFrictionSetsTheTerminalSpeed) {
+  // I w' = tau - b w  =>  w(t) = tau / b (1 - exp(-b t / I)).
+  gravcomp::simbody::PlantOptions options = precise();
+  options.viscous = Eigen::VectorXd::Constant(1, 0.8);
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+  push(plant, 0.4, 0.6);
+  EXPECT_NEAR(plant.velocities()[0], 0.4 / 0.8 * (1.0 - std::exp(-0.8 * 0.6 / kLinkInertia)), 1e-8);
+}
+
+TEST(SimbodyPlant, CoulombFrictionHoldsBelowItAndTakesItsShareAbove) {
+  gravcomp::simbody::PlantOptions options = precise();
+  options.coulomb = Eigen::VectorXd::Constant(1, 0.3);
+  {
+    SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+    push(plant, 0.2, 0.5);  // below the friction: it creeps at the smoothing speed at most
+    EXPECT_LT(std::abs(plant.velocities()[0]), 1e-3);
+  }
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+  push(plant, 0.5, 0.5);  // above: (tau - c) / I once moving faster than the smoothing speed
+  EXPECT_NEAR(plant.velocities()[0], (0.5 - 0.3) / kLinkInertia * 0.5, 2e-3);
+}
+
+TEST(SimbodyPlant, CommandsAreClippedToTheTorqueLimit) {
+  gravcomp::simbody::PlantOptions options = precise();
+  options.max_torque = Eigen::VectorXd::Constant(1, 0.25);
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+  push(plant, 3.0, 0.5);
+  EXPECT_EQ(plant.appliedTorque()[0], 0.25);
+  EXPECT_NEAR(plant.velocities()[0], 0.25 / kLinkInertia * 0.5, 1e-8);
+  plant.step(Eigen::VectorXd::Constant(1, -7.0), 1e-3);
+  EXPECT_EQ(plant.appliedTorque()[0], -0.25);
+  plant.step(Eigen::VectorXd::Constant(1, std::nan("")), 1e-3);
+  EXPECT_EQ(plant.appliedTorque()[0], 0.0) << "a NaN command applies nothing";
+}
+
+}  // namespace
