@@ -78,29 +78,13 @@ std::string spacesToCommas(std::string text) {
 
 const char* controllerUsage() { return kUsage; }
 
-ControllerOptions parseControllerOptions(int argc, char** argv) {
-  const Options o = cli::parseOptions(argc, argv,
-      {"urdf", "tip", "base", "strict", "folded", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
-       "waypoints", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
-       "max-torque", "gap-limit", "duration", "settle", "help"},
-      cli::kUrdfFlags, {"folded"});
-  ControllerOptions out;
-  if (o.count("help")) {
-    out.help = true;
-    return out;
-  }
-  out.lcm_url = o.count("lcm-url") ? o.at("lcm-url") : apps::DEFAULT_LCM_URL;
-  out.chain = std::make_shared<Chain<double, Dynamic>>(
-      loadUrdf<double, Dynamic>(o.count("urdf") ? o.at("urdf") : GRAVCOMP_DEFAULT_URDF, cli::urdfOptions(o)));
-  cli::applyFoldedPositions(*out.chain, cli::foldedPositions(o));
-  const auto& chain = *out.chain;
-  const int n = chain.size();
-  const bool raven = raven::isRavenArm(chain);
-  ControllerConfig& c = out.config;
-  c.mode = parseMode(o.count("mode") ? o.at("mode") : "pd+dg");
-
-  if (raven) ravenJointGains(c.kp, c.kd);
-  else {
+namespace {
+// Gains: the RAVEN software's by default for a RAVEN arm, else 100 and 5 per joint; then a gains
+// file, then --kp / --kd.
+void readGains(const Options& o, bool raven, int n, ControllerConfig& c) {
+  if (raven) {
+    ravenJointGains(c.kp, c.kd);
+  } else {
     c.kp = Eigen::MatrixXd::Identity(n, n) * 100.0;
     c.kd = Eigen::MatrixXd::Identity(n, n) * 5.0;
   }
@@ -119,8 +103,19 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
     const auto v = parseNumbers("max-torque", o.at("max-torque"), static_cast<std::size_t>(n));
     c.max_torque = Eigen::Map<const Eigen::VectorXd>(v.data(), n);
   }
+}
 
-  TargetConfig& t = c.target;
+TargetConfig::Kind targetKind(const std::string& name) {
+  if (name == "hold") return TargetConfig::Kind::Hold;
+  if (name == "cartesian") return TargetConfig::Kind::Cartesian;
+  if (name == "joint-sine") return TargetConfig::Kind::JointSine;
+  if (name == "waypoints") return TargetConfig::Kind::JointWaypoints;
+  throw UsageError("unknown target '" + name + "' (hold, cartesian, joint-sine, waypoints)");
+}
+
+// The target: home (the RAVEN's, else zeros within the limits), kind, period, amplitudes, waypoints.
+void readTarget(const Options& o, bool raven, const Chain<double, Dynamic>& chain, TargetConfig& t) {
+  const int n = chain.size();
   if (o.count("home")) {
     const auto v = parseNumbers("home", o.at("home"), static_cast<std::size_t>(n));
     t.home = Eigen::Map<const Eigen::VectorXd>(v.data(), n);
@@ -129,12 +124,7 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   } else {
     t.home = Eigen::VectorXd::Zero(n).cwiseMax(chain.lowerLimits()).cwiseMin(chain.upperLimits());
   }
-  const std::string target = o.count("target") ? o.at("target") : "hold";
-  if (target == "hold") t.kind = TargetConfig::Kind::Hold;
-  else if (target == "cartesian") t.kind = TargetConfig::Kind::Cartesian;
-  else if (target == "joint-sine") t.kind = TargetConfig::Kind::JointSine;
-  else if (target == "waypoints") t.kind = TargetConfig::Kind::JointWaypoints;
-  else throw UsageError("unknown target '" + target + "' (hold, cartesian, joint-sine, waypoints)");
+  t.kind = targetKind(o.count("target") ? o.at("target") : "hold");
   t.period = positive(o, "period", 4.0);
   const double cycles = positive(o, "cycles", 2.0);
   if (cycles != std::floor(cycles) || cycles > 1000) throw UsageError("--cycles must be a whole number from 1 to 1000");
@@ -151,7 +141,10 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
       t.waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
     }
   }
+}
 
+// The accelerometer's mounting and safeguards; the gyro shares its mounting and staleness.
+void readSensors(const Options& o, ControllerConfig& c) {
   AccelerometerConfig& a = c.accel;
   a.position = vector3(o, "sensor-pos", Eigen::Vector3d::Zero());
   const Eigen::Vector3d rpy = vector3(o, "sensor-rpy", Eigen::Vector3d::Zero());
@@ -163,7 +156,29 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   a.level_gravity = positive(o, "level-gravity", kStandardGravity);
   c.gyro.rotation_base_sensor = a.rotation_base_sensor;
   c.gyro.stale_after = a.stale_after;
+}
+}  // namespace
 
+ControllerOptions parseControllerOptions(int argc, char** argv) {
+  const Options o = cli::parseOptions(argc, argv,
+      {"urdf", "tip", "base", "strict", "folded", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
+       "waypoints", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
+       "max-torque", "gap-limit", "duration", "settle", "help"},
+      cli::kUrdfFlags, {"folded"});
+  ControllerOptions out;
+  if (o.count("help")) {
+    out.help = true;
+    return out;
+  }
+  out.lcm_url = o.count("lcm-url") ? o.at("lcm-url") : apps::DEFAULT_LCM_URL;
+  out.chain = std::make_shared<Chain<double, Dynamic>>(
+      loadUrdf<double, Dynamic>(o.count("urdf") ? o.at("urdf") : GRAVCOMP_DEFAULT_URDF, cli::urdfOptions(o)));
+  cli::applyFoldedPositions(*out.chain, cli::foldedPositions(o));
+  const bool raven = raven::isRavenArm(*out.chain);
+  out.config.mode = parseMode(o.count("mode") ? o.at("mode") : "pd+dg");
+  readGains(o, raven, out.chain->size(), out.config);
+  readTarget(o, raven, *out.chain, out.config.target);
+  readSensors(o, out.config);
   out.gap_limit = positive(o, "gap-limit", 0.05);
   out.duration = positive(o, "duration", 0.0, true);
   out.settle = positive(o, "settle", 0.0, true);

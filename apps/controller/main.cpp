@@ -96,31 +96,82 @@ timespec deadlineIn(double seconds) {
   return t;
 }
 
-int run(int argc, char** argv) {
-  const ControllerOptions options = parseControllerOptions(argc, argv);
-  if (options.help) {
-    std::cout << controllerUsage();
-    return 0;
-  }
-  const auto& chain = *options.chain;
-  Controller controller(chain, options.config);
-  if (options.config.target.kind == TargetConfig::Kind::Cartesian)
-    std::printf("gravcomp-controller: Cartesian amplitude %.1f mm (wanted %.1f mm)\n", controller.target().usedAmplitude() * 1e3,
-                options.config.target.amplitude * 1e3);
-  auto lcm = gravcomp::apps::openLcm(options.lcm_url);
+// The control thread's side of a run: it answers each joint state, reports gaps and keeps the
+// summary. Nothing here allocates after construction.
+class ControlLoop {
+ public:
+  ControlLoop(const ControllerOptions& options, lcm::LCM& lcm)
+      : options_(options),
+        controller_(*options.chain, options.config),
+        commands_(lcm, gravcomp::channels::GRAVCOMP_COMMAND),
+        statuses_(lcm, gravcomp::channels::GRAVCOMP_STATUS),
+        summary_(options.chain->size(), options.settle),
+        last_state_(std::chrono::steady_clock::now()) {}
 
-  Inbox inbox;
-  sem_init(&inbox.state_ready, 0, 0);
-  lcm_t* raw = lcm->getUnderlyingLCM();
+  const Controller& controller() const { return controller_; }
+
+  // No joint state for longer than --gap-limit: flagged in the status and counted.
+  void checkGap(std::chrono::steady_clock::time_point now) {
+    const auto gap_us = std::chrono::duration_cast<std::chrono::microseconds>(now - last_state_).count();
+    if (!seen_state_ || gap_us <= options_.gap_limit * 1e6) return;
+    controller_.reportGap(gravcomp::apps::utimeNow(), gap_us, status_);
+    statuses_.send(status_);
+    summary_.noteGap(gap_us);
+  }
+
+  // Everything the LCM thread handed over since the last wake-up; a new joint state is answered.
+  void serve(Inbox& inbox, std::chrono::steady_clock::time_point now) {
+    if (inbox.accel.take(accel_)) controller_.onAccelerometer(accel_);
+    if (inbox.gyro.take(gyro_)) controller_.onGyro(gyro_);
+    for (int bad = inbox.malformed.exchange(0); bad > 0; --bad) controller_.onMalformedState();
+    if (!inbox.state.take(state_)) return;
+    seen_state_ = true;
+    last_state_ = now;
+    // A lockstep plant repeats a state whose answer it has not seen: answer it again, unchanged,
+    // so that the run stays deterministic.
+    if (answered_any_ && state_.utime == command_.state_utime) {
+      commands_.send(command_);
+      return;
+    }
+    const bool ok = controller_.tick(state_, gravcomp::apps::utimeNow(), command_, status_);
+    answered_any_ = answered_any_ || ok;
+    if (!ok && controller_.lastRejectedJointCount() != 0 && !warned_size_) {
+      std::fprintf(stderr, "gravcomp-controller: rejecting joint states with %d joints: the model has %d (wrong URDF or tip?)\n",
+                   controller_.lastRejectedJointCount(), options_.chain->size());
+      warned_size_ = true;
+    }
+    if (ok) commands_.send(command_);
+    statuses_.send(status_);
+    if (ok) summary_.add(state_.utime, status_);
+  }
+
+  void printSummary() const { summary_.print(modeName(options_.config.mode), status_); }
+
+ private:
+  const ControllerOptions& options_;
+  Controller controller_;
+  Outbox<lcmt_torque_command> commands_;
+  Outbox<lcmt_controller_status> statuses_;
+  RunSummary summary_;
+  lcmt_joint_state state_{};
+  lcmt_accelerometer accel_{};
+  lcmt_gyro gyro_{};
+  lcmt_torque_command command_{};
+  lcmt_controller_status status_{};
+  std::chrono::steady_clock::time_point last_state_;
+  bool seen_state_ = false, warned_size_ = false, answered_any_ = false;
+};
+
+void subscribe(lcm_t* raw, Inbox& inbox) {
   lcm_subscribe(raw, gravcomp::channels::GRAVCOMP_JOINT_STATE, onJointState, &inbox);
   lcm_subscribe(raw, gravcomp::channels::GRAVCOMP_ACCEL, onAccel, &inbox);
   lcm_subscribe(raw, gravcomp::channels::GRAVCOMP_GYRO, onGyro, &inbox);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+}
 
-  // LCM closes its socket when the hub goes away (and would abort on the next wait): stop instead.
-  std::atomic<bool> hub_lost{false};
-  std::thread lcm_thread([&] {
+// The LCM thread. LCM closes its socket when the hub goes away (and would abort on the next
+// wait): it stops the run instead.
+std::thread handleLcm(lcm_t* raw, std::atomic<bool>& hub_lost) {
+  return std::thread([raw, &hub_lost] {
     while (!g_stop) {
       if (lcm_get_fileno(raw) < 0 || lcm_handle_timeout(raw, 20) < 0) {
         hub_lost = true;
@@ -128,61 +179,45 @@ int run(int argc, char** argv) {
       }
     }
   });
+}
 
-  Outbox<lcmt_torque_command> commands(*lcm, gravcomp::channels::GRAVCOMP_COMMAND);
-  Outbox<lcmt_controller_status> statuses(*lcm, gravcomp::channels::GRAVCOMP_STATUS);
-  lcmt_joint_state state{};
-  lcmt_accelerometer accel{};
-  lcmt_gyro gyro{};
-  lcmt_torque_command command{};
-  lcmt_controller_status status{};
-  RunSummary summary(chain.size(), options.settle);
-  const auto started = std::chrono::steady_clock::now();
-  auto last_state = started;
-  bool seen_state = false, warned_size = false, answered_any = false;
+int run(int argc, char** argv) {
+  const ControllerOptions options = parseControllerOptions(argc, argv);
+  if (options.help) {
+    std::cout << controllerUsage();
+    return 0;
+  }
+  auto lcm = gravcomp::apps::openLcm(options.lcm_url);
+  ControlLoop loop(options, *lcm);
+  if (options.config.target.kind == TargetConfig::Kind::Cartesian)
+    std::printf("gravcomp-controller: Cartesian amplitude %.1f mm (wanted %.1f mm)\n", loop.controller().target().usedAmplitude() * 1e3,
+                options.config.target.amplitude * 1e3);
+  Inbox inbox;
+  sem_init(&inbox.state_ready, 0, 0);
+  lcm_t* raw = lcm->getUnderlyingLCM();
+  subscribe(raw, inbox);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  std::atomic<bool> hub_lost{false};
+  std::thread lcm_thread = handleLcm(raw, hub_lost);
+
+  const auto& chain = *options.chain;
   std::printf("gravcomp-controller: %s on %s, %d joints, mode %s\n", options.lcm_url.c_str(), gravcomp::printable(chain.baseName()).c_str(),
               chain.size(), modeName(options.config.mode));
   std::fflush(stdout);
-
+  const auto started = std::chrono::steady_clock::now();
   while (!g_stop) {
     if (options.duration > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > options.duration) break;
     const timespec deadline = deadlineIn(options.gap_limit);
     const bool woke = sem_timedwait(&inbox.state_ready, &deadline) == 0;
     const auto now = std::chrono::steady_clock::now();
-    const auto gap_us = std::chrono::duration_cast<std::chrono::microseconds>(now - last_state).count();
-    if (seen_state && gap_us > options.gap_limit * 1e6) {
-      controller.reportGap(gravcomp::apps::utimeNow(), gap_us, status);
-      statuses.send(status);
-      summary.noteGap(gap_us);
-    }
-    if (!woke) continue;
-    if (inbox.accel.take(accel)) controller.onAccelerometer(accel);
-    if (inbox.gyro.take(gyro)) controller.onGyro(gyro);
-    for (int bad = inbox.malformed.exchange(0); bad > 0; --bad) controller.onMalformedState();
-    if (!inbox.state.take(state)) continue;
-    seen_state = true;
-    last_state = now;
-    // A lockstep plant repeats a state whose answer it has not seen: answer it again, unchanged,
-    // so that the run stays deterministic.
-    if (answered_any && state.utime == command.state_utime) {
-      commands.send(command);
-      continue;
-    }
-    const bool ok = controller.tick(state, gravcomp::apps::utimeNow(), command, status);
-    answered_any = answered_any || ok;
-    if (!ok && controller.lastRejectedJointCount() != 0 && !warned_size) {
-      std::fprintf(stderr, "gravcomp-controller: rejecting joint states with %d joints: the model has %d (wrong URDF or tip?)\n",
-                   controller.lastRejectedJointCount(), chain.size());
-      warned_size = true;
-    }
-    if (ok) commands.send(command);
-    statuses.send(status);
-    if (ok) summary.add(state.utime, status);
+    loop.checkGap(now);
+    if (woke) loop.serve(inbox, now);
   }
   g_stop = true;
   lcm_thread.join();
   sem_destroy(&inbox.state_ready);
-  summary.print(modeName(options.config.mode), status);
+  loop.printSummary();
   if (hub_lost) {
     std::fprintf(stderr, "gravcomp-controller: lost the LCM hub at %s\n", options.lcm_url.c_str());
     return 2;

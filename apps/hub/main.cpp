@@ -366,10 +366,15 @@ void printHelp() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+struct HubOptions {
   std::string port;
   std::string bind = "127.0.0.1";
-  bool allowRemote = false;
+  bool allow_remote = false;
+};
+
+// --port P, --bind ADDR, --allow-remote, --verbose, --help; "--name=value" works too.
+HubOptions parseArguments(int argc, char** argv) {
+  HubOptions options;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     std::string value;
@@ -385,36 +390,47 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--port" || a == "-p") {
-      port = needValue();
+      options.port = needValue();
     } else if (a == "--bind" || a == "-b") {
-      bind = needValue();
+      options.bind = needValue();
     } else if (a == "--allow-remote" && !hasValue) {
-      allowRemote = true;
+      options.allow_remote = true;
     } else if ((a == "--verbose" || a == "-v") && !hasValue) {
       g_verbose = true;
     } else if ((a == "--help" || a == "-h") && !hasValue) {
       printHelp();
-      return 0;
+      std::exit(0);
     } else {
       usageError("unknown argument \"" + std::string(argv[i]) + "\"");
     }
   }
-  if (port.empty()) usageError("--port is required");
+  if (options.port.empty()) usageError("--port is required");
+  return options;
+}
+
+// The address to listen on: loopback unless --allow-remote says otherwise.
+sockaddr_in listenAddress(const HubOptions& options) {
   char* end = nullptr;
   errno = 0;
-  const long portNumber = std::strtol(port.c_str(), &end, 10);
-  if (errno != 0 || end == port.c_str() || *end != '\0' || portNumber < 0 || portNumber > 65535)
-    usageError("bad port \"" + port + "\"");
-  if (bind == "localhost") bind = "127.0.0.1";
-  in_addr addr{};
-  if (inet_pton(AF_INET, bind.c_str(), &addr) != 1) usageError("bad IPv4 address \"" + bind + "\"");
-  const bool loopback = (ntohl(addr.s_addr) >> 24) == 127;
-  if (!loopback && !allowRemote)
+  const long port = std::strtol(options.port.c_str(), &end, 10);
+  if (errno != 0 || end == options.port.c_str() || *end != '\0' || port < 0 || port > 65535)
+    usageError("bad port \"" + options.port + "\"");
+  const std::string bind = options.bind == "localhost" ? "127.0.0.1" : options.bind;
+  sockaddr_in sin{};
+  sin.sin_family = AF_INET;
+  if (inet_pton(AF_INET, bind.c_str(), &sin.sin_addr) != 1) usageError("bad IPv4 address \"" + bind + "\"");
+  const bool loopback = (ntohl(sin.sin_addr.s_addr) >> 24) == 127;
+  if (!loopback && !options.allow_remote)
     usageError("refusing to listen on non-loopback address " + bind + " (add --allow-remote if you mean it)");
+  sin.sin_port = htons(static_cast<std::uint16_t>(port));
+  return sin;
+}
 
+// SIGINT and SIGTERM write to the self-pipe the hub's poll loop watches; SIGPIPE is ignored.
+bool installSignals() {
   if (pipe2(g_signalPipe, O_CLOEXEC | O_NONBLOCK) != 0) {
     std::perror("gravcomp-hub: pipe");
-    return 1;
+    return false;
   }
   struct sigaction sa {};
   sa.sa_handler = onSignal;
@@ -422,30 +438,40 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   signal(SIGPIPE, SIG_IGN);
+  return true;
+}
 
+// A listening, non-blocking socket on `sin` (its port filled in when it was 0), or -1 with a message.
+int openListener(sockaddr_in& sin) {
   const int fd = socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd < 0) {
     std::perror("gravcomp-hub: socket");
-    return 1;
+    return -1;
   }
   const int one = 1;
   setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-  sockaddr_in sin{};
-  sin.sin_family = AF_INET;
-  sin.sin_addr = addr;
-  sin.sin_port = htons(static_cast<std::uint16_t>(portNumber));
   if (::bind(fd, reinterpret_cast<sockaddr*>(&sin), sizeof sin) != 0 || listen(fd, 128) != 0) {
-    std::fprintf(stderr, "gravcomp-hub: cannot listen on %s:%ld: %s\n", bind.c_str(), portNumber, std::strerror(errno));
+    char shown[INET_ADDRSTRLEN] = "?";
+    inet_ntop(AF_INET, &sin.sin_addr, shown, sizeof shown);
+    std::fprintf(stderr, "gravcomp-hub: cannot listen on %s:%u: %s\n", shown, unsigned{ntohs(sin.sin_port)}, std::strerror(errno));
     close(fd);
-    return 2;
+    return -1;
   }
   socklen_t len = sizeof sin;
   getsockname(fd, reinterpret_cast<sockaddr*>(&sin), &len);
+  return fd;
+}
+
+int main(int argc, char** argv) {
+  const HubOptions options = parseArguments(argc, argv);
+  sockaddr_in sin = listenAddress(options);
+  if (!installSignals()) return 1;
+  const int fd = openListener(sin);
+  if (fd < 0) return 2;
   char shown[INET_ADDRSTRLEN] = "?";
   inet_ntop(AF_INET, &sin.sin_addr, shown, sizeof shown);
   std::printf("gravcomp-hub listening on %s:%u\n", shown, unsigned{ntohs(sin.sin_port)});
   std::fflush(stdout);
-
   {
     Hub hub(fd);
     hub.run();

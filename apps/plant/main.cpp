@@ -80,6 +80,80 @@ void send(lcm::LCM& lcm, const char* channel, const Message& message) {
   lcm.publish(channel, &message);
 }
 
+// The accelerometer and gyro readings of this tick: noise added, the accelerometer clipped to its range.
+void publishSensors(lcm::LCM& lcm, const simbody::SimbodyPlant& robot, const plant::PlantAppOptions& o, std::int64_t utime,
+                    std::mt19937& rng, std::normal_distribution<double>& unit) {
+  const simbody::SensorReading reading = robot.sensor(o.sensor);
+  gravcomp_lcm::lcmt_accelerometer accel{};
+  accel.utime = utime;
+  for (int k = 0; k < 3; ++k)
+    accel.specific_force[k] = std::clamp(reading.specific_force[k] + o.accel_noise * unit(rng), -o.accel_range, o.accel_range);
+  accel.magnitude = std::sqrt(accel.specific_force[0] * accel.specific_force[0] + accel.specific_force[1] * accel.specific_force[1] +
+                              accel.specific_force[2] * accel.specific_force[2]);
+  send(lcm, channels::GRAVCOMP_ACCEL, accel);
+  gravcomp_lcm::lcmt_gyro gyro{};
+  gyro.utime = utime;
+  for (int k = 0; k < 3; ++k) gyro.angular_velocity[k] = reading.angular_velocity[k] + o.gyro_noise * unit(rng);
+  send(lcm, channels::GRAVCOMP_GYRO, gyro);
+}
+
+// The base's motion and Simbody's hold torque of the links at this tick.
+void publishTruth(lcm::LCM& lcm, const simbody::SimbodyPlant& robot, simbody::SimbodyArm& truth, std::int64_t utime) {
+  const simbody::BaseState base = robot.base();
+  gravcomp_lcm::lcmt_plant_truth message{};
+  message.utime = utime;
+  const Eigen::Quaterniond orientation(base.pose.linear());
+  const double quaternion[4] = {orientation.w(), orientation.x(), orientation.y(), orientation.z()};
+  for (int k = 0; k < 3; ++k) {
+    message.base_position[k] = base.pose.translation()[k];
+    message.base_linear_velocity[k] = base.linear_velocity[k];
+    message.base_angular_velocity[k] = base.angular_velocity[k];
+  }
+  for (int k = 0; k < 4; ++k) message.base_orientation[k] = quaternion[k];
+  message.num_joints = robot.jointCount();
+  const Eigen::VectorXd hold = truth.holdTorque(robot.time(), robot.positions());
+  for (int i = 0; i < robot.jointCount(); ++i) message.hold_torque[i] = hold[i];
+  send(lcm, channels::GRAVCOMP_TRUTH, message);
+}
+
+gravcomp_lcm::lcmt_joint_state jointState(const simbody::SimbodyPlant& robot, std::int64_t utime) {
+  gravcomp_lcm::lcmt_joint_state state{};
+  state.utime = utime;
+  state.num_joints = robot.jointCount();
+  for (int i = 0; i < robot.jointCount(); ++i) {
+    state.position[i] = robot.positions()[i];
+    state.velocity[i] = robot.velocities()[i];
+    state.torque[i] = robot.appliedTorque()[i];
+  }
+  return state;
+}
+
+// Lockstep: waits for the command answering `state`, saying the state again every 0.1 s (a
+// controller that subscribed late or restarted missed it); gives up after --wait-limit.
+void awaitAnswer(lcm::LCM& lcm, const CommandInbox& inbox, const gravcomp_lcm::lcmt_joint_state& state, double wait_limit) {
+  const auto waiting = Clock::now();
+  const auto answered = [&] { return inbox.have && inbox.latest.state_utime == state.utime; };
+  while (!g_stop && !answered()) {
+    handleFor(lcm.getUnderlyingLCM(), 0.1, answered);
+    if (!answered()) send(lcm, channels::GRAVCOMP_JOINT_STATE, state);
+    if (wait_limit > 0 && std::chrono::duration<double>(Clock::now() - waiting).count() > wait_limit)
+      throw std::runtime_error("no command for t = " + std::to_string(state.utime * 1e-6) + " s within " +
+                               std::to_string(wait_limit) + " s");
+  }
+}
+
+struct RunCounts {
+  long ticks = 0, missed = 0, stale_commands = 0;
+};
+
+// The command to apply for the state stamped `utime`: the latest one while it is younger than
+// --command-timeout, else zero torque rather than the last command forever.
+void currentCommand(const CommandInbox& inbox, std::int64_t utime, double timeout, Eigen::VectorXd& command, RunCounts& counts) {
+  const bool current = inbox.have && (utime - inbox.latest.state_utime) * 1e-6 <= timeout;
+  if (!current && inbox.have) ++counts.stale_commands;
+  for (int i = 0; i < command.size(); ++i) command[i] = current ? inbox.latest.torque[i] : 0.0;
+}
+
 int run(int argc, char** argv) {
   plant::PlantAppOptions o = plant::parsePlantOptions(argc, argv);
   if (o.help) {
@@ -121,84 +195,35 @@ int run(int argc, char** argv) {
               o.motion.description.c_str(), o.lcm_url.c_str());
   std::fflush(stdout);
   const auto started = Clock::now();
-  long ticks = 0, missed = 0, stale_commands = 0;
+  RunCounts counts;
   Eigen::VectorXd command = Eigen::VectorXd::Zero(n);
   while (!g_stop && (o.duration <= 0 || robot.time() < o.duration - 0.5 * dt)) {
-    const double t = robot.time();
-    const auto utime = static_cast<std::int64_t>(std::llround(t * 1e6));
-    if (ticks % description_every == 0) {
+    const auto utime = static_cast<std::int64_t>(std::llround(robot.time() * 1e6));
+    if (counts.ticks % description_every == 0) {
       description.utime = utime;
       send(*lcm, channels::GRAVCOMP_DESCRIPTION, description);
     }
-    if (ticks % accel_every == 0) {
-      const simbody::SensorReading reading = robot.sensor(o.sensor);
-      gravcomp_lcm::lcmt_accelerometer accel{};
-      accel.utime = utime;
-      for (int k = 0; k < 3; ++k)
-        accel.specific_force[k] = std::clamp(reading.specific_force[k] + o.accel_noise * unit(rng), -o.accel_range, o.accel_range);
-      accel.magnitude = std::sqrt(accel.specific_force[0] * accel.specific_force[0] + accel.specific_force[1] * accel.specific_force[1] +
-                                  accel.specific_force[2] * accel.specific_force[2]);
-      send(*lcm, channels::GRAVCOMP_ACCEL, accel);
-      gravcomp_lcm::lcmt_gyro gyro{};
-      gyro.utime = utime;
-      for (int k = 0; k < 3; ++k) gyro.angular_velocity[k] = reading.angular_velocity[k] + o.gyro_noise * unit(rng);
-      send(*lcm, channels::GRAVCOMP_GYRO, gyro);
-    }
-    if (ticks % truth_every == 0) {
-      const simbody::BaseState base = robot.base();
-      gravcomp_lcm::lcmt_plant_truth message{};
-      message.utime = utime;
-      const Eigen::Quaterniond orientation(base.pose.linear());
-      const double quaternion[4] = {orientation.w(), orientation.x(), orientation.y(), orientation.z()};
-      for (int k = 0; k < 3; ++k) {
-        message.base_position[k] = base.pose.translation()[k];
-        message.base_linear_velocity[k] = base.linear_velocity[k];
-        message.base_angular_velocity[k] = base.angular_velocity[k];
-      }
-      for (int k = 0; k < 4; ++k) message.base_orientation[k] = quaternion[k];
-      message.num_joints = n;
-      const Eigen::VectorXd hold = truth.holdTorque(t, robot.positions());
-      for (int i = 0; i < n; ++i) message.hold_torque[i] = hold[i];
-      send(*lcm, channels::GRAVCOMP_TRUTH, message);
-    }
-    gravcomp_lcm::lcmt_joint_state state{};
-    state.utime = utime;
-    state.num_joints = n;
-    for (int i = 0; i < n; ++i) {
-      state.position[i] = robot.positions()[i];
-      state.velocity[i] = robot.velocities()[i];
-      state.torque[i] = robot.appliedTorque()[i];
-    }
+    if (counts.ticks % accel_every == 0) publishSensors(*lcm, robot, o, utime, rng, unit);
+    if (counts.ticks % truth_every == 0) publishTruth(*lcm, robot, truth, utime);
+    const gravcomp_lcm::lcmt_joint_state state = jointState(robot, utime);
     send(*lcm, channels::GRAVCOMP_JOINT_STATE, state);
 
     if (o.lockstep) {
-      const auto waiting = Clock::now();
-      const auto answered = [&] { return inbox.have && inbox.latest.state_utime == utime; };
-      while (!g_stop && !answered()) {
-        handleFor(lcm->getUnderlyingLCM(), 0.1, answered);
-        // A controller that subscribed late (or restarted) missed this state: say it again.
-        if (!answered()) send(*lcm, channels::GRAVCOMP_JOINT_STATE, state);
-        if (o.wait_limit > 0 && std::chrono::duration<double>(Clock::now() - waiting).count() > o.wait_limit)
-          throw std::runtime_error("no command for t = " + std::to_string(t) + " s within " + std::to_string(o.wait_limit) + " s");
-      }
+      awaitAnswer(*lcm, inbox, state, o.wait_limit);
     } else {
-      const auto deadline = started + std::chrono::duration<double>((ticks + 1) * dt);
+      const auto deadline = started + std::chrono::duration<double>((counts.ticks + 1) * dt);
       handleFor(lcm->getUnderlyingLCM(), std::chrono::duration<double>(deadline - Clock::now()).count(), [] { return false; });
-      if (!(inbox.have && inbox.latest.state_utime == utime)) ++missed;
+      if (!(inbox.have && inbox.latest.state_utime == utime)) ++counts.missed;
     }
     if (g_stop) break;
-    // A command answers one state; past --command-timeout without a new one the plant applies
-    // zero torque rather than the last command forever.
-    const bool current = inbox.have && (utime - inbox.latest.state_utime) * 1e-6 <= o.command_timeout;
-    if (!current && inbox.have) ++stale_commands;
-    for (int i = 0; i < n; ++i) command[i] = current ? inbox.latest.torque[i] : 0.0;
+    currentCommand(inbox, utime, o.command_timeout, command, counts);
     robot.step(command, dt);
-    ++ticks;
+    ++counts.ticks;
   }
   const double wall = std::chrono::duration<double>(Clock::now() - started).count();
   std::printf("gravcomp-plant: %.3f s simulated in %.3f s, %ld ticks, %ld commands (%ld rejected), %ld ticks without a fresh command, "
               "%ld with zero torque after --command-timeout\n",
-              robot.time(), wall, ticks, inbox.received, inbox.rejected, missed, stale_commands);
+              robot.time(), wall, counts.ticks, inbox.received, inbox.rejected, counts.missed, counts.stale_commands);
   return 0;
 }
 
