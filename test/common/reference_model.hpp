@@ -115,7 +115,7 @@ VecX<T> potentialGradient(const gravcomp::ChainSpec& spec, const VecX<T>& q, con
   return gradient;
 }
 
-/// Seed §2.1, literally: for each joint i transform every distal COM into link frame i, sum m_j C_j,
+/// The thesis §2.1, literally: for each joint i transform every distal COM into link frame i, sum m_j C_j,
 /// cross with the gravity in frame i and take the component along the joint axis (the frame's z
 /// in the thesis's DH frames); prismatic: M_i g_i along the axis. Returns the compensation -tau_g.
 template <typename T>

@@ -52,10 +52,10 @@ struct HandModel {
   Eigen::Matrix3d r_0b;
 };
 
-enum class Coms { Seed, Software };
+enum class Coms { Thesis, Software };
 
 // Tables 2.1 / 2.2 with docs/design.md §3's joint offsets; Table 2.3 (or the software's) COMs.
-HandModel handModel(Arm arm, const Eigen::Vector3d& j, Coms coms = Coms::Seed) {
+HandModel handModel(Arm arm, const Eigen::Vector3d& j, Coms coms = Coms::Thesis) {
   const double la12 = deg(75), la23 = deg(52);
   HandModel m;
   // The software's R (g_0 = R v, v in a z-down frame), and our B (z up) = that frame turned by
@@ -89,7 +89,7 @@ Eigen::Vector3d point(const Eigen::Matrix4d& t, const Eigen::Vector3d& p) {
   return t.topLeftCorner<3, 3>() * p + t.topRightCorner<3, 1>();
 }
 
-// Seed §2.1 in DH frames: tau_i = z . sum_{j>=i} m_j (iC_j x ig), prismatic M_i (ig)_z; G = -tau.
+// The thesis §2.1 in DH frames: tau_i = z . sum_{j>=i} m_j (iC_j x ig), prismatic M_i (ig)_z; G = -tau.
 Eigen::Vector3d handCompensation(const HandModel& m, const Eigen::Vector3d& g_base) {
   const Eigen::Matrix4d t0[3] = {m.t01, m.t01 * m.t12, m.t01 * m.t12 * m.t23};
   const Eigen::Vector3d g0 = m.r_0b * g_base;
@@ -143,8 +143,8 @@ void gridAgainstHand(Arm arm, raven::ComSource source, Coms coms) {
   EXPECT_EQ(cases, 5 * 5 * 5 * 5 * 4);
 }
 
-TEST(RavenArm, LeftGravityMatchesHandTranscription) { gridAgainstHand(Arm::Left, raven::ComSource::Thesis, Coms::Seed); }
-TEST(RavenArm, RightGravityMatchesHandTranscription) { gridAgainstHand(Arm::Right, raven::ComSource::Thesis, Coms::Seed); }
+TEST(RavenArm, LeftGravityMatchesHandTranscription) { gridAgainstHand(Arm::Left, raven::ComSource::Thesis, Coms::Thesis); }
+TEST(RavenArm, RightGravityMatchesHandTranscription) { gridAgainstHand(Arm::Right, raven::ComSource::Thesis, Coms::Thesis); }
 TEST(RavenArm, SoftwareComsLeft) { gridAgainstHand(Arm::Left, raven::ComSource::Software, Coms::Software); }
 TEST(RavenArm, SoftwareComsRight) { gridAgainstHand(Arm::Right, raven::ComSource::Software, Coms::Software); }
 

@@ -18,7 +18,7 @@ using gravcomp::Chain;
 using gravcomp::Dynamic;
 using gravcomp_test::RandomChainGenerator;
 
-void compareWithSeed(int n, std::uint64_t seed, const gravcomp_test::RandomChainOptions& options) {
+void compareWithThesis(int n, std::uint64_t seed, const gravcomp_test::RandomChainOptions& options) {
   SCOPED_TRACE(::testing::Message() << "seed " << seed << ", N = " << n);
   RandomChainGenerator random(seed);
   const gravcomp::ChainSpec spec = random.chain(n, options);
@@ -34,40 +34,40 @@ void compareWithSeed(int n, std::uint64_t seed, const gravcomp_test::RandomChain
   }
 }
 
-TEST(SeedReference, RandomChainsUpTo50Links) {
+TEST(ThesisReference, RandomChainsUpTo50Links) {
   std::uint64_t seed = 20130601;
   for (int n : {1, 2, 3, 4, 5, 6, 7, 8, 10, 13, 20, 31, 50})
-    for (int trial = 0; trial < 20; ++trial) compareWithSeed(n, seed++, {});
+    for (int trial = 0; trial < 20; ++trial) compareWithThesis(n, seed++, {});
 }
 
-TEST(SeedReference, AllRevolute) {
+TEST(ThesisReference, AllRevolute) {
   gravcomp_test::RandomChainOptions options;
   options.prismatic_fraction = 0.0;
   std::uint64_t seed = 77;
-  for (int n : {1, 3, 7, 25}) compareWithSeed(n, seed++, options);
+  for (int n : {1, 3, 7, 25}) compareWithThesis(n, seed++, options);
 }
 
-TEST(SeedReference, AllPrismatic) {
+TEST(ThesisReference, AllPrismatic) {
   gravcomp_test::RandomChainOptions options;
   options.prismatic_fraction = 1.0;
   std::uint64_t seed = 88;
-  for (int n : {1, 3, 7, 25}) compareWithSeed(n, seed++, options);
+  for (int n : {1, 3, 7, 25}) compareWithThesis(n, seed++, options);
 }
 
 // Only coordinate axes (+-x, +-y, +-z): the exact special cases of the axis-to-z rotation.
-TEST(SeedReference, CoordinateAxesOnly) {
+TEST(ThesisReference, CoordinateAxesOnly) {
   gravcomp_test::RandomChainOptions options;
   options.coordinate_axis_fraction = 1.0;
   std::uint64_t seed = 99;
-  for (int n : {2, 6, 12, 40}) compareWithSeed(n, seed++, options);
+  for (int n : {2, 6, 12, 40}) compareWithThesis(n, seed++, options);
 }
 
 // Mostly massless links (80 %): the distal sums are carried through many zero-mass links.
-TEST(SeedReference, MostlyMassless) {
+TEST(ThesisReference, MostlyMassless) {
   gravcomp_test::RandomChainOptions options;
   options.massless_fraction = 0.8;
   std::uint64_t seed = 111;
-  for (int n : {2, 5, 9, 30}) compareWithSeed(n, seed++, options);
+  for (int n : {2, 5, 9, 30}) compareWithThesis(n, seed++, options);
 }
 
 }  // namespace
