@@ -51,6 +51,8 @@ std::string describe(const ChainSpec& spec, const Chain<double, Dynamic>& chain)
     const JointSpec& joint = spec.joints[static_cast<std::size_t>(i)];
     out += "  " + std::to_string(i + 1) + ". " + printable(joint.name) + ": " + typeName(joint.type) + ", axis " + axis(joint.axis) +
            ", limits " + limits(joint.lower, joint.upper) + (joint.type == JointType::Revolute ? " rad" : " m") +
+           (std::isinf(joint.effort) ? std::string() : ", effort " + format("%.6g", joint.effort)) +
+           (std::isinf(joint.velocity) ? std::string() : ", speed " + format("%.6g", joint.velocity)) +
            ", link '" + printable(joint.link_name) + "' " + format("%.6g", chain.mass(i)) + " kg, carried " +
            format("%.6g", carried[static_cast<std::size_t>(i)]) + " kg\n";
     if (joint.merged_links.size() > 1) out += "     merged (fixed joints): " + names(joint.merged_links, 1) + "\n";

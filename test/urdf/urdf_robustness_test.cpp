@@ -409,3 +409,27 @@ TEST(UrdfFolded, TheOtherArmOfATorsoIsKeptAsNestedBodies) {
 }
 
 }  // namespace
+
+namespace {
+TEST(UrdfLimits, EffortAndVelocityAreReadAndMissingOnesAreInfinite) {
+  const std::string xml = robot(link("base") + massive("l1") + massive("l2") +
+                                "<joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"l1\"/><axis xyz=\"0 0 1\"/>"
+                                "<limit lower=\"-1\" upper=\"1\" effort=\"35\" velocity=\"2.5\"/></joint>"
+                                "<joint name=\"j2\" type=\"continuous\"><parent link=\"l1\"/><child link=\"l2\"/><axis xyz=\"0 1 0\"/></joint>");
+  const ChainSpec spec = gravcomp::specFromUrdfString(xml);
+  ASSERT_EQ(spec.joints.size(), 2u);
+  EXPECT_EQ(spec.joints[0].effort, 35.0);
+  EXPECT_EQ(spec.joints[0].velocity, 2.5);
+  EXPECT_TRUE(std::isinf(spec.joints[1].effort));
+  EXPECT_TRUE(std::isinf(spec.joints[1].velocity));
+  const DynChain chain(spec);
+  EXPECT_EQ(chain.effortLimits()[0], 35.0);
+  EXPECT_EQ(chain.velocityLimits()[0], 2.5);
+  EXPECT_TRUE(std::isinf(chain.effortLimits()[1]));
+  ChainSpec bad = spec;
+  bad.joints[0].effort = -1.0;
+  EXPECT_THROW(DynChain{bad}, gravcomp::ModelError);
+  bad.joints[0].effort = std::nan("");
+  EXPECT_THROW(DynChain{bad}, gravcomp::ModelError);
+}
+}  // namespace

@@ -91,6 +91,7 @@ void validateJoint(const Joint& joint, const Fail& fail) {
   if (!inertia.empty()) fail("inertia " + inertia);
   if (std::isnan(joint.lower) || std::isnan(joint.upper)) fail("a joint limit is NaN");
   if (joint.lower > joint.upper) fail("lower limit is above the upper limit");
+  if (!(joint.effort > 0) || !(joint.velocity > 0)) fail("effort and velocity limits must be positive (infinity: none)");
 }
 }  // namespace
 

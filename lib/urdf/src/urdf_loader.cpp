@@ -210,6 +210,9 @@ class ChainBuilder {
     spec.position = placement.translation();
     spec.axis = unitAxis(Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z));
     if (spec.axis.isZero(0.0)) fail("joint '" + joint.name + "' has a zero or non-finite axis");
+    // urdfdom reads a missing effort or velocity as 0: no limit given.
+    if (joint.limits && joint.limits->effort > 0) spec.effort = joint.limits->effort;
+    if (joint.limits && joint.limits->velocity > 0) spec.velocity = joint.limits->velocity;
     if (joint.type != urdf::Joint::CONTINUOUS && joint.limits) {
       spec.lower = joint.limits->lower;
       spec.upper = joint.limits->upper;

@@ -40,6 +40,9 @@ class Chain {
   const std::vector<std::string>& linkNames() const noexcept { return link_names_; }
   const std::string& baseName() const noexcept { return base_name_; }
   const JointVec& lowerLimits() const noexcept { return lower_; }
+  /// The actuators' effort (N m, N) and speed (rad/s, m/s) limits; infinity where none was given.
+  const JointVec& effortLimits() const noexcept { return effort_; }
+  const JointVec& velocityLimits() const noexcept { return velocity_; }
   const JointVec& upperLimits() const noexcept { return upper_; }
   JointType jointType(int i) const noexcept { return type_[i]; }
 
@@ -110,7 +113,7 @@ class Chain {
   int n_ = 0;
   std::string base_name_;
   std::vector<std::string> joint_names_, link_names_;
-  JointVec lower_, upper_;
+  JointVec lower_, upper_, effort_, velocity_;
   detail::PerJoint<JointType, N> type_{};
   detail::PerJoint<Mat3, N> fixed_rotation_{}, link_rotation_{}, link_inertia_{}, inertia_{};
   detail::PerJoint<Vec3, N> fixed_position_{}, first_moment_{}, link_com_{}, payload_com_{}, com_{};
@@ -150,6 +153,8 @@ Chain<Scalar, N>::Chain(const ChainSpec& spec) {
   detail::sizePerJoint<Scalar, N>(link_mass_, n_);
   detail::sizePerJoint<Scalar, N>(payload_mass_, n_);
   lower_.resize(n_);
+  effort_.resize(n_);
+  velocity_.resize(n_);
   upper_.resize(n_);
   base_name_ = spec.base_name;
 
@@ -168,6 +173,8 @@ Chain<Scalar, N>::Chain(const ChainSpec& spec) {
     payload_com_[i] = Vec3::Zero();
     lower_[i] = static_cast<Scalar>(js.lower);
     upper_[i] = static_cast<Scalar>(js.upper);
+    effort_[i] = static_cast<Scalar>(js.effort);
+    velocity_[i] = static_cast<Scalar>(js.velocity);
     joint_names_.push_back(js.name);
     link_names_.push_back(js.link_name);
     parent_link_rotation = to_joint;

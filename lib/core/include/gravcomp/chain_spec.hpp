@@ -35,6 +35,9 @@ struct JointSpec {
   MassProperties link;                                       ///< the child link's mass properties
   double lower = -std::numeric_limits<double>::infinity();   ///< rad or m
   double upper = std::numeric_limits<double>::infinity();    ///< rad or m
+  /// What the actuator can do, from URDF <limit effort velocity>; infinity when not given.
+  double effort = std::numeric_limits<double>::infinity();   ///< N m or N
+  double velocity = std::numeric_limits<double>::infinity(); ///< rad/s or m/s
   /// Links rigidly merged into this chain link by a loader (fixed joints below it), for reports.
   std::vector<std::string> merged_links;
 };
@@ -54,6 +57,8 @@ struct FoldedJointSpec {
   MassProperties link;                                       ///< the rigid body below the joint, child frame
   double lower = -std::numeric_limits<double>::infinity();   ///< rad or m (reported, not enforced)
   double upper = std::numeric_limits<double>::infinity();
+  double effort = std::numeric_limits<double>::infinity();   ///< N m or N (reported)
+  double velocity = std::numeric_limits<double>::infinity(); ///< rad/s or m/s (reported)
   double value = 0.0;                                        ///< rad or m: the position at construction
   /// A mimic joint follows another folded joint: value = multiplier * value(mimic_of) + offset.
   int mimic_of = -1;                                         ///< index into ChainSpec::folded; -1: none
