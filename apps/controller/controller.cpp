@@ -47,9 +47,36 @@ Controller::Controller(const Chain<double, Dynamic>& chain, const ControllerConf
   if (config_.kp.rows() != n || config_.kp.cols() != n || config_.kd.rows() != n || config_.kd.cols() != n)
     throw std::runtime_error("the gains must be " + std::to_string(n) + " x " + std::to_string(n));
   if (!config_.kp.allFinite() || !config_.kd.allFinite()) throw std::runtime_error("the gains must be finite");
-  if (config_.max_torque.size() == 0) config_.max_torque = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  if (config_.max_torque.size() == 0) config_.max_torque = chain.effortLimits();
   if (config_.max_torque.size() != n) throw std::runtime_error("max torque needs " + std::to_string(n) + " values");
+  for (int i = 0; i < n; ++i)
+    if (!(config_.max_torque[i] > 0) || !std::isfinite(config_.max_torque[i]))
+      throw std::runtime_error("joint '" + chain.jointNames()[static_cast<std::size_t>(i)] +
+                               "' has no finite, positive torque limit: give its URDF an effort limit, or --max-torque");
+  if (config_.max_velocity.size() == 0) {
+    config_.max_velocity.resize(n);
+    for (int i = 0; i < n; ++i) {
+      const bool revolute = chain.jointType(i) == JointType::Revolute;
+      const double urdf = chain.velocityLimits()[i];
+      config_.max_velocity[i] = std::isfinite(urdf) ? 2.0 * urdf : (revolute ? 50.0 : 5.0);
+    }
+  }
+  if (config_.max_velocity.size() != n || !(config_.max_velocity.array() > 0).all())
+    throw std::runtime_error("max velocity needs " + std::to_string(n) + " positive values");
+  if (!(config_.limit_margin_rad >= 0) || !(config_.limit_margin_m >= 0)) throw std::runtime_error("the limit margins must be non-negative");
   for (Eigen::VectorXd* v : {&q_, &qdot_, &q_desired_, &error_, &pd_, &sg_, &dg_, &exact_, &total_}) *v = Eigen::VectorXd::Zero(n);
+}
+
+// A real arm stays within its joint limits (give or take the margin) and its speed limits; a
+// state that does not is a wrong or hostile message, and nothing is commanded for it.
+bool Controller::withinLimits(const gravcomp_lcm::lcmt_joint_state& state) const noexcept {
+  for (int i = 0; i < chain_.size(); ++i) {
+    const double margin = chain_.jointType(i) == JointType::Revolute ? config_.limit_margin_rad : config_.limit_margin_m;
+    const double q = state.position[i];
+    if (q < chain_.lowerLimits()[i] - margin || q > chain_.upperLimits()[i] + margin) return false;
+    if (std::abs(state.velocity[i]) > config_.max_velocity[i]) return false;
+  }
+  return true;
 }
 
 bool Controller::aheadOfStates(std::int64_t reading_utime) const noexcept {
@@ -90,6 +117,7 @@ void Controller::fillCommon(std::int64_t now_utime, Status& status) noexcept {
   status.rejected_range = rejected_range_;
   status.rejected_size = rejected_size_;
   status.rejected_time = rejected_time_;
+  status.rejected_limits = rejected_limits_;
   status.longest_plant_gap = longest_gap_;
 }
 
@@ -113,6 +141,12 @@ bool Controller::tick(const gravcomp_lcm::lcmt_joint_state& state, std::int64_t 
     ++rejected_nan_;
     status.rejected_nan = rejected_nan_;
     status.flags |= Status::FLAG_REJECTED_NAN;
+    return false;
+  }
+  if (!withinLimits(state)) {
+    ++rejected_limits_;
+    status.rejected_limits = rejected_limits_;
+    status.flags |= Status::FLAG_REJECTED_LIMITS;
     return false;
   }
   // A plant restarted from t = 0 starts a new run: its old readings mean nothing now.

@@ -30,7 +30,15 @@ const char* modeName(Mode mode);
 struct ControllerConfig {
   Mode mode = Mode::PD_DG;
   Eigen::MatrixXd kp, kd;        ///< joint space, n x n: N m/rad (N/m) and N m s/rad (N s/m)
-  Eigen::VectorXd max_torque;    ///< per joint; empty: no clipping
+  /// Per joint, N m or N: commands are clipped to it. Empty: the URDF's effort limits (a joint
+  /// without one is an error: nothing unbounded is ever commanded).
+  Eigen::VectorXd max_torque;
+  /// A joint state further than this outside the joint limits is rejected: rad for revolute
+  /// joints, m for prismatic ones.
+  double limit_margin_rad = 0.2, limit_margin_m = 0.02;
+  /// A joint state faster than this is rejected: rad/s and m/s; the default is twice the URDF's
+  /// velocity limit, or 50 rad/s and 5 m/s where it gives none.
+  Eigen::VectorXd max_velocity;
   AccelerometerConfig accel;
   GyroConfig gyro;
   TargetConfig target;
@@ -72,8 +80,9 @@ class Controller {
   /// A reading stamped ahead of the newest joint state by more than this is rejected: its age
   /// could not be judged, so it could never go stale.
   bool aheadOfStates(std::int64_t reading_utime) const noexcept;
+  bool withinLimits(const gravcomp_lcm::lcmt_joint_state& state) const noexcept;
 
-  std::int32_t rejected_nan_ = 0, rejected_range_ = 0, rejected_size_ = 0, rejected_time_ = 0, flag_next_ = 0;
+  std::int32_t rejected_nan_ = 0, rejected_range_ = 0, rejected_size_ = 0, rejected_time_ = 0, rejected_limits_ = 0, flag_next_ = 0;
   int ticks_ = 0, last_rejected_count_ = 0;
 };
 

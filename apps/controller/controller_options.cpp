@@ -31,7 +31,10 @@ const char* kUsage =
     "           [--amplitude M] (cartesian, default 0.078) [--sine-amp a,...] [--waypoints FILE] (lines t q1 ..)\n"
     "  sensor:  [--sensor-pos x,y,z] [--sensor-rpy r,p,y] [--accel-range M/S2] [--stale-after S] [--ramp-time S]\n"
     "           [--lowpass-hz HZ] (latency 1/(2 pi HZ)) [--level-gravity G]\n"
-    "  other:   [--max-torque v,...] [--gap-limit S] [--duration S] [--settle S]\n";
+    "  limits:  [--max-torque v,...] (default: the URDF's effort limits; a joint without one needs it)\n"
+    "           [--max-velocity v,...] (joint states faster are rejected; default twice the URDF's velocity)\n"
+    "           [--limit-margin RAD,M] (joint states further outside the joint limits are rejected; 0.2,0.02)\n"
+    "  other:   [--gap-limit S] [--duration S] [--settle S]\n";
 
 Eigen::MatrixXd gainMatrix(const std::string& name, const std::vector<double>& values, int n) {
   if (static_cast<int>(values.size()) == n) return Eigen::Map<const Eigen::VectorXd>(values.data(), n).asDiagonal();
@@ -103,6 +106,16 @@ void readGains(const Options& o, bool raven, int n, ControllerConfig& c) {
     const auto v = parseNumbers("max-torque", o.at("max-torque"), static_cast<std::size_t>(n));
     c.max_torque = Eigen::Map<const Eigen::VectorXd>(v.data(), n);
   }
+  if (o.count("max-velocity")) {
+    const auto v = parseNumbers("max-velocity", o.at("max-velocity"), static_cast<std::size_t>(n));
+    c.max_velocity = Eigen::Map<const Eigen::VectorXd>(v.data(), n);
+  }
+  if (o.count("limit-margin")) {
+    const auto v = parseNumbers("limit-margin", o.at("limit-margin"), 2);
+    if (v[0] < 0 || v[1] < 0) throw UsageError("--limit-margin takes two non-negative numbers: rad,m");
+    c.limit_margin_rad = v[0];
+    c.limit_margin_m = v[1];
+  }
 }
 
 TargetConfig::Kind targetKind(const std::string& name) {
@@ -163,7 +176,7 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   const Options o = cli::parseOptions(argc, argv,
       {"urdf", "tip", "base", "strict", "folded", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
        "waypoints", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
-       "max-torque", "gap-limit", "duration", "settle", "help"},
+       "max-torque", "max-velocity", "limit-margin", "gap-limit", "duration", "settle", "help"},
       cli::kUrdfFlags, {"folded"});
   ControllerOptions out;
   if (o.count("help")) {

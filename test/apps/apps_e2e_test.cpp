@@ -222,7 +222,7 @@ TEST(AppsEndToEnd, AMismatchedControllerMakesTheLockstepPlantGiveUpNotHang) {
   ASSERT_GT(hub.port, 0);
   gravcomp::testing::RandomUrdfGenerator generator(2);
   const std::string urdf = gravcomp::testing::RandomUrdfGenerator::write(generator.make(2), ::testing::TempDir() + "/two_joints.urdf");
-  Child controller({GRAVCOMP_CONTROLLER_EXE, "--lcm-url", hub.url(), "--urdf", urdf}, Child::Pipe, Child::Pipe);
+  Child controller({GRAVCOMP_CONTROLLER_EXE, "--lcm-url", hub.url(), "--urdf", urdf, "--max-torque", "10,10"}, Child::Pipe, Child::Pipe);
   ASSERT_TRUE(controller.readLine(10000));
   Child plant({GRAVCOMP_PLANT_EXE, "--lcm-url", hub.url(), "--lockstep", "--wait-limit", "1"}, Child::DevNull, Child::Pipe);
   EXPECT_TRUE(plant.waitForErr("no command", 15000));
@@ -276,7 +276,10 @@ Summary mobileManipulatorError(const std::string& mode) {
   auto hub = startHub();
   EXPECT_GT(hub.port, 0);
   std::vector<std::string> controller_args = chain;
-  controller_args.insert(controller_args.end(), {"--mode", mode, "--settle", "1"});
+  // PD alone lets the arm sag past the torso's lower limit and faster than its speed limits:
+  // widen the controller's plausibility bounds so that it keeps answering.
+  controller_args.insert(controller_args.end(), {"--mode", mode, "--settle", "1", "--limit-margin", "10,10", "--max-velocity",
+                                                 "100,100,100,100,100,100,100"});
   auto controller = startController(hub.url(), controller_args);
   std::vector<std::string> plant_args = chain;
   plant_args.insert(plant_args.end(), {"--motion", "tilt axis=y deg=15", "--duration", "1.6", "--rotor-inertia",

@@ -1,5 +1,6 @@
 // The controller's tick against the library and against its sensor rules, message by message.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -23,6 +24,7 @@ ControllerConfig config(Mode mode) {
   c.mode = mode;
   ravenJointGains(c.kp, c.kd);
   c.target.home = gravcomp::raven::home();
+  c.max_torque = Eigen::Vector3d::Constant(1e6);  // these tests look at the terms; the limits have their own
   return c;
 }
 
@@ -295,5 +297,55 @@ TEST(ControllerCore, GapReportIsFlaggedAndRemembered) {
   EXPECT_EQ(st.longest_plant_gap, 250000);
   c.reportGap(0, 100000, st);
   EXPECT_EQ(st.longest_plant_gap, 250000);
+}
+}  // namespace
+
+namespace {
+// Bounded by what the robot can do: the limits default to the arm's own, commands are clipped to
+// them, and joint states no real arm could be in are rejected and counted, with no command.
+TEST(ControllerCore, TorqueLimitsDefaultToTheArmsOwn) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.max_torque.resize(0);
+  Controller c(raven(), cfg);
+  gravcomp_lcm::lcmt_torque_command cmd{};
+  Status st{};
+  // Far from home: PD asks for far more than the RAVEN's 24 N m, 21 N m and 380 N.
+  ASSERT_TRUE(c.tick(state(1000, Eigen::Vector3d(0.1, 1.0, 0.25)), 0, cmd, st));
+  EXPECT_TRUE(st.flags & Status::FLAG_SATURATED);
+  const Eigen::Vector3d limits = raven().effortLimits();
+  for (int i = 0; i < 3; ++i) EXPECT_LE(std::abs(cmd.torque[i]), limits[i]) << i;
+  EXPECT_EQ(std::abs(cmd.torque[0]), 24.0);
+}
+
+TEST(ControllerCore, AnArmWithoutEffortLimitsNeedsThemGiven) {
+  gravcomp::ChainSpec spec = gravcomp::raven::spec(gravcomp::raven::Arm::Left);
+  spec.joints[1].effort = std::numeric_limits<double>::infinity();
+  const gravcomp::Chain<double, gravcomp::Dynamic> unbounded(spec);
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.max_torque.resize(0);
+  EXPECT_THROW(Controller(unbounded, cfg), std::runtime_error);
+}
+
+TEST(ControllerCore, StatesNoArmCouldBeInAreRejectedAndCounted) {
+  Controller c(raven(), config(Mode::PD_DG));
+  gravcomp_lcm::lcmt_torque_command cmd{};
+  Status st{};
+  ASSERT_TRUE(c.tick(state(1000, gravcomp::raven::home()), 0, cmd, st));
+  const auto rejected = [&](const gravcomp_lcm::lcmt_joint_state& s) {
+    cmd = {};
+    const bool answered = c.tick(s, 0, cmd, st);
+    return !answered && (st.flags & Status::FLAG_REJECTED_LIMITS) && cmd.num_joints == 0;
+  };
+  EXPECT_TRUE(rejected(state(2000, Eigen::Vector3d(1e300, 1.5, 0.4)))) << "a finite but absurd position";
+  EXPECT_TRUE(rejected(state(3000, Eigen::Vector3d(0.5, 1.5, 0.56 + 0.03)))) << "insertion 3 cm past its limit";
+  gravcomp_lcm::lcmt_joint_state fast = state(4000, gravcomp::raven::home());
+  fast.velocity[0] = 13.0;  // the shoulder's limit is 6 rad/s: twice that is the default bound
+  EXPECT_TRUE(rejected(fast)) << "faster than the bound";
+  EXPECT_EQ(st.rejected_limits, 3);
+  // Within the margin (0.2 rad, 2 cm) and the bound: answered.
+  gravcomp_lcm::lcmt_joint_state near = state(5000, Eigen::Vector3d(-0.15, 1.5, 0.575));
+  near.velocity[0] = 11.0;
+  EXPECT_TRUE(c.tick(near, 0, cmd, st));
+  EXPECT_EQ(st.rejected_limits, 3);
 }
 }  // namespace

@@ -28,6 +28,8 @@ ChainSpec specFromModifiedDH(const std::vector<DHRow>& rows, const Eigen::Vector
     joint.link = row.link;
     joint.lower = row.lower;
     joint.upper = row.upper;
+    joint.effort = row.effort;
+    joint.velocity = row.velocity;
     if (i == 0) {  // frame 0 sits in the base frame turned by base_rotation
       joint.rotation = base_rotation * joint.rotation;
       joint.position = base_rotation * joint.position;

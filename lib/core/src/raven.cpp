@@ -23,6 +23,11 @@ const Eigen::Vector3d kInertiaDiagonal[3] = {{2.0e-3, 1.5e-3, 1.0e-3}, {4.0e-3, 
 // Joint limits in the software's J coordinates.
 constexpr double kLower[3] = {deg(0.0), deg(45.0), 0.23};
 constexpr double kUpper[3] = {deg(90.0), deg(135.0), 0.56};
+// Effort (N m, N) and speed (rad/s, m/s) limits: estimates, the RE40's nominal torque and speed
+// through each joint's transmission, as in urdf/raven_*.urdf (the thesis and the software's
+// per-motor limits are not used here).
+constexpr double kEffort[3] = {24.0, 21.0, 380.0};
+constexpr double kVelocity[3] = {6.0, 6.9, 0.38};
 
 Eigen::Vector3d com(Arm arm, ComSource source, int link) {
   // Seed Table 2.3 is the default; the software's values differ slightly (docs/design.md §3).
@@ -66,6 +71,8 @@ ChainSpec spec(Arm arm, ComSource com_source) {
     rows[i].link.inertia = kInertiaDiagonal[i].asDiagonal();
     rows[i].lower = kLower[i];
     rows[i].upper = kUpper[i];
+    rows[i].effort = kEffort[i];
+    rows[i].velocity = kVelocity[i];
   }
   return specFromModifiedDH(rows, Eigen::Vector3d(0.0, 0.0, kToolOffset), rotationFrame0FromBase(arm).transpose(),
                             left ? "raven_left_base" : "raven_right_base");

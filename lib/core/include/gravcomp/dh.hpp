@@ -22,6 +22,8 @@ struct DHRow {
   MassProperties link;  ///< in DH frame i
   double lower = -std::numeric_limits<double>::infinity();  ///< limits on q_i, rad or m
   double upper = std::numeric_limits<double>::infinity();
+  double effort = std::numeric_limits<double>::infinity();    ///< N m or N the actuator can apply
+  double velocity = std::numeric_limits<double>::infinity();  ///< rad/s or m/s
 };
 
 /// A spec whose link frames are the DH frames; the base frame is frame 0 turned by
