@@ -53,6 +53,9 @@ class Controller {
   void onGyro(const gravcomp_lcm::lcmt_gyro& reading) noexcept;
   /// A joint state could not be decoded at all.
   void onMalformedState() noexcept { ++rejected_size_; flag_next_ |= gravcomp_lcm::lcmt_controller_status::FLAG_REJECTED_SIZE; }
+  /// An accelerometer or gyro message could not be decoded, or held a NaN (found on arrival).
+  void onMalformedSensor() noexcept { onMalformedState(); }
+  void onNonFiniteSensor() noexcept { ++rejected_nan_; flag_next_ |= gravcomp_lcm::lcmt_controller_status::FLAG_REJECTED_NAN; }
 
   /// One control step for a joint state. Returns false (and fills only the status) when the
   /// state is rejected: wrong joint count or non-finite values. now_utime: controller clock.

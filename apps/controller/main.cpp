@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -45,6 +46,9 @@ struct Inbox {
   LatestValue<lcmt_accelerometer> accel;
   LatestValue<lcmt_gyro> gyro;
   std::atomic<int> malformed{0};
+  // Counted here, where they arrive: the hand-off keeps only the newest reading, so a burst of
+  // bad ones would otherwise count as one.
+  std::atomic<int> sensor_nan{0}, sensor_malformed{0};
   sem_t state_ready;
 };
 
@@ -62,13 +66,27 @@ void onJointState(const lcm_recv_buf_t* buffer, const char*, void* user) {
   inbox.state.commit();
   sem_post(&inbox.state_ready);
 }
+bool allFinite(const double (&values)[3]) { return std::isfinite(values[0]) && std::isfinite(values[1]) && std::isfinite(values[2]); }
+
+// A sensor message that does not decode, or holds a NaN, is counted and never handed over.
+template <typename Message, typename Field>
+void offerSensor(const lcm_recv_buf_t* buffer, LatestValue<Message>& slot, Field field, Inbox& inbox) {
+  Message& message = slot.writeSlot();
+  if (!decodeInto(buffer, message)) {
+    inbox.sensor_malformed.fetch_add(1);
+  } else if (!allFinite(message.*field)) {
+    inbox.sensor_nan.fetch_add(1);
+  } else {
+    slot.commit();
+  }
+}
 void onAccel(const lcm_recv_buf_t* buffer, const char*, void* user) {
   Inbox& inbox = *static_cast<Inbox*>(user);
-  if (decodeInto(buffer, inbox.accel.writeSlot())) inbox.accel.commit();
+  offerSensor(buffer, inbox.accel, &lcmt_accelerometer::specific_force, inbox);
 }
 void onGyro(const lcm_recv_buf_t* buffer, const char*, void* user) {
   Inbox& inbox = *static_cast<Inbox*>(user);
-  if (decodeInto(buffer, inbox.gyro.writeSlot())) inbox.gyro.commit();
+  offerSensor(buffer, inbox.gyro, &lcmt_gyro::angular_velocity, inbox);
 }
 
 // Encodes into a buffer sized once at start-up and publishes it.
@@ -124,6 +142,8 @@ class ControlLoop {
     if (inbox.accel.take(accel_)) controller_.onAccelerometer(accel_);
     if (inbox.gyro.take(gyro_)) controller_.onGyro(gyro_);
     for (int bad = inbox.malformed.exchange(0); bad > 0; --bad) controller_.onMalformedState();
+    for (int bad = inbox.sensor_malformed.exchange(0); bad > 0; --bad) controller_.onMalformedSensor();
+    for (int bad = inbox.sensor_nan.exchange(0); bad > 0; --bad) controller_.onNonFiniteSensor();
     if (!inbox.state.take(state_)) return;
     seen_state_ = true;
     last_state_ = now;

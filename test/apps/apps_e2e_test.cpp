@@ -122,7 +122,9 @@ TEST(AppsEndToEnd, BadMessagesAreRejectedAndCounted) {
   gravcomp_lcm::lcmt_accelerometer nan{}, huge{};
   nan.specific_force[2] = std::nan("");
   huge.specific_force[2] = 1e4;
-  lcm.publish("GRAVCOMP_ACCEL", &nan);
+  for (int k = 0; k < 30; ++k) lcm.publish("GRAVCOMP_ACCEL", &nan);  // a burst: every one counts
+  lcm.publish("GRAVCOMP_ACCEL", garbage, sizeof garbage);
+  lcm.publish("GRAVCOMP_GYRO", garbage, sizeof garbage);
   gravcomp::testing::pumpFor(lcm, 50);
   gravcomp_lcm::lcmt_joint_state good{};
   good.num_joints = 3;
@@ -139,7 +141,7 @@ TEST(AppsEndToEnd, BadMessagesAreRejectedAndCounted) {
   const bool counted = gravcomp::testing::pumpUntil(lcm, [&] {
     for (const auto& r : recorder.got)
       if (r.channel == "GRAVCOMP_STATUS" && last.decode(r.data.data(), 0, static_cast<int>(r.data.size())) > 0 &&
-          last.rejected_size >= 2 && last.rejected_nan >= 1 && last.rejected_range >= 1)
+          last.rejected_size >= 4 && last.rejected_nan >= 30 && last.rejected_range >= 1)
         return true;
     return false;
   }, 5000);
