@@ -149,13 +149,23 @@ bool Controller::tick(const gravcomp_lcm::lcmt_joint_state& state, std::int64_t 
     status.flags |= Status::FLAG_REJECTED_LIMITS;
     return false;
   }
-  // A plant restarted from t = 0 starts a new run: its old readings mean nothing now.
-  if (last_state_utime_ >= 0 && state.utime < last_state_utime_) {
+  // A new run id is a restarted plant: its old readings mean nothing now. Within one run the
+  // clock only goes forward: an older state is late, replayed or forged, and is not answered.
+  const bool new_run = !have_run_ || state.run_id != run_id_;
+  if (!new_run && state.utime < last_state_utime_) {
+    ++rejected_time_;
+    status.rejected_time = rejected_time_;
+    status.flags |= Status::FLAG_REJECTED_TIME;
+    return false;
+  }
+  if (new_run && have_run_) {
     gravity_.reset();
     gyro_.reset();
     target_.reset();
   }
-  if (start_utime_ < 0 || state.utime < last_state_utime_) start_utime_ = state.utime;
+  if (new_run) start_utime_ = state.utime;
+  have_run_ = true;
+  run_id_ = state.run_id;
   last_state_utime_ = state.utime;
   for (int i = 0; i < n; ++i) {
     q_[i] = state.position[i];
@@ -194,6 +204,7 @@ bool Controller::tick(const gravcomp_lcm::lcmt_joint_state& state, std::int64_t 
 
   command.utime = now_utime;
   command.state_utime = state.utime;
+  command.run_id = state.run_id;
   command.num_joints = n;
   copyOut(total_, command.torque);
 

@@ -86,6 +86,8 @@ class Controller {
   bool withinLimits(const gravcomp_lcm::lcmt_joint_state& state) const noexcept;
 
   std::int32_t rejected_nan_ = 0, rejected_range_ = 0, rejected_size_ = 0, rejected_time_ = 0, rejected_limits_ = 0, flag_next_ = 0;
+  bool have_run_ = false;
+  std::int64_t run_id_ = 0;
   int ticks_ = 0, last_rejected_count_ = 0;
 };
 

@@ -37,6 +37,7 @@ void visit(const gravcomp_lcm::lcmt_joint_state& m, V& v) {
   v.joints("position", m.position, m.num_joints);
   v.joints("velocity", m.velocity, m.num_joints);
   v.joints("torque", m.torque, m.num_joints);
+  v.integer("run_id", m.run_id);  // last: the columns before it keep their places
 }
 
 template <class V>
@@ -60,6 +61,7 @@ void visit(const gravcomp_lcm::lcmt_torque_command& m, V& v) {
   v.integer("state_utime", m.state_utime);
   v.count("num_joints", m.num_joints);
   v.joints("torque", m.torque, m.num_joints);
+  v.integer("run_id", m.run_id);  // last: the columns before it keep their places
 }
 
 template <class V>

@@ -45,13 +45,14 @@ struct CommandInbox {
   bool have = false;
   long received = 0, rejected = 0;
   int joints = 0;
+  std::int64_t run_id = 0;  // this run's: commands for another (an old log replayed, say) are rejected
 };
 
 void onCommand(const lcm_recv_buf_t* buffer, const char*, void* user) {
   auto& inbox = *static_cast<CommandInbox*>(user);
   gravcomp_lcm::lcmt_torque_command command;
   if (command.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) != static_cast<int>(buffer->data_size) ||
-      command.num_joints != inbox.joints) {
+      command.num_joints != inbox.joints || command.run_id != inbox.run_id) {
     ++inbox.rejected;
     return;
   }
@@ -116,9 +117,10 @@ void publishTruth(lcm::LCM& lcm, const simbody::SimbodyPlant& robot, simbody::Si
   send(lcm, channels::GRAVCOMP_TRUTH, message);
 }
 
-gravcomp_lcm::lcmt_joint_state jointState(const simbody::SimbodyPlant& robot, std::int64_t utime) {
+gravcomp_lcm::lcmt_joint_state jointState(const simbody::SimbodyPlant& robot, std::int64_t utime, std::int64_t run_id) {
   gravcomp_lcm::lcmt_joint_state state{};
   state.utime = utime;
+  state.run_id = run_id;
   state.num_joints = robot.jointCount();
   for (int i = 0; i < robot.jointCount(); ++i) {
     state.position[i] = robot.positions()[i];
@@ -140,6 +142,13 @@ void awaitAnswer(lcm::LCM& lcm, const CommandInbox& inbox, const gravcomp_lcm::l
       throw std::runtime_error("no command for t = " + std::to_string(state.utime * 1e-6) + " s within " +
                                std::to_string(wait_limit) + " s");
   }
+}
+
+// A run id no other run will draw: 63 random bits, never zero.
+std::int64_t drawRunId() {
+  std::random_device device;
+  const std::uint64_t bits = (std::uint64_t{device()} << 32) ^ device();
+  return static_cast<std::int64_t>((bits >> 1) | 1u);
 }
 
 struct RunCounts {
@@ -174,6 +183,7 @@ int run(int argc, char** argv) {
   auto lcm = apps::openLcm(o.lcm_url);
   CommandInbox inbox;
   inbox.joints = n;
+  inbox.run_id = drawRunId();
   lcm_subscribe(lcm->getUnderlyingLCM(), channels::GRAVCOMP_COMMAND, onCommand, &inbox);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
@@ -205,7 +215,7 @@ int run(int argc, char** argv) {
     }
     if (counts.ticks % accel_every == 0) publishSensors(*lcm, robot, o, utime, rng, unit);
     if (counts.ticks % truth_every == 0) publishTruth(*lcm, robot, truth, utime);
-    const gravcomp_lcm::lcmt_joint_state state = jointState(robot, utime);
+    const gravcomp_lcm::lcmt_joint_state state = jointState(robot, utime, inbox.run_id);
     send(*lcm, channels::GRAVCOMP_JOINT_STATE, state);
 
     if (o.lockstep) {

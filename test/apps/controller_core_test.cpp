@@ -187,10 +187,14 @@ TEST(ControllerCore, APlantRestartForgetsTheOldReadings) {
   c.onAccelerometer(accel(5000000, kTilted));
   c.tick(state(5000000, kQ), 0, cmd, st);
   EXPECT_TRUE(gravityOf(st).isApprox(-kTilted, 1e-14));
-  c.tick(state(0, kQ), 0, cmd, st);  // the plant's clock starts over
+  gravcomp_lcm::lcmt_joint_state restarted = state(0, kQ);  // a new run id: the plant started again
+  restarted.run_id = 7;
+  EXPECT_TRUE(c.tick(restarted, 0, cmd, st));
+  EXPECT_EQ(cmd.run_id, 7) << "commands carry the run id of the state they answer";
   EXPECT_TRUE(st.flags & Status::FLAG_NO_SENSOR);
   c.onAccelerometer(accel(1000, Eigen::Vector3d(0, 0, 9.81)));
-  c.tick(state(2000, kQ), 0, cmd, st);
+  restarted.utime = 2000;
+  c.tick(restarted, 0, cmd, st);
   EXPECT_FALSE(st.flags & Status::FLAG_NO_SENSOR);
   EXPECT_TRUE(gravityOf(st).isApprox(gravcomp::levelGravity(), 1e-14));
 }
@@ -347,5 +351,29 @@ TEST(ControllerCore, StatesNoArmCouldBeInAreRejectedAndCounted) {
   near.velocity[0] = 11.0;
   EXPECT_TRUE(c.tick(near, 0, cmd, st));
   EXPECT_EQ(st.rejected_limits, 3);
+}
+}  // namespace
+
+namespace {
+// Within one run the clock only goes forward: a state from the past is rejected and counted, and
+// nothing resets (a replayed log on the live hub must not restart the controller).
+TEST(ControllerCore, AStateFromThePastOfTheSameRunIsRejected) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.target.kind = TargetConfig::Kind::Cartesian;
+  Controller c(raven(), cfg);
+  gravcomp_lcm::lcmt_torque_command cmd{};
+  Status st{};
+  ASSERT_TRUE(c.tick(state(1000000, gravcomp::raven::home()), 0, cmd, st));
+  ASSERT_TRUE(c.tick(state(2000000, gravcomp::raven::home()), 0, cmd, st));
+  c.onAccelerometer(accel(1995000, kTilted));
+  const Eigen::Vector3d target_before = term(st.target);
+  EXPECT_FALSE(c.tick(state(1000000, gravcomp::raven::home()), 0, cmd, st)) << "1 s in the past";
+  EXPECT_TRUE(st.flags & Status::FLAG_REJECTED_TIME);
+  EXPECT_EQ(st.rejected_time, 1);
+  // The next state goes on where the run was: the same gravity estimate, no jump of the target.
+  ASSERT_TRUE(c.tick(state(2001000, gravcomp::raven::home()), 0, cmd, st));
+  EXPECT_FALSE(st.flags & Status::FLAG_NO_SENSOR);
+  EXPECT_TRUE(gravityOf(st).isApprox(-kTilted, 1e-14));
+  EXPECT_LT((term(st.target) - target_before).norm(), 1e-3) << "the target moves 1 ms along its path, not back";
 }
 }  // namespace

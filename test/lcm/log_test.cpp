@@ -274,7 +274,7 @@ TEST(LcmLog, RecordWithLcmLoggerThenCheckAndCsv) {
     EXPECT_EQ(lineCount(csvDir + "/" + c + ".csv"), static_cast<std::size_t>(n) + 1) << c;
   EXPECT_EQ(firstLine(csvDir + "/GRAVCOMP_JOINT_STATE.csv"),
             "t,utime,num_joints,position_0,position_1,position_2,velocity_0,velocity_1,velocity_2,"
-            "torque_0,torque_1,torque_2");
+            "torque_0,torque_1,torque_2,run_id");
   EXPECT_EQ(firstLine(csvDir + "/GRAVCOMP_ACCEL.csv"),
             "t,utime,sensor_id,specific_force_x,specific_force_y,specific_force_z,magnitude");
   EXPECT_EQ(firstLine(csvDir + "/GRAVCOMP_DESCRIPTION.csv"),
