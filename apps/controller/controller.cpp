@@ -25,8 +25,9 @@ Mode parseMode(const std::string& name) {
   if (name == "pd+sg") return Mode::PD_SG;
   if (name == "pd+dg") return Mode::PD_DG;
   if (name == "dg") return Mode::DG;
+  if (name == "sg") return Mode::SG;
   if (name == "pd+exact") return Mode::PD_EXACT;
-  throw std::runtime_error("unknown mode '" + name + "' (pd, pd+sg, pd+dg, dg, pd+exact)");
+  throw std::runtime_error("unknown mode '" + name + "' (pd, pd+sg, pd+dg, dg, sg, pd+exact)");
 }
 
 const char* modeName(Mode mode) {
@@ -35,6 +36,7 @@ const char* modeName(Mode mode) {
     case Mode::PD_SG: return "pd+sg";
     case Mode::PD_DG: return "pd+dg";
     case Mode::DG: return "dg";
+    case Mode::SG: return "sg";
     case Mode::PD_EXACT: return "pd+exact";
   }
   return "?";
@@ -193,6 +195,7 @@ bool Controller::tick(const gravcomp_lcm::lcmt_joint_state& state, std::int64_t 
     case Mode::PD_SG: total_ = pd_ + sg_; break;
     case Mode::PD_DG: total_ = pd_ + dg_; break;
     case Mode::DG: total_ = dg_; break;
+    case Mode::SG: total_ = sg_; break;
     case Mode::PD_EXACT: total_ = pd_ + exact_; break;
   }
   bool clipped = false;

@@ -22,8 +22,10 @@
 
 namespace gravcomp::controller {
 
-enum class Mode : std::int8_t { PD = 0, PD_SG = 1, PD_DG = 2, DG = 3, PD_EXACT = 4 };
-/// "pd", "pd+sg", "pd+dg", "dg", "pd+exact"; throws std::runtime_error on anything else.
+/// SG and DG alone hold the arm with no feedback: the thesis's §5.1.2 test, DG holding any pose by
+/// hand at any tilt while SG drifts once the base tips.
+enum class Mode : std::int8_t { PD = 0, PD_SG = 1, PD_DG = 2, DG = 3, PD_EXACT = 4, SG = 5 };
+/// "pd", "pd+sg", "pd+dg", "dg", "sg", "pd+exact"; throws std::runtime_error on anything else.
 Mode parseMode(const std::string& name);
 const char* modeName(Mode mode);
 

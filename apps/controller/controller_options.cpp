@@ -23,7 +23,7 @@ using Options = cli::CommandLine;
 
 const char* kUsage =
     "usage: gravcomp-controller [--urdf FILE] [--tip LINK] [--base LINK] [--strict] [--folded NAME=VALUE,...]\n"
-    "                           [--lcm-url URL] [--mode pd|pd+sg|pd+dg|dg|pd+exact]\n"
+    "                           [--lcm-url URL] [--mode pd|pd+sg|pd+dg|dg|sg|pd+exact]\n"
     "  gains:   [--kp v,...] [--kd v,...]  joint space, n (diagonal) or n*n values; RAVEN default: the\n"
     "           software's motor-space gains KP 0.3,0.3,0.15 KD 0.008,0.008,0.012 through the transmission\n"
     "           [--gains FILE]  lines 'kp v ...' and 'kd v ...'\n"

@@ -300,3 +300,27 @@ TEST(AppsEndToEnd, AChosenBaseWorksAcrossPlantAndController) {
   EXPECT_GT(pd.error, 1e-3) << pd.line;
 }
 }  // namespace
+
+namespace {
+// SG alone, no feedback (the thesis's hold-by-hand test): the RAVEN holds still on a level base
+// and drifts away on a tilted one. The bounds are widened so that the controller keeps
+// answering while the arm falls.
+Summary sgAloneError(const std::string& motion) {
+  auto hub = startHub();
+  EXPECT_GT(hub.port, 0);
+  auto controller = startController(hub.url(), {"--mode", "sg", "--settle", "0.2", "--limit-margin", "100,100", "--max-velocity",
+                                                 "1000,1000,1000"});
+  EXPECT_EQ(runPlant(hub.url(), {"--motion", motion, "--duration", "1.0"}), 0);
+  controller->signalAndWait(SIGINT, 10000);
+  return parseSummary(controller->readAll(5000));
+}
+
+TEST(AppsEndToEnd, SgAloneHoldsALevelBaseAndDriftsOnATiltedOne) {
+  const Summary level = sgAloneError("still");
+  const Summary tilted = sgAloneError("tilt axis=y deg=20");
+  ASSERT_GE(level.error, 0) << "no summary";
+  ASSERT_GE(tilted.error, 0) << "no summary";
+  EXPECT_LT(level.error, 1e-6) << level.line;
+  EXPECT_GT(tilted.error, 1e-2) << tilted.line;
+}
+}  // namespace

@@ -70,7 +70,7 @@ TEST(ControllerCore, EveryModeComputesEveryTermAndAppliesItsOwn) {
   dg = tmp;
   EXPECT_EQ(gravcomp::compensation(raven(), ws, Eigen::VectorXd(kQ), gravcomp::levelGravity(), tmp), gravcomp::Status::Ok);
   sg = tmp;
-  for (Mode mode : {Mode::PD, Mode::PD_SG, Mode::PD_DG, Mode::DG, Mode::PD_EXACT}) {
+  for (Mode mode : {Mode::PD, Mode::PD_SG, Mode::PD_DG, Mode::DG, Mode::SG, Mode::PD_EXACT}) {
     SCOPED_TRACE(modeName(mode));
     Controller c(raven(), config(mode));
     c.onAccelerometer(accel(0, kTilted));
@@ -86,7 +86,7 @@ TEST(ControllerCore, EveryModeComputesEveryTermAndAppliesItsOwn) {
     EXPECT_TRUE(term(st.pd).isApprox(kp * (gravcomp::raven::home() - kQ), 1e-12));
     const Eigen::Vector3d pd = term(st.pd);
     const Eigen::Vector3d expected = mode == Mode::PD ? pd : mode == Mode::PD_SG ? Eigen::Vector3d(pd + sg)
-                                   : mode == Mode::DG ? dg : Eigen::Vector3d(pd + dg);
+                                   : mode == Mode::DG ? dg : mode == Mode::SG ? sg : Eigen::Vector3d(pd + dg);
     EXPECT_TRUE(term(cmd.torque).isApprox(expected, 1e-12));
     EXPECT_TRUE(term(st.total).isApprox(expected, 1e-12));
     EXPECT_EQ(cmd.state_utime, 1000);
