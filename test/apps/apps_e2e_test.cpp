@@ -57,13 +57,18 @@ int runPlant(const std::string& url, const std::vector<std::string>& extra) {
   return plant.wait(120000);
 }
 
-Summary steadyError(const std::string& mode) {
+// A hub, a controller and a lockstep plant with these arguments; the controller's summary.
+Summary controlledRun(const std::vector<std::string>& controller_args, const std::vector<std::string>& plant_args) {
   auto hub = startHub();
   EXPECT_GT(hub.port, 0);
-  auto controller = startController(hub.url(), {"--mode", mode, "--settle", "1.5"});
-  EXPECT_EQ(runPlant(hub.url(), {"--motion", "tilt axis=y deg=20", "--duration", "2.5"}), 0);
+  auto controller = startController(hub.url(), controller_args);
+  EXPECT_EQ(runPlant(hub.url(), plant_args), 0);
   controller->signalAndWait(SIGINT, 10000);
   return parseSummary(controller->readAll(5000));
+}
+
+Summary steadyError(const std::string& mode) {
+  return controlledRun({"--mode", mode, "--settle", "1.5"}, {"--motion", "tilt axis=y deg=20", "--duration", "2.5"});
 }
 
 TEST(AppsEndToEnd, OnATiltedBaseDgHoldsFarBetterThanSgAndPd) {
@@ -275,20 +280,15 @@ namespace {
 Summary mobileManipulatorError(const std::string& mode) {
   const std::string urdf = GRAVCOMP_SOURCE_DIR "/test/urdf/robots/mobile_manipulator.urdf";
   const std::vector<std::string> chain = {"--urdf", urdf, "--base", "base_link", "--tip", "tool_frame"};
-  auto hub = startHub();
-  EXPECT_GT(hub.port, 0);
-  std::vector<std::string> controller_args = chain;
   // PD alone lets the arm sag past the torso's lower limit and faster than its speed limits:
   // widen the controller's plausibility bounds so that it keeps answering.
+  std::vector<std::string> controller_args = chain;
   controller_args.insert(controller_args.end(), {"--mode", mode, "--settle", "1", "--limit-margin", "10,10", "--max-velocity",
                                                  "100,100,100,100,100,100,100"});
-  auto controller = startController(hub.url(), controller_args);
   std::vector<std::string> plant_args = chain;
   plant_args.insert(plant_args.end(), {"--motion", "tilt axis=y deg=15", "--duration", "1.6", "--rotor-inertia",
                                        "0.05,0.05,0.05,0.05,0.05,0.05,0.05"});
-  EXPECT_EQ(runPlant(hub.url(), plant_args), 0);
-  controller->signalAndWait(SIGINT, 10000);
-  return parseSummary(controller->readAll(5000));
+  return controlledRun(controller_args, plant_args);
 }
 
 TEST(AppsEndToEnd, AChosenBaseWorksAcrossPlantAndController) {
@@ -306,13 +306,8 @@ namespace {
 // and drifts away on a tilted one. The bounds are widened so that the controller keeps
 // answering while the arm falls.
 Summary sgAloneError(const std::string& motion) {
-  auto hub = startHub();
-  EXPECT_GT(hub.port, 0);
-  auto controller = startController(hub.url(), {"--mode", "sg", "--settle", "0.2", "--limit-margin", "100,100", "--max-velocity",
-                                                 "1000,1000,1000"});
-  EXPECT_EQ(runPlant(hub.url(), {"--motion", motion, "--duration", "1.0"}), 0);
-  controller->signalAndWait(SIGINT, 10000);
-  return parseSummary(controller->readAll(5000));
+  return controlledRun({"--mode", "sg", "--settle", "0.2", "--limit-margin", "100,100", "--max-velocity", "1000,1000,1000"},
+                       {"--motion", motion, "--duration", "1.0"});
 }
 
 TEST(AppsEndToEnd, SgAloneHoldsALevelBaseAndDriftsOnATiltedOne) {

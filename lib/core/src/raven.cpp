@@ -30,7 +30,7 @@ constexpr double kEffort[3] = {24.0, 21.0, 380.0};
 constexpr double kVelocity[3] = {6.0, 6.9, 0.38};
 
 Eigen::Vector3d com(Arm arm, ComSource source, int link) {
-  // Seed Table 2.3 is the default; the software's values differ slightly (docs/design.md §3).
+  // The thesis's Table 2.3 is the default; the software's values differ slightly (docs/design.md §3).
   static const Eigen::Vector3d thesis_left[3] = {{0.007, 0.097, -0.138}, {-0.002, -0.183, -0.231}, {0, 0, 0}};
   static const Eigen::Vector3d thesis_right[3] = {{-0.007, -0.097, 0.138}, {0.002, -0.183, 0.231}, {0, 0, 0}};
   static const Eigen::Vector3d software_left[3] = {{0.0065, 0.09775, -0.13771}, {-0.002, -0.18274, -0.23053}, {0, 0, 0}};

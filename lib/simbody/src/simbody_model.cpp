@@ -8,7 +8,8 @@
 #include <map>
 #include <set>
 
-#include "urdf_parse.hpp"  // the urdf layer's quiet parser (a private include path)
+#include "urdf_parse.hpp"  // the urdf layer's quiet parser and tree helpers (a private include path)
+#include "urdf_tree.hpp"
 #include "gravcomp/urdf.hpp"
 
 namespace gravcomp::simbody::detail {
@@ -56,15 +57,11 @@ class SignalMotion : public SimTK::Motion::Custom::Implementation {
   std::vector<Signal> signals_;
 };
 
-bool isMovable(const urdf::Joint& joint) {
-  return joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS ||
-         joint.type == urdf::Joint::PRISMATIC;
-}
+using gravcomp::detail::isMovable;
 
-// A joint axis as a unit vector, scaled first so that huge components do not overflow.
+// A joint axis as a unit vector, by the core's rule (huge components do not overflow).
 SimTK::UnitVec3 unitAxis(const urdf::Vector3& axis) {
-  const double largest = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
-  return SimTK::UnitVec3(axis.x / largest, axis.y / largest, axis.z / largest);
+  return SimTK::UnitVec3(detail::toSimTK(gravcomp::unitAxis(Eigen::Vector3d(axis.x, axis.y, axis.z))));
 }
 
 SimTK::Transform jointMotion(const urdf::Joint& joint, double position) {
