@@ -32,9 +32,9 @@ if(TARGET gravcomp_kdl)
 endif()
 
 # --- the controller tick and the LCM round trip ---------------------------------------------------
-if(TARGET gravcomp_controller_core AND TARGET gravcomp-hub AND TARGET gravcomp-controller)
+if(TARGET gravcomp_controller_lcm AND TARGET gravcomp-hub AND TARGET gravcomp-controller)
   add_executable(tick_bench tick_bench.cpp)
-  target_link_libraries(tick_bench PRIVATE gravcomp_controller_core gravcomp::lcm_common benchmark::benchmark)
+  target_link_libraries(tick_bench PRIVATE gravcomp_controller_lcm gravcomp::lcm_common benchmark::benchmark)
   target_link_libraries(tick_bench PRIVATE gravcomp_testing_support)
   target_compile_definitions(tick_bench PRIVATE
     GRAVCOMP_HUB_EXE="$<TARGET_FILE:gravcomp-hub>" GRAVCOMP_CONTROLLER_EXE="$<TARGET_FILE:gravcomp-controller>")

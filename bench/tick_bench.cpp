@@ -11,16 +11,18 @@
 #include <benchmark/benchmark.h>
 #include <lcm/lcm-cpp.hpp>
 
-#include "controller.hpp"
-#include "gains.hpp"
+#include "gravcomp/control.hpp"
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp_lcm/lcmt_joint_state.hpp"
 #include "gravcomp_lcm/lcmt_torque_command.hpp"
+#include "gravcomp_lcm/lcmt_accelerometer.hpp"
+#include "gravcomp_lcm/lcmt_gyro.hpp"
+#include "lcm_adapter.hpp"
 #include "lcm_common.hpp"
 #include "process.hpp"
 
 namespace {
-using namespace gravcomp::controller;
+using namespace gravcomp::control;
 
 template <typename Message>
 std::vector<unsigned char> bytesOf(const Message& m) {
@@ -60,11 +62,13 @@ void tick(benchmark::State& bench, Mode mode, TargetConfig::Kind target) {
     const auto& bytes = states[k++ % states.size()];
     accel.decode(accel_bytes.data(), 0, static_cast<int>(accel_bytes.size()));
     accel.utime = utime;
-    controller.onAccelerometer(accel);
+    (void)controller.offerAccelerometer(accel.utime, Eigen::Map<const Eigen::Vector3d>(accel.specific_force));
     state.decode(bytes.data(), 0, static_cast<int>(bytes.size()));
     state.utime = utime;
     utime += 1000;
-    controller.tick(state, utime, command, status);
+    if (commands(controller.tick(gravcomp::controller::jointStateOf(state))))
+      gravcomp::controller::fillCommand(controller.output(), utime, command);
+    gravcomp::controller::fillStatus(controller, utime, status);
     benchmark::DoNotOptimize(command.encode(command_bytes.data(), 0, static_cast<int>(command_bytes.size())));
     benchmark::DoNotOptimize(status.encode(status_bytes.data(), 0, static_cast<int>(status_bytes.size())));
     benchmark::ClobberMemory();

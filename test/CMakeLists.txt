@@ -24,6 +24,7 @@ endfunction()
 
 # Each layer's tests, when the layer was built.
 add_subdirectory(core)
+add_subdirectory(control)
 add_subdirectory(packaging)
 if(TARGET gravcomp_urdf)
   add_subdirectory(urdf)

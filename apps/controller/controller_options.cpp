@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "command_line.hpp"
+#include "gravcomp/control/raven_gains.hpp"
 #include "gravcomp/raven.hpp"
 #include "gravcomp/sensor.hpp"
 #include "gravcomp/urdf.hpp"
@@ -20,13 +21,16 @@ namespace {
 using cli::parseNumbers;
 using cli::UsageError;
 using Options = cli::CommandLine;
+using control::ControllerConfig;
+using control::TargetConfig;
 
 const char* kUsage =
     "usage: gravcomp-controller [--urdf FILE] [--tip LINK] [--base LINK] [--strict] [--folded NAME=VALUE,...]\n"
-    "                           [--lcm-url URL] [--mode pd|pd+sg|pd+dg|dg|sg|pd+exact]\n"
+    "                           [--lcm-url URL] [--mode pd|pd+sg|pd+dg|dg|sg|pd+exact] [--damping error|absolute]\n"
     "  gains:   [--kp v,...] [--kd v,...]  joint space, n (diagonal) or n*n values; RAVEN default: the\n"
     "           software's motor-space gains KP 0.3,0.3,0.15 KD 0.008,0.008,0.012 through the transmission\n"
     "           [--gains FILE]  lines 'kp v ...' and 'kd v ...'\n"
+    "           --damping error (default): kd acts on qdot_desired - qdot; absolute: on -qdot\n"
     "  target:  [--target hold|cartesian|joint-sine|waypoints] [--home q,...] [--period S] [--cycles N]\n"
     "           [--amplitude M] (cartesian, default 0.078) [--sine-amp a,...] [--waypoints FILE] (lines t q1 ..)\n"
     "  sensor:  [--sensor-pos x,y,z] [--sensor-rpy r,p,y] [--accel-range M/S2] [--stale-after S] [--ramp-time S]\n"
@@ -34,7 +38,11 @@ const char* kUsage =
     "  limits:  [--max-torque v,...] (default: the URDF's effort limits; a joint without one needs it)\n"
     "           [--max-velocity v,...] (joint states faster are rejected; default twice the URDF's velocity)\n"
     "           [--limit-margin RAD,M] (joint states further outside the joint limits are rejected; 0.2,0.02)\n"
-    "  other:   [--gap-limit S] [--duration S] [--settle S]\n";
+    "  clock:   [--max-state-step S] (0.25: a longer step between states of one run, or a new run id,\n"
+    "           is answered only after [--confirm-states N] (3) consecutive states that continue it)\n"
+    "  other:   [--gap-limit S] [--duration S] [--settle S]\n"
+    "  Every message is checked (size, finite, limits, stamps); a well-formed one is trusted: LCM has no\n"
+    "  authentication, so keep the hub on loopback or a network only the robot uses.\n";
 
 Eigen::MatrixXd gainMatrix(const std::string& name, const std::vector<double>& values, int n) {
   if (static_cast<int>(values.size()) == n) return Eigen::Map<const Eigen::VectorXd>(values.data(), n).asDiagonal();
@@ -86,7 +94,7 @@ namespace {
 // file, then --kp / --kd.
 void readGains(const Options& o, bool raven, int n, ControllerConfig& c) {
   if (raven) {
-    ravenJointGains(c.kp, c.kd);
+    control::ravenJointGains(c.kp, c.kd);
   } else {
     c.kp = Eigen::MatrixXd::Identity(n, n) * 100.0;
     c.kd = Eigen::MatrixXd::Identity(n, n) * 5.0;
@@ -158,7 +166,7 @@ void readTarget(const Options& o, bool raven, const Chain<double, Dynamic>& chai
 
 // The accelerometer's mounting and safeguards; the gyro shares its mounting and staleness.
 void readSensors(const Options& o, ControllerConfig& c) {
-  AccelerometerConfig& a = c.accel;
+  control::AccelerometerConfig& a = c.accel;
   a.position = vector3(o, "sensor-pos", Eigen::Vector3d::Zero());
   const Eigen::Vector3d rpy = vector3(o, "sensor-rpy", Eigen::Vector3d::Zero());
   a.rotation_base_sensor = rotationFromRpy(rpy[0], rpy[1], rpy[2]);
@@ -176,7 +184,8 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   const Options o = cli::parseOptions(argc, argv,
       {"urdf", "tip", "base", "strict", "folded", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
        "waypoints", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
-       "max-torque", "max-velocity", "limit-margin", "gap-limit", "duration", "settle", "help"},
+       "max-torque", "max-velocity", "limit-margin", "damping", "max-state-step", "confirm-states", "gap-limit", "duration",
+       "settle", "help"},
       cli::kUrdfFlags, {"folded"});
   ControllerOptions out;
   if (o.count("help")) {
@@ -188,7 +197,16 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
       loadUrdf<double, Dynamic>(o.count("urdf") ? o.at("urdf") : GRAVCOMP_DEFAULT_URDF, cli::urdfOptions(o)));
   cli::applyFoldedPositions(*out.chain, cli::foldedPositions(o));
   const bool raven = raven::isRavenArm(*out.chain);
-  out.config.mode = parseMode(o.count("mode") ? o.at("mode") : "pd+dg");
+  const std::string mode = o.count("mode") ? o.at("mode") : "pd+dg";
+  if (!control::parseMode(mode, out.config.mode)) throw UsageError("unknown mode '" + mode + "' (" + control::kModeNames + ")");
+  const std::string damping = o.count("damping") ? o.at("damping") : "error";
+  if (damping == "error") out.config.damping = control::Damping::VelocityError;
+  else if (damping == "absolute") out.config.damping = control::Damping::AbsoluteVelocity;
+  else throw UsageError("unknown damping '" + damping + "' (error, absolute)");
+  out.config.max_state_step = positive(o, "max-state-step", 0.25);
+  const double confirm = positive(o, "confirm-states", 3.0);
+  if (confirm != std::floor(confirm) || confirm > 1000) throw UsageError("--confirm-states must be a whole number from 1 to 1000");
+  out.config.confirm_states = static_cast<int>(confirm);
   readGains(o, raven, out.chain->size(), out.config);
   readTarget(o, raven, *out.chain, out.config.target);
   readSensors(o, out.config);

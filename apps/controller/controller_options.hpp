@@ -5,9 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "controller.hpp"
-#include "gains.hpp"
 #include "gravcomp/chain.hpp"
+#include "gravcomp/control/controller.hpp"
 
 namespace gravcomp::controller {
 
@@ -15,13 +14,13 @@ struct ControllerOptions {
   bool help = false;
   std::string lcm_url;
   std::shared_ptr<Chain<double, Dynamic>> chain;
-  ControllerConfig config;
+  control::ControllerConfig config;
   double duration = 0.0;    ///< s of wall time; 0: until SIGINT / SIGTERM
   double gap_limit = 0.05;  ///< s without a joint state before a plant gap is reported
   double settle = 0.0;      ///< s of plant time before the summary's metrics start
 };
 
-/// Throws gravcomp::cli::UsageError or std::runtime_error with a one-line message.
+/// Throws gravcomp::cli::UsageError or a gravcomp::Error with a one-line message.
 ControllerOptions parseControllerOptions(int argc, char** argv);
 const char* controllerUsage();
 

@@ -1,15 +1,15 @@
-// gravcomp-controller: PD, PD+SG, PD+DG, DG alone or PD+exact for any URDF arm, over LCM.
+// gravcomp-controller: gravcomp::control behind LCM, for any URDF arm.
 //
-// Two threads: the LCM thread decodes each message into a persistent slot and hands it over
-// through a lock-free LatestValue (a POSIX semaphore wakes the control thread); the control
-// thread runs one tick per joint state — decode, compensation + PD, encode — without allocating,
-// and reports a plant gap when joint states stop coming.
+// Two threads: the LCM thread decodes each message; sensor readings go straight into the
+// controller's estimators (which check and count them there), joint states into a lock-free
+// LatestValue (a POSIX semaphore wakes the control thread). The control thread runs one tick
+// per joint state and encodes the answer, without allocating, and reports a plant gap when
+// joint states stop coming. The control law is the library's; this file only moves messages.
 
 #include <semaphore.h>
 
 #include <atomic>
 #include <cerrno>
-#include <cmath>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -20,17 +20,23 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include "command_line.hpp"
 #include "channels.hpp"
+#include "command_line.hpp"
 #include "controller_options.hpp"
+#include "gravcomp/control/latest_value.hpp"
 #include "gravcomp/urdf.hpp"
-#include "latest_value.hpp"
+#include "gravcomp_lcm/lcmt_accelerometer.hpp"
+#include "gravcomp_lcm/lcmt_gyro.hpp"
+#include "lcm_adapter.hpp"
 #include "lcm_common.hpp"
 #include "run_summary.hpp"
 
 namespace {
 
 using namespace gravcomp::controller;
+using gravcomp::control::Controller;
+using gravcomp::control::LatestValue;
+using gravcomp::control::TickVerdict;
 using gravcomp_lcm::lcmt_accelerometer;
 using gravcomp_lcm::lcmt_controller_status;
 using gravcomp_lcm::lcmt_gyro;
@@ -40,15 +46,14 @@ using gravcomp_lcm::lcmt_torque_command;
 std::atomic<bool> g_stop{false};
 void onSignal(int) { g_stop = true; }
 
-// What the LCM thread hands to the control thread.
+// What the LCM thread works with. Sensor messages are decoded into their own slots (only that
+// thread touches them) and offered to the controller at once.
 struct Inbox {
+  explicit Inbox(Controller& c) : controller(c) {}
+  Controller& controller;
   LatestValue<lcmt_joint_state> state;
-  LatestValue<lcmt_accelerometer> accel;
-  LatestValue<lcmt_gyro> gyro;
-  std::atomic<int> malformed{0};
-  // Counted here, where they arrive: the hand-off keeps only the newest reading, so a burst of
-  // bad ones would otherwise count as one.
-  std::atomic<int> sensor_nan{0}, sensor_malformed{0};
+  lcmt_accelerometer accel{};
+  lcmt_gyro gyro{};
   sem_t state_ready;
 };
 
@@ -59,34 +64,25 @@ bool decodeInto(const lcm_recv_buf_t* buffer, Message& message) {
 
 void onJointState(const lcm_recv_buf_t* buffer, const char*, void* user) {
   Inbox& inbox = *static_cast<Inbox*>(user);
-  if (!decodeInto(buffer, inbox.state.writeSlot())) {
-    inbox.malformed.fetch_add(1);
+  lcmt_joint_state& state = inbox.state.writeSlot();
+  if (!decodeInto(buffer, state)) {
+    inbox.controller.countUndecodable();
     return;
   }
+  // Checked and counted here: the hand-off keeps only the newest, so a burst would count as one.
+  if (inbox.controller.screen(jointStateOf(state)) != TickVerdict::Commanded) return;
   inbox.state.commit();
   sem_post(&inbox.state_ready);
 }
-bool allFinite(const double (&values)[3]) { return std::isfinite(values[0]) && std::isfinite(values[1]) && std::isfinite(values[2]); }
-
-// A sensor message that does not decode, or holds a NaN, is counted and never handed over.
-template <typename Message, typename Field>
-void offerSensor(const lcm_recv_buf_t* buffer, LatestValue<Message>& slot, Field field, Inbox& inbox) {
-  Message& message = slot.writeSlot();
-  if (!decodeInto(buffer, message)) {
-    inbox.sensor_malformed.fetch_add(1);
-  } else if (!allFinite(message.*field)) {
-    inbox.sensor_nan.fetch_add(1);
-  } else {
-    slot.commit();
-  }
-}
 void onAccel(const lcm_recv_buf_t* buffer, const char*, void* user) {
   Inbox& inbox = *static_cast<Inbox*>(user);
-  offerSensor(buffer, inbox.accel, &lcmt_accelerometer::specific_force, inbox);
+  if (!decodeInto(buffer, inbox.accel)) return inbox.controller.countUndecodable();
+  (void)inbox.controller.offerAccelerometer(inbox.accel.utime, Eigen::Map<const Eigen::Vector3d>(inbox.accel.specific_force));
 }
 void onGyro(const lcm_recv_buf_t* buffer, const char*, void* user) {
   Inbox& inbox = *static_cast<Inbox*>(user);
-  offerSensor(buffer, inbox.gyro, &lcmt_gyro::angular_velocity, inbox);
+  if (!decodeInto(buffer, inbox.gyro)) return inbox.controller.countUndecodable();
+  (void)inbox.controller.offerGyro(inbox.gyro.utime, Eigen::Map<const Eigen::Vector3d>(inbox.gyro.angular_velocity));
 }
 
 // Encodes into a buffer sized once at start-up and publishes it.
@@ -115,7 +111,7 @@ timespec deadlineIn(double seconds) {
 }
 
 // The control thread's side of a run: it answers each joint state, reports gaps and keeps the
-// summary. Nothing here allocates after construction.
+// metrics. Nothing here allocates after construction.
 class ControlLoop {
  public:
   ControlLoop(const ControllerOptions& options, lcm::LCM& lcm)
@@ -123,63 +119,63 @@ class ControlLoop {
         controller_(*options.chain, options.config),
         commands_(lcm, gravcomp::channels::GRAVCOMP_COMMAND),
         statuses_(lcm, gravcomp::channels::GRAVCOMP_STATUS),
-        summary_(options.chain->size(), options.settle),
+        metrics_(options.chain->size(), options.settle),
         last_state_(std::chrono::steady_clock::now()) {}
 
-  const Controller& controller() const { return controller_; }
+  Controller& controller() { return controller_; }
 
   // No joint state for longer than --gap-limit: flagged in the status and counted.
   void checkGap(std::chrono::steady_clock::time_point now) {
     const auto gap_us = std::chrono::duration_cast<std::chrono::microseconds>(now - last_state_).count();
     if (!seen_state_ || gap_us <= options_.gap_limit * 1e6) return;
-    controller_.reportGap(gravcomp::apps::utimeNow(), gap_us, status_);
+    controller_.reportGap(gap_us);
+    fillStatus(controller_, gravcomp::apps::utimeNow(), status_);
     statuses_.send(status_);
-    summary_.noteGap(gap_us);
+    metrics_.noteGap(gap_us);
   }
 
-  // Everything the LCM thread handed over since the last wake-up; a new joint state is answered.
+  // Once: joint states of the wrong size (rejected by the LCM thread) mean a wrong model.
+  void warnAboutSize() {
+    if (warned_size_ || controller_.lastRejectedJointCount() < 0) return;
+    std::fprintf(stderr, "gravcomp-controller: rejecting joint states with %ld joints: the model has %d (wrong URDF or tip?)\n",
+                 controller_.lastRejectedJointCount(), options_.chain->size());
+    warned_size_ = true;
+  }
+
+  // The newest joint state the LCM thread handed over, answered.
   void serve(Inbox& inbox, std::chrono::steady_clock::time_point now) {
-    if (inbox.accel.take(accel_)) controller_.onAccelerometer(accel_);
-    if (inbox.gyro.take(gyro_)) controller_.onGyro(gyro_);
-    for (int bad = inbox.malformed.exchange(0); bad > 0; --bad) controller_.onMalformedState();
-    for (int bad = inbox.sensor_malformed.exchange(0); bad > 0; --bad) controller_.onMalformedSensor();
-    for (int bad = inbox.sensor_nan.exchange(0); bad > 0; --bad) controller_.onNonFiniteSensor();
     if (!inbox.state.take(state_)) return;
     seen_state_ = true;
     last_state_ = now;
-    // A lockstep plant repeats a state whose answer it has not seen: answer it again, unchanged,
-    // so that the run stays deterministic.
-    if (answered_any_ && state_.utime == command_.state_utime) {
+    const TickVerdict verdict = controller_.tick(jointStateOf(state_));
+    const std::int64_t utime = gravcomp::apps::utimeNow();
+    // A repeat (a lockstep plant asking again) gets the same answer, so the run stays deterministic.
+    if (verdict == TickVerdict::Repeated) {
       commands_.send(command_);
       return;
     }
-    const bool ok = controller_.tick(state_, gravcomp::apps::utimeNow(), command_, status_);
-    answered_any_ = answered_any_ || ok;
-    if (!ok && controller_.lastRejectedJointCount() != 0 && !warned_size_) {
-      std::fprintf(stderr, "gravcomp-controller: rejecting joint states with %d joints: the model has %d (wrong URDF or tip?)\n",
-                   controller_.lastRejectedJointCount(), options_.chain->size());
-      warned_size_ = true;
+    if (verdict == TickVerdict::Commanded) {
+      fillCommand(controller_.output(), utime, command_);
+      commands_.send(command_);
+      metrics_.add(controller_.output());
     }
-    if (ok) commands_.send(command_);
+    fillStatus(controller_, utime, status_);
     statuses_.send(status_);
-    if (ok) summary_.add(state_.utime, status_);
   }
 
-  void printSummary() const { summary_.print(modeName(options_.config.mode), status_); }
+  void printSummary() const { gravcomp::controller::printSummary(gravcomp::control::modeName(options_.config.mode), metrics_, controller_.output()); }
 
  private:
   const ControllerOptions& options_;
   Controller controller_;
   Outbox<lcmt_torque_command> commands_;
   Outbox<lcmt_controller_status> statuses_;
-  RunSummary summary_;
+  gravcomp::control::RunMetrics metrics_;
   lcmt_joint_state state_{};
-  lcmt_accelerometer accel_{};
-  lcmt_gyro gyro_{};
   lcmt_torque_command command_{};
   lcmt_controller_status status_{};
   std::chrono::steady_clock::time_point last_state_;
-  bool seen_state_ = false, warned_size_ = false, answered_any_ = false;
+  bool seen_state_ = false, warned_size_ = false;
 };
 
 void subscribe(lcm_t* raw, Inbox& inbox) {
@@ -208,11 +204,14 @@ int run(int argc, char** argv) {
     return 0;
   }
   auto lcm = gravcomp::apps::openLcm(options.lcm_url);
+  if (options.chain->size() > lcmt_joint_state::MAX_JOINTS)
+    throw gravcomp::control::ConfigError("the messages carry at most " + std::to_string(lcmt_joint_state::MAX_JOINTS) + " joints, the chain has " +
+                                         std::to_string(options.chain->size()));
   ControlLoop loop(options, *lcm);
-  if (options.config.target.kind == TargetConfig::Kind::Cartesian)
+  if (options.config.target.kind == gravcomp::control::TargetConfig::Kind::Cartesian)
     std::printf("gravcomp-controller: Cartesian amplitude %.1f mm (wanted %.1f mm)\n", loop.controller().target().usedAmplitude() * 1e3,
                 options.config.target.amplitude * 1e3);
-  Inbox inbox;
+  Inbox inbox(loop.controller());
   sem_init(&inbox.state_ready, 0, 0);
   lcm_t* raw = lcm->getUnderlyingLCM();
   subscribe(raw, inbox);
@@ -223,7 +222,7 @@ int run(int argc, char** argv) {
 
   const auto& chain = *options.chain;
   std::printf("gravcomp-controller: %s on %s, %d joints, mode %s\n", options.lcm_url.c_str(), gravcomp::printable(chain.baseName()).c_str(),
-              chain.size(), modeName(options.config.mode));
+              chain.size(), gravcomp::control::modeName(options.config.mode));
   std::fflush(stdout);
   const auto started = std::chrono::steady_clock::now();
   while (!g_stop) {
@@ -232,6 +231,7 @@ int run(int argc, char** argv) {
     const bool woke = sem_timedwait(&inbox.state_ready, &deadline) == 0;
     const auto now = std::chrono::steady_clock::now();
     loop.checkGap(now);
+    loop.warnAboutSize();
     if (woke) loop.serve(inbox, now);
   }
   g_stop = true;

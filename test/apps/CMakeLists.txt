@@ -1,10 +1,9 @@
-# The plant and controller apps: the control law in process, then the real processes over LCM.
+# The plant and controller apps: the controller's LCM path in process, then the real processes over LCM.
 if(NOT TARGET gravcomp-controller OR NOT TARGET gravcomp-plant)
   return()
 endif()
-gravcomp_add_test(test_controller_core SOURCES controller_core_test.cpp latest_value_test.cpp LIBS gravcomp_controller_core gravcomp::urdf)
-gravcomp_add_test(test_tick_allocation SOURCES tick_allocation_test.cpp LIBS gravcomp_controller_core)
-gravcomp_add_test(test_apps_e2e SOURCES apps_e2e_test.cpp LIBS gravcomp::lcmtypes gravcomp::lcm_common)
+gravcomp_add_test(test_tick_allocation SOURCES tick_allocation_test.cpp LIBS gravcomp_controller_lcm gravcomp_allocation_counter)
+gravcomp_add_test(test_apps_e2e SOURCES apps_e2e_test.cpp LIBS gravcomp::lcmtypes gravcomp::lcm_common Eigen3::Eigen)
 target_include_directories(test_apps_e2e PRIVATE ${PROJECT_SOURCE_DIR}/test/lcm)
 target_compile_definitions(test_apps_e2e PRIVATE
   GRAVCOMP_HUB_EXE="$<TARGET_FILE:gravcomp-hub>"
@@ -13,7 +12,6 @@ target_compile_definitions(test_apps_e2e PRIVATE
   GRAVCOMP_LOG_EXE="$<TARGET_FILE:gravcomp-log>"
   LCM_LOGGER_EXE="${LCM_LOGGER_EXECUTABLE}")
 add_dependencies(test_apps_e2e gravcomp-hub gravcomp-plant gravcomp-controller gravcomp-log)
-target_compile_options(test_tick_allocation PRIVATE -Wno-mismatched-new-delete)
 
 gravcomp_add_test(test_command_line SOURCES command_line_test.cpp LIBS gravcomp_cli)
 

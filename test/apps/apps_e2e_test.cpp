@@ -3,6 +3,7 @@
 #include <regex>
 #include <sstream>
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include "gravcomp_lcm/lcmt_accelerometer.hpp"
@@ -253,7 +254,7 @@ TEST(AppsEndToEnd, ARepeatedStateGetsTheSameAnswerAgain) {
   state.position[0] = 0.6;
   state.position[1] = 1.5;
   state.position[2] = 0.41;
-  for (std::int64_t utime : {0, 1000000, 1000000, 2000000}) {  // the second 1 s state is a repeat
+  for (std::int64_t utime : {0, 100000, 100000, 200000}) {  // the second 0.1 s state is a repeat
     state.utime = utime;
     connection->publish("GRAVCOMP_JOINT_STATE", &state);
     const std::size_t before = recorder.count("GRAVCOMP_COMMAND");
@@ -263,7 +264,7 @@ TEST(AppsEndToEnd, ARepeatedStateGetsTheSameAnswerAgain) {
   for (const auto& r : recorder.got) {
     gravcomp_lcm::lcmt_torque_command c{};
     ASSERT_GT(c.decode(r.data.data(), 0, static_cast<int>(r.data.size())), 0);
-    if (c.state_utime == 1000000) answers.push_back(c);
+    if (c.state_utime == 100000) answers.push_back(c);
   }
   ASSERT_EQ(answers.size(), 2u);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(answers[0].torque[i], answers[1].torque[i]);
@@ -317,5 +318,84 @@ TEST(AppsEndToEnd, SgAloneHoldsALevelBaseAndDriftsOnATiltedOne) {
   ASSERT_GE(tilted.error, 0) << "no summary";
   EXPECT_LT(level.error, 1e-6) << level.line;
   EXPECT_GT(tilted.error, 1e-2) << tilted.line;
+}
+}  // namespace
+
+namespace {
+// Attacks on the live hub while a real-time plant runs under control: a finite but absurd state,
+// a state from the past and one from the far future of the plant's own run, and a replayed run
+// interleaved with the live one. None is answered, each is counted, the target never jumps, every
+// command stays within the arm's limits, and the plant runs to its end.
+TEST(AppsEndToEnd, ForgedStatesOnTheLiveHubAreNeverAnswered) {
+  auto hub = startHub();
+  ASSERT_GT(hub.port, 0);
+  auto controller = startController(hub.url(), {"--mode", "pd+dg", "--target", "joint-sine", "--sine-amp", "0.05,0.05,0.005", "--period", "2"});
+  auto connection = gravcomp::apps::openLcm(hub.url());
+  lcm::LCM& lcm = *connection;
+  gravcomp::testing::Recorder recorder;
+  lcm.subscribe("GRAVCOMP_JOINT_STATE", &gravcomp::testing::Recorder::onMessage, &recorder);
+  lcm.subscribe("GRAVCOMP_COMMAND", &gravcomp::testing::Recorder::onMessage, &recorder);
+  lcm.subscribe("GRAVCOMP_STATUS", &gravcomp::testing::Recorder::onMessage, &recorder);
+  ASSERT_TRUE(gravcomp::testing::syncWithHub(lcm));
+  Child plant({GRAVCOMP_PLANT_EXE, "--lcm-url", hub.url(), "--duration", "2.5"}, Child::DevNull, Child::Inherit);
+
+  gravcomp_lcm::lcmt_joint_state live{};
+  const auto latestLive = [&] {
+    for (auto r = recorder.got.rbegin(); r != recorder.got.rend(); ++r)
+      if (r->channel == "GRAVCOMP_JOINT_STATE" && live.decode(r->data.data(), 0, static_cast<int>(r->data.size())) > 0) return true;
+    return false;
+  };
+  ASSERT_TRUE(gravcomp::testing::pumpUntil(lcm, latestLive, 10000));
+  gravcomp::testing::pumpFor(lcm, 500);
+  ASSERT_TRUE(latestLive());
+  // The plant stamps whole milliseconds: the forgeries' odd microseconds tell their answers apart.
+  gravcomp_lcm::lcmt_joint_state absurd = live, past = live, future = live, replayed = live;
+  absurd.utime = live.utime + 1;
+  absurd.position[0] = 1e300;
+  past.utime = live.utime - 1000000 + 3;
+  future.utime = (std::int64_t{1} << 62) + 5;
+  lcm.publish("GRAVCOMP_JOINT_STATE", &absurd);
+  lcm.publish("GRAVCOMP_JOINT_STATE", &past);
+  gravcomp::testing::pumpFor(lcm, 20);
+  lcm.publish("GRAVCOMP_JOINT_STATE", &future);
+  gravcomp::testing::pumpFor(lcm, 20);
+  replayed.run_id = live.run_id ^ 0x5a5a;
+  for (int k = 0; k < 5; ++k) {  // a replayed run, one state every 10 ms: the live run comes in between
+    replayed.utime = 7000000 + 10000 * k + 7;
+    lcm.publish("GRAVCOMP_JOINT_STATE", &replayed);
+    gravcomp::testing::pumpFor(lcm, 10);
+  }
+  while (plant.running()) gravcomp::testing::pumpFor(lcm, 50);
+  EXPECT_EQ(plant.wait(20000), 0) << "the plant ran to its end";
+  gravcomp::testing::pumpFor(lcm, 200);
+
+  const Eigen::Vector3d limits(24.0, 21.0, 380.0);  // the RAVEN arm's effort limits, the default bounds
+  long commands = 0;
+  Status last{};
+  double largest_target_step = 0;
+  bool have_target = false;
+  Eigen::Vector3d previous_target;
+  for (const auto& r : recorder.got) {
+    if (r.channel == "GRAVCOMP_COMMAND") {
+      gravcomp_lcm::lcmt_torque_command command{};
+      ASSERT_GT(command.decode(r.data.data(), 0, static_cast<int>(r.data.size())), 0);
+      ++commands;
+      EXPECT_EQ(command.state_utime % 1000, 0) << "a forged state was answered: " << command.state_utime;
+      EXPECT_EQ(command.run_id, live.run_id);
+      for (int i = 0; i < 3; ++i) EXPECT_LE(std::abs(command.torque[i]), limits[i]);
+    } else if (r.channel == "GRAVCOMP_STATUS") {
+      ASSERT_GT(last.decode(r.data.data(), 0, static_cast<int>(r.data.size())), 0);
+      const Eigen::Vector3d target(last.target[0], last.target[1], last.target[2]);
+      if (have_target) largest_target_step = std::max(largest_target_step, (target - previous_target).cwiseAbs().maxCoeff());
+      previous_target = target;
+      have_target = true;
+    }
+  }
+  EXPECT_GT(commands, 1500);
+  EXPECT_GE(last.rejected_limits, 1);
+  EXPECT_GE(last.rejected_time, 1 + 1 + 4) << "the past state, the future one and the interrupted replay";
+  // The sine moves at most 0.05 * 2 pi / 2 s = 0.16 rad/s: a few milliseconds' worth per status.
+  EXPECT_LT(largest_target_step, 0.005) << "the target jumped";
+  EXPECT_EQ(controller->signalAndWait(SIGINT, 10000), 0);
 }
 }  // namespace

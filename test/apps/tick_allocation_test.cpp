@@ -1,6 +1,7 @@
-// Proof that the controller's per-tick path allocates nothing after start-up: bytes in (decode
-// into persistent messages) -> the lock-free hand-off -> compensation + PD -> bytes out (encode
-// into preallocated buffers). A counting global operator new sees every allocation of this
+// Proof that gravcomp-controller's per-tick path allocates nothing after start-up: bytes in
+// (decode into persistent messages) -> sensor readings offered, the joint state through the
+// lock-free hand-off -> gravcomp::control's tick -> the adapter -> bytes out (encode into
+// preallocated buffers). A counting global operator new sees every allocation of this
 // program; it is armed only around the ticks.
 #include <atomic>
 #include <cstdlib>
@@ -9,39 +10,22 @@
 
 #include <gtest/gtest.h>
 
-#include "controller.hpp"
-#include "gains.hpp"
+#include "allocation_counter.hpp"
+#include "gravcomp/control.hpp"
+#include "gravcomp/control/latest_value.hpp"
 #include "gravcomp/gravcomp.hpp"
-#include "latest_value.hpp"
+#include "gravcomp_lcm/lcmt_accelerometer.hpp"
+#include "gravcomp_lcm/lcmt_gyro.hpp"
+#include "lcm_adapter.hpp"
+
 
 namespace {
-std::atomic<bool> g_armed{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
+using namespace gravcomp::control;
+using gravcomp::controller::fillCommand;
+using gravcomp::controller::fillStatus;
+using gravcomp::controller::jointStateOf;
 
-void* operator new(std::size_t size) {
-  if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size ? size : 1);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
-namespace {
-using namespace gravcomp::controller;
-
-struct Armed {
-  Armed() { g_allocations = 0; g_armed = true; }
-  ~Armed() { g_armed = false; }
-};
+using Armed = gravcomp::testing::AllocationWatch;
 
 template <typename Message>
 std::vector<unsigned char> bytesOf(const Message& m) {
@@ -51,83 +35,74 @@ std::vector<unsigned char> bytesOf(const Message& m) {
 }
 
 TEST(TickAllocation, TheCounterSeesAllocations) {
-  {
-    Armed armed;
-    std::vector<int> v(100);
-    v[3] = 1;
-  }
-  EXPECT_GT(g_allocations.load(), 0);
+  EXPECT_TRUE(gravcomp::testing::countsAllocations());
 }
 
 TEST(TickAllocation, DecodeTickEncodeAllocatesNothing) {
   const gravcomp::Chain<double, gravcomp::Dynamic> chain(gravcomp::raven::spec(gravcomp::raven::Arm::Left));
-  for (Mode mode : {Mode::PD, Mode::PD_SG, Mode::PD_DG, Mode::DG, Mode::PD_EXACT}) {
-    for (auto kind : {TargetConfig::Kind::Hold, TargetConfig::Kind::Cartesian, TargetConfig::Kind::JointSine}) {
-      SCOPED_TRACE(modeName(mode));
-      ControllerConfig config;
-      config.mode = mode;
-      ravenJointGains(config.kp, config.kd);
-      config.target.home = gravcomp::raven::home();
-      config.target.kind = kind;
-      config.target.sine_amplitude = Eigen::Vector3d(0.1, 0.1, 0.01);
-      config.accel.lowpass_hz = 10.0;
-      Controller controller(chain, config);
+  // Every mode and target is the library's own test (test/control); here, the message path with
+  // the mode and target that use the most of it.
+  ControllerConfig config;
+  config.mode = Mode::PD_EXACT;
+  ravenJointGains(config.kp, config.kd);
+  config.target.home = gravcomp::raven::home();
+  config.target.kind = TargetConfig::Kind::Cartesian;
+  config.accel.lowpass_hz = 10.0;
+  Controller controller(chain, config);
 
-      // Incoming bytes, prepared before arming.
-      std::vector<std::vector<unsigned char>> states, accels, gyros;
-      for (int k = 0; k < 50; ++k) {
-        gravcomp_lcm::lcmt_joint_state s{};
-        s.utime = k * 1000;
-        s.num_joints = 3;
-        for (int i = 0; i < 3; ++i) s.position[i] = gravcomp::raven::home()[i] + 0.001 * k;
-        states.push_back(bytesOf(s));
-        gravcomp_lcm::lcmt_accelerometer a{};
-        a.utime = k * 1000;
-        a.specific_force[1] = 0.5;
-        a.specific_force[2] = 9.8;
-        if (k == 7) a.specific_force[0] = std::nan("");  // a rejected reading on the way
-        accels.push_back(bytesOf(a));
-        gravcomp_lcm::lcmt_gyro g{};
-        g.utime = k * 1000;
-        g.angular_velocity[0] = 0.01 * k;
-        gyros.push_back(bytesOf(g));
-      }
-      LatestValue<gravcomp_lcm::lcmt_joint_state> state_box;
-      LatestValue<gravcomp_lcm::lcmt_accelerometer> accel_box;
-      LatestValue<gravcomp_lcm::lcmt_gyro> gyro_box;
-      gravcomp_lcm::lcmt_joint_state state{};
-      gravcomp_lcm::lcmt_accelerometer accel{};
-      gravcomp_lcm::lcmt_gyro gyro{};
-      gravcomp_lcm::lcmt_torque_command command{};
-      gravcomp_lcm::lcmt_controller_status status{};
-      std::vector<unsigned char> command_bytes(static_cast<std::size_t>(command.getEncodedSize()));
-      std::vector<unsigned char> status_bytes(static_cast<std::size_t>(status.getEncodedSize()));
-      long encoded = 0;
-      {
-        Armed armed;
-        for (std::size_t k = 0; k < states.size(); ++k) {
-          // The LCM thread's side: decode into the hand-off slots.
-          state_box.writeSlot().decode(states[k].data(), 0, static_cast<int>(states[k].size()));
-          state_box.commit();
-          accel_box.writeSlot().decode(accels[k].data(), 0, static_cast<int>(accels[k].size()));
-          accel_box.commit();
-          gyro_box.writeSlot().decode(gyros[k].data(), 0, static_cast<int>(gyros[k].size()));
-          gyro_box.commit();
-          // The control thread's side.
-          if (accel_box.take(accel)) controller.onAccelerometer(accel);
-          if (gyro_box.take(gyro)) controller.onGyro(gyro);
-          if (!state_box.take(state)) continue;
-          if (controller.tick(state, static_cast<std::int64_t>(k), command, status)) {
-            encoded += command.encode(command_bytes.data(), 0, static_cast<int>(command_bytes.size()));
-          }
-          encoded += status.encode(status_bytes.data(), 0, static_cast<int>(status_bytes.size()));
-        }
-      }
-      EXPECT_EQ(g_allocations.load(), 0);
-      EXPECT_EQ(controller.ticks(), 50);
-      EXPECT_GT(encoded, 0);
-      EXPECT_EQ(status.rejected_nan, 1);
-    }
+  // Incoming bytes, prepared before arming.
+  std::vector<std::vector<unsigned char>> states, accels, gyros;
+  for (int k = 0; k < 50; ++k) {
+    gravcomp_lcm::lcmt_joint_state s{};
+    s.utime = k * 1000;
+    s.num_joints = 3;
+    for (int i = 0; i < 3; ++i) s.position[i] = gravcomp::raven::home()[i] + 0.001 * k;
+    states.push_back(bytesOf(s));
+    gravcomp_lcm::lcmt_accelerometer a{};
+    a.utime = k * 1000;
+    a.specific_force[1] = 0.5;
+    a.specific_force[2] = 9.8;
+    if (k == 7) a.specific_force[0] = std::nan("");  // a rejected reading on the way
+    accels.push_back(bytesOf(a));
+    gravcomp_lcm::lcmt_gyro g{};
+    g.utime = k * 1000;
+    g.angular_velocity[0] = 0.01 * k;
+    gyros.push_back(bytesOf(g));
   }
+  LatestValue<gravcomp_lcm::lcmt_joint_state> state_box;
+  gravcomp_lcm::lcmt_joint_state state{};
+  gravcomp_lcm::lcmt_accelerometer accel{};
+  gravcomp_lcm::lcmt_gyro gyro{};
+  gravcomp_lcm::lcmt_torque_command command{};
+  gravcomp_lcm::lcmt_controller_status status{};
+  std::vector<unsigned char> command_bytes(static_cast<std::size_t>(command.getEncodedSize()));
+  std::vector<unsigned char> status_bytes(static_cast<std::size_t>(status.getEncodedSize()));
+  long encoded = 0;
+  gravcomp::testing::AllocationCounts counts;
+  {
+    Armed armed;
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      // The LCM thread's side: sensors decoded and offered, the state into the hand-off slot.
+      accel.decode(accels[k].data(), 0, static_cast<int>(accels[k].size()));
+      (void)controller.offerAccelerometer(accel.utime, Eigen::Map<const Eigen::Vector3d>(accel.specific_force));
+      gyro.decode(gyros[k].data(), 0, static_cast<int>(gyros[k].size()));
+      (void)controller.offerGyro(gyro.utime, Eigen::Map<const Eigen::Vector3d>(gyro.angular_velocity));
+      state_box.writeSlot().decode(states[k].data(), 0, static_cast<int>(states[k].size()));
+      state_box.commit();
+      // The control thread's side.
+      if (!state_box.take(state)) continue;
+      if (commands(controller.tick(jointStateOf(state)))) {
+        fillCommand(controller.output(), static_cast<std::int64_t>(k), command);
+        encoded += command.encode(command_bytes.data(), 0, static_cast<int>(command_bytes.size()));
+      }
+      fillStatus(controller, static_cast<std::int64_t>(k), status);
+      encoded += status.encode(status_bytes.data(), 0, static_cast<int>(status_bytes.size()));
+    }
+    counts = armed.stop();
+  }
+  EXPECT_EQ(counts.total(), 0) << counts.news << " new, " << counts.mallocs << " malloc";
+  EXPECT_EQ(controller.ticks(), 50);
+  EXPECT_GT(encoded, 0);
+  EXPECT_EQ(status.rejected_nan, 1);
 }
 }  // namespace

@@ -20,4 +20,4 @@ gravcomp_add_test(gravcomp_core_test
   LIBS gravcomp::gravcomp)
 
 # Its own executable: it replaces the global allocation functions.
-gravcomp_add_test(gravcomp_no_allocation_test SOURCES no_allocation_test.cpp LIBS gravcomp::gravcomp)
+gravcomp_add_test(gravcomp_no_allocation_test SOURCES no_allocation_test.cpp LIBS gravcomp::gravcomp gravcomp_allocation_counter)

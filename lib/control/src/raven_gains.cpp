@@ -1,8 +1,8 @@
-#include "gains.hpp"
+#include "gravcomp/control/raven_gains.hpp"
 
 #include "gravcomp/raven.hpp"
 
-namespace gravcomp::controller {
+namespace gravcomp::control {
 
 void ravenJointGains(Eigen::MatrixXd& kp, Eigen::MatrixXd& kd) {
   const Eigen::Matrix3d rotor = raven::motorTransmission();
@@ -11,4 +11,4 @@ void ravenJointGains(Eigen::MatrixXd& kp, Eigen::MatrixXd& kd) {
   kd = output.transpose() * Eigen::Vector3d(0.008, 0.008, 0.012).asDiagonal() * rotor;
 }
 
-}  // namespace gravcomp::controller
+}  // namespace gravcomp::control

@@ -4,7 +4,7 @@
 
 #include <atomic>
 
-namespace gravcomp::controller {
+namespace gravcomp::control {
 
 template <typename T>
 class LatestValue {
@@ -33,4 +33,4 @@ class LatestValue {
   std::atomic<int> middle_{1};      // the slot in between, with the "fresh" bit
 };
 
-}  // namespace gravcomp::controller
+}  // namespace gravcomp::control

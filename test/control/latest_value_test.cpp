@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "latest_value.hpp"
+#include "gravcomp/control/latest_value.hpp"
 
 namespace {
 struct Pair {
@@ -12,7 +12,7 @@ struct Pair {
 };
 
 TEST(LatestValue, ConsumerSeesWholeIncreasingValues) {
-  gravcomp::controller::LatestValue<Pair> box;
+  gravcomp::control::LatestValue<Pair> box;
   constexpr long kCount = 200000;
   std::thread producer([&] {
     for (long k = 1; k <= kCount; ++k) box.publish(Pair{k, k, {}});

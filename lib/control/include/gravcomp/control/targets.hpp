@@ -2,6 +2,8 @@
 // Where the arm should be at each tick: hold a pose, follow a joint-space trajectory, or move the
 // tool point along the thesis's Cartesian test (§4.4: sinusoids along each base axis in turn,
 // period 4 s, two cycles each, from home) through inverse kinematics on the library's Jacobian.
+// Every target has a velocity too, for damping on the velocity error: analytic for the joint
+// paths, J+ times the tool's velocity for the Cartesian one.
 
 #include <string>
 #include <vector>
@@ -9,9 +11,10 @@
 #include <Eigen/Core>
 
 #include "gravcomp/chain.hpp"
+#include "gravcomp/control/config_error.hpp"
 #include "gravcomp/workspace.hpp"
 
-namespace gravcomp::controller {
+namespace gravcomp::control {
 
 struct TargetConfig {
   enum class Kind { Hold, JointWaypoints, JointSine, Cartesian } kind = Kind::Hold;
@@ -26,11 +29,11 @@ struct TargetConfig {
 class TargetGenerator {
  public:
   /// May allocate; checks the Cartesian path against the joint limits and lowers the amplitude
-  /// until it fits (see usedAmplitude()). Throws std::runtime_error on a bad configuration.
+  /// until it fits (see usedAmplitude()). Throws ConfigError on a bad configuration.
   TargetGenerator(const Chain<double, Dynamic>& chain, const TargetConfig& config);
 
-  /// Desired joint positions at t seconds into the run. noexcept, allocation-free.
-  void at(double t, Eigen::Ref<Eigen::VectorXd> q_desired) noexcept;
+  /// Desired joint positions and velocities at t seconds into the run. Allocation-free.
+  void at(double t, Eigen::Ref<Eigen::VectorXd> q_desired, Eigen::Ref<Eigen::VectorXd> qdot_desired) noexcept;
   /// Starts over from home (a new run).
   void reset() noexcept { ik_q_ = config_.home; }
   const Eigen::Vector3d& toolTarget() const noexcept { return tool_target_; }
@@ -39,6 +42,9 @@ class TargetGenerator {
 
  private:
   Eigen::Vector3d cartesianPoint(double t, double amplitude) const noexcept;
+  Eigen::Vector3d cartesianVelocity(double t, double amplitude) const noexcept;
+  /// qdot = J+ xdot at `q` (damped least squares, position rows only).
+  void jointVelocity(const Eigen::Vector3d& tool_velocity, const Eigen::VectorXd& q, Eigen::Ref<Eigen::VectorXd> qdot) noexcept;
   /// Damped least-squares steps from `q` toward `point`; returns the remaining distance (m).
   double solveIk(const Eigen::Vector3d& point, Eigen::Ref<Eigen::VectorXd> q, int iterations) noexcept;
   bool pathFits(double amplitude);
@@ -53,4 +59,4 @@ class TargetGenerator {
   bool ik_limited_ = false;
 };
 
-}  // namespace gravcomp::controller
+}  // namespace gravcomp::control

@@ -1,33 +1,32 @@
-#include "targets.hpp"
+#include "gravcomp/control/targets.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include <Eigen/LU>
 
 #include "gravcomp/kinematics.hpp"
 
-namespace gravcomp::controller {
+namespace gravcomp::control {
 
 TargetGenerator::TargetGenerator(const Chain<double, Dynamic>& chain, const TargetConfig& config)
     : chain_(chain), config_(config), workspace_(chain), jacobian_(6, chain.size()), ik_q_(config.home), step_(chain.size()) {
   const int n = chain.size();
   if (config_.home.size() != n || !config_.home.allFinite())
-    throw std::runtime_error("the home pose needs " + std::to_string(n) + " finite joint positions");
-  if (!(config_.period > 0)) throw std::runtime_error("the trajectory period must be positive");
+    throw ConfigError("the home pose needs " + std::to_string(n) + " finite joint positions");
+  if (!(config_.period > 0)) throw ConfigError("the trajectory period must be positive");
   if (config_.kind == TargetConfig::Kind::JointSine && config_.sine_amplitude.size() != n)
-    throw std::runtime_error("the joint sine needs " + std::to_string(n) + " amplitudes");
+    throw ConfigError("the joint sine needs " + std::to_string(n) + " amplitudes");
   if (config_.kind == TargetConfig::Kind::JointWaypoints) {
-    if (config_.waypoints.size() < 2) throw std::runtime_error("a joint trajectory needs at least two waypoints");
+    if (config_.waypoints.size() < 2) throw ConfigError("a joint trajectory needs at least two waypoints");
     for (std::size_t k = 0; k < config_.waypoints.size(); ++k) {
-      if (config_.waypoints[k].size() != n + 1) throw std::runtime_error("each waypoint needs a time and " + std::to_string(n) + " joint positions");
-      if (k > 0 && !(config_.waypoints[k][0] > config_.waypoints[k - 1][0])) throw std::runtime_error("waypoint times must increase");
+      if (config_.waypoints[k].size() != n + 1) throw ConfigError("each waypoint needs a time and " + std::to_string(n) + " joint positions");
+      if (k > 0 && !(config_.waypoints[k][0] > config_.waypoints[k - 1][0])) throw ConfigError("waypoint times must increase");
     }
   }
   if (forwardKinematics(chain_, workspace_, config_.home) != Status::Ok)
-    throw std::runtime_error("the home pose is not a finite pose of this chain");
+    throw ConfigError("the home pose is not a finite pose of this chain");
   home_tool_ = toolPosition(chain_, workspace_);
   tool_target_ = home_tool_;
   if (config_.kind == TargetConfig::Kind::Cartesian) {
@@ -51,6 +50,25 @@ Eigen::Vector3d TargetGenerator::cartesianPoint(double t, double amplitude) cons
   const int axis = static_cast<int>(t / leg);
   point[axis] += amplitude * std::sin(2.0 * M_PI * (t - axis * leg) / config_.period);
   return point;
+}
+
+Eigen::Vector3d TargetGenerator::cartesianVelocity(double t, double amplitude) const noexcept {
+  const double leg = config_.cycles * config_.period;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  if (t < 0 || t >= 3 * leg) return velocity;
+  const int axis = static_cast<int>(t / leg);
+  const double w = 2.0 * M_PI / config_.period;
+  velocity[axis] = amplitude * w * std::cos(w * (t - axis * leg));
+  return velocity;
+}
+
+void TargetGenerator::jointVelocity(const Eigen::Vector3d& tool_velocity, const Eigen::VectorXd& q, Eigen::Ref<Eigen::VectorXd> qdot) noexcept {
+  qdot.setZero();
+  if (forwardKinematics(chain_, workspace_, q) != Status::Ok || toolJacobian(chain_, workspace_, jacobian_) != Status::Ok) return;
+  const auto j = jacobian_.topRows<3>();
+  const Eigen::Matrix3d jjt = j * j.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d y = jjt.inverse() * tool_velocity;
+  qdot.noalias() = j.transpose() * y;
 }
 
 double TargetGenerator::solveIk(const Eigen::Vector3d& point, Eigen::Ref<Eigen::VectorXd> q, int iterations) noexcept {
@@ -83,38 +101,47 @@ bool TargetGenerator::pathFits(double amplitude) {
   return true;
 }
 
-void TargetGenerator::at(double t, Eigen::Ref<Eigen::VectorXd> q_desired) noexcept {
+void TargetGenerator::at(double t, Eigen::Ref<Eigen::VectorXd> q_desired, Eigen::Ref<Eigen::VectorXd> qdot_desired) noexcept {
   ik_limited_ = false;
+  qdot_desired.setZero();
   switch (config_.kind) {
     case TargetConfig::Kind::Hold:
       q_desired = config_.home;
       return;
-    case TargetConfig::Kind::JointSine:
-      for (Eigen::Index i = 0; i < q_desired.size(); ++i)
-        q_desired[i] = config_.home[i] + config_.sine_amplitude[i] * std::sin(2.0 * M_PI * t / config_.period);
+    case TargetConfig::Kind::JointSine: {
+      const double w = 2.0 * M_PI / config_.period;
+      for (Eigen::Index i = 0; i < q_desired.size(); ++i) {
+        q_desired[i] = config_.home[i] + config_.sine_amplitude[i] * std::sin(w * t);
+        qdot_desired[i] = config_.sine_amplitude[i] * w * std::cos(w * t);
+      }
       return;
+    }
     case TargetConfig::Kind::JointWaypoints: {
       const auto& w = config_.waypoints;
+      const Eigen::Index n = q_desired.size();
       if (t <= w.front()[0]) {
-        q_desired = w.front().tail(q_desired.size());
+        q_desired = w.front().tail(n);
         return;
       }
       for (std::size_t k = 1; k < w.size(); ++k) {
         if (t <= w[k][0]) {
-          const double s = (t - w[k - 1][0]) / (w[k][0] - w[k - 1][0]);
-          q_desired = (1.0 - s) * w[k - 1].tail(q_desired.size()) + s * w[k].tail(q_desired.size());
+          const double span = w[k][0] - w[k - 1][0];
+          const double s = (t - w[k - 1][0]) / span;
+          q_desired = (1.0 - s) * w[k - 1].tail(n) + s * w[k].tail(n);
+          qdot_desired = (w[k].tail(n) - w[k - 1].tail(n)) / span;
           return;
         }
       }
-      q_desired = w.back().tail(q_desired.size());
+      q_desired = w.back().tail(n);
       return;
     }
     case TargetConfig::Kind::Cartesian:
       tool_target_ = cartesianPoint(t, amplitude_);
       ik_limited_ = solveIk(tool_target_, ik_q_, 3) > 1e-4;
       q_desired = ik_q_;
+      jointVelocity(cartesianVelocity(t, amplitude_), ik_q_, qdot_desired);
       return;
   }
 }
 
-}  // namespace gravcomp::controller
+}  // namespace gravcomp::control

@@ -1,0 +1,74 @@
+#include "lcm_adapter.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace gravcomp::controller {
+namespace {
+using Status = gravcomp_lcm::lcmt_controller_status;
+constexpr int kMax = gravcomp_lcm::lcmt_joint_state::MAX_JOINTS;
+
+// The library's flags and modes are the message's, bit for bit.
+static_assert(control::flag::kNoSensor == Status::FLAG_NO_SENSOR && control::flag::kSensorStale == Status::FLAG_SENSOR_STALE &&
+              control::flag::kGravityRamp == Status::FLAG_GRAVITY_RAMP && control::flag::kRejectedNan == Status::FLAG_REJECTED_NAN &&
+              control::flag::kRejectedRange == Status::FLAG_REJECTED_RANGE && control::flag::kRejectedSize == Status::FLAG_REJECTED_SIZE &&
+              control::flag::kPlantGap == Status::FLAG_PLANT_GAP && control::flag::kNoGyro == Status::FLAG_NO_GYRO &&
+              control::flag::kSaturated == Status::FLAG_SATURATED && control::flag::kIkLimited == Status::FLAG_IK_LIMITED &&
+              control::flag::kRejectedTime == Status::FLAG_REJECTED_TIME && control::flag::kTermFailed == Status::FLAG_TERM_FAILED &&
+              control::flag::kRejectedLimits == Status::FLAG_REJECTED_LIMITS);
+static_assert(static_cast<int>(control::Mode::PD) == Status::MODE_PD && static_cast<int>(control::Mode::PD_SG) == Status::MODE_PD_SG &&
+              static_cast<int>(control::Mode::PD_DG) == Status::MODE_PD_DG && static_cast<int>(control::Mode::DG) == Status::MODE_DG &&
+              static_cast<int>(control::Mode::PD_EXACT) == Status::MODE_PD_EXACT && static_cast<int>(control::Mode::SG) == Status::MODE_SG);
+
+void copyOut(const Eigen::VectorXd& v, double* out) noexcept {
+  const Eigen::Index n = std::min<Eigen::Index>(v.size(), kMax);
+  for (Eigen::Index i = 0; i < n; ++i) out[i] = v[i];
+  for (Eigen::Index i = n; i < kMax; ++i) out[i] = 0.0;
+}
+
+std::int32_t count32(std::int64_t n) noexcept { return static_cast<std::int32_t>(std::min<std::int64_t>(n, std::numeric_limits<std::int32_t>::max())); }
+}  // namespace
+
+control::JointState jointStateOf(const gravcomp_lcm::lcmt_joint_state& message) noexcept {
+  const int n = std::clamp(message.num_joints, 0, kMax);
+  return control::JointState{message.utime, message.run_id, Eigen::Map<const Eigen::VectorXd>(message.position, n),
+                             Eigen::Map<const Eigen::VectorXd>(message.velocity, n)};
+}
+
+void fillCommand(const control::Output& out, std::int64_t now_utime, gravcomp_lcm::lcmt_torque_command& command) noexcept {
+  command.utime = now_utime;
+  command.state_utime = out.state_utime;
+  command.run_id = out.run_id;
+  command.num_joints = static_cast<std::int32_t>(out.torque.size());
+  copyOut(out.torque, command.torque);
+}
+
+void fillStatus(const control::Controller& controller, std::int64_t now_utime, Status& status) noexcept {
+  const control::Output& out = controller.output();
+  status.utime = now_utime;
+  status.state_utime = out.state_utime;
+  status.mode = static_cast<std::int8_t>(controller.config().mode);
+  status.num_joints = controller.chain().size();
+  copyOut(out.target, status.target);
+  copyOut(out.position_error, status.position_error);
+  copyOut(out.pd, status.pd);
+  copyOut(out.sg, status.sg);
+  copyOut(out.dg, status.dg);
+  copyOut(out.exact, status.exact);
+  copyOut(out.torque, status.total);
+  for (int k = 0; k < 3; ++k) {
+    status.gravity[k] = out.gravity[k];
+    status.tool_position[k] = out.tool_position[k];
+    status.tool_target[k] = out.tool_target[k];
+  }
+  status.sensor_age = out.sensor_age;
+  status.flags = static_cast<std::int32_t>(out.flags);
+  status.rejected_nan = count32(out.counters.rejected_nan);
+  status.rejected_range = count32(out.counters.rejected_range);
+  status.rejected_size = count32(out.counters.rejected_size);
+  status.rejected_time = count32(out.counters.rejected_time);
+  status.rejected_limits = count32(out.counters.rejected_limits);
+  status.longest_plant_gap = out.longest_gap_us;
+}
+
+}  // namespace gravcomp::controller

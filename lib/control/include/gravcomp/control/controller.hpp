@@ -1,0 +1,166 @@
+#pragma once
+// The control law, one joint state at a time: PD in joint space plus a gravity term — none (PD),
+// static gravity (PD+SG), dynamic gravity from the accelerometer (PD+DG, or DG alone), static
+// gravity alone (SG), or the exact rotating-base term (PD+exact). Every term is computed every
+// tick, whichever is applied (thesis §4.2), so a log shows what each would have done.
+//
+// A tick answers a joint state only when it could come from the arm: the right size, finite,
+// within the joint limits plus a margin, slower than a bound, and stamped consistently with its
+// run (RunClock). Its command is clipped to the torque limits — the URDF's effort limits unless
+// given — and mapped to motor torques when a transmission is given. Readings and states are
+// trusted once they pass these checks: nothing here can tell a well-formed forgery from the
+// truth (LCM, for one, has no authentication).
+//
+// Threads: screen(), offerAccelerometer(), offerGyro() and countUndecodable() may be called from
+// the thread that receives messages (one thread per sensor), so that every bad message of a burst
+// is counted before a hand-off keeps only the newest; tick() and reportGap() from the control
+// thread. Construction may allocate and throw ConfigError; nothing after it allocates,
+// throws or locks.
+
+#include <atomic>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "gravcomp/chain.hpp"
+#include "gravcomp/control/config_error.hpp"
+#include "gravcomp/control/flags.hpp"
+#include "gravcomp/control/mode.hpp"
+#include "gravcomp/control/run_clock.hpp"
+#include "gravcomp/control/sensor_estimators.hpp"
+#include "gravcomp/control/targets.hpp"
+#include "gravcomp/workspace.hpp"
+
+namespace gravcomp::control {
+
+struct ControllerConfig {
+  Mode mode = Mode::PD_DG;
+  Damping damping = Damping::VelocityError;
+  Eigen::MatrixXd kp, kd;  ///< joint space, n x n: N m/rad (N/m) and N m s/rad (N s/m)
+  /// Per joint, N m or N: commands are clipped to it. Empty: the URDF's effort limits (a joint
+  /// without one is a ConfigError: nothing unbounded is ever commanded).
+  Eigen::VectorXd max_torque;
+  /// T, motor positions m = T q (n x n, invertible); empty: no transmission. With it, the output
+  /// carries motor torques T^-T tau too.
+  Eigen::MatrixXd transmission;
+  /// Per motor, clipped after the joint limits (needs the transmission); empty: none.
+  Eigen::VectorXd max_motor_torque;
+  /// A joint state further than this outside the joint limits is rejected: rad for revolute
+  /// joints, m for prismatic ones.
+  double limit_margin_rad = 0.2, limit_margin_m = 0.02;
+  /// A joint state faster than this is rejected: rad/s and m/s. Empty: twice the URDF's velocity
+  /// limit, or 50 rad/s and 5 m/s where it gives none.
+  Eigen::VectorXd max_velocity;
+  /// The robot's clock: the longest step between two states of a run (s), and how many
+  /// consistent states confirm a new run id or a longer step (RunClock).
+  double max_state_step = 0.25;
+  int confirm_states = 3;
+  AccelerometerConfig accel;
+  GyroConfig gyro;
+  TargetConfig target;
+};
+
+/// A joint state: stamp (microseconds on the robot's clock), the robot's run id, positions
+/// (rad, m) and velocities (rad/s, m/s), any length (a wrong one is rejected).
+struct JointState {
+  std::int64_t utime;
+  std::int64_t run_id;
+  Eigen::Ref<const Eigen::VectorXd> position;
+  Eigen::Ref<const Eigen::VectorXd> velocity;
+};
+
+/// What tick() did with a joint state.
+enum class [[nodiscard]] TickVerdict {
+  Commanded,          ///< output().torque answers this state
+  Repeated,           ///< the state the last command answered, again: output() is unchanged
+  RejectedSize,       ///< wrong joint count
+  RejectedNonFinite,  ///< a NaN or infinity
+  RejectedLimits,     ///< beyond the joint limits plus the margin, or too fast
+  RejectedTime,       ///< older than the last state of its run
+  Unconfirmed,        ///< a new run id or a long step forward, not yet confirmed (see RunClock)
+};
+/// True when the verdict comes with a command to send.
+inline bool commands(TickVerdict verdict) noexcept { return verdict == TickVerdict::Commanded || verdict == TickVerdict::Repeated; }
+
+/// Everything a tick computed, sized once. After a rejected state only `flags`, `counters` and
+/// `state_utime` change; the terms are those of the last answered state.
+struct Output {
+  Eigen::VectorXd torque;          ///< N m or N: what to command, within the limits
+  Eigen::VectorXd motor_torque;    ///< per motor (empty without a transmission)
+  Eigen::VectorXd target, target_velocity;         ///< desired q and qdot
+  Eigen::VectorXd position_error, velocity_error;  ///< desired - measured (the velocity error
+                                                   ///< is -qdot under absolute damping)
+  Eigen::VectorXd pd, sg, dg, exact;               ///< the terms (joint space)
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< m/s^2, apparent gravity used, base frame
+  double sensor_age = -1.0;        ///< s since the last good accelerometer reading (-1: none)
+  Eigen::Vector3d tool_position = Eigen::Vector3d::Zero(), tool_target = Eigen::Vector3d::Zero();  ///< m, base frame
+  std::int64_t state_utime = 0, run_id = 0;  ///< the state this answers
+  std::uint32_t flags = 0;         ///< flag:: bits of this tick
+  Counters counters;               ///< rejections since start
+  std::int64_t longest_gap_us = 0; ///< longest time without a joint state, since start
+};
+
+class Controller {
+ public:
+  Controller(const Chain<double, Dynamic>& chain, const ControllerConfig& config);
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+
+  /// Any one thread: a reading in the sensor frame (m/s^2, rad/s), checked and counted here.
+  Verdict offerAccelerometer(std::int64_t utime, const Eigen::Vector3d& specific_force) noexcept {
+    return gravity_.offer(utime, specific_force);
+  }
+  Verdict offerGyro(std::int64_t utime, const Eigen::Vector3d& angular_velocity) noexcept { return gyro_.offer(utime, angular_velocity); }
+  /// Any thread: a message that did not decode (counted with the wrong-size states).
+  void countUndecodable() noexcept { log_.count(Rejection::Size); }
+  /// Any one receiving thread, optional: the checks that need no history (size, finite, limits)
+  /// and "older than the newest state of its run", counted here. Commanded means "pass it on to
+  /// tick()" (which checks again, and judges the rest); anything else: drop it, it is counted.
+  TickVerdict screen(const JointState& state) noexcept;
+
+  /// Control thread: one step for a joint state.
+  TickVerdict tick(const JointState& state) noexcept;
+  /// Control thread: no joint state for `gap_us`; output() says so (flags, longest gap).
+  void reportGap(std::int64_t gap_us) noexcept;
+
+  const Output& output() const noexcept { return out_; }
+  /// The configuration as resolved (limits filled in from the URDF).
+  const ControllerConfig& config() const noexcept { return config_; }
+  const Chain<double, Dynamic>& chain() const noexcept { return chain_; }
+  const TargetGenerator& target() const noexcept { return target_; }
+  long ticks() const noexcept { return ticks_; }
+  /// Joint count of the last state rejected for its size (-1: none), for a one-time warning.
+  long lastRejectedJointCount() const noexcept { return last_rejected_count_; }
+
+ private:
+  TickVerdict admit(const JointState& state) noexcept;
+  TickVerdict checkContent(const JointState& state) noexcept;
+  TickVerdict reject(Rejection why, TickVerdict verdict) noexcept;
+  bool withinLimits(const JointState& state) const noexcept;
+  void restart() noexcept;
+  void computeTerms(const JointState& state) noexcept;
+  void applyModeAndLimits() noexcept;
+  void describe() noexcept;
+  void finishFlags() noexcept;
+
+  const Chain<double, Dynamic>& chain_;
+  ControllerConfig config_;
+  Workspace<double, Dynamic> workspace_;
+  RejectionLog log_;
+  GravityEstimator gravity_;
+  GyroEstimator gyro_;
+  TargetGenerator target_;
+  RunClock clock_;
+  Eigen::MatrixXd motor_from_joint_torque_, joint_from_motor_torque_;  // T^-T and T^T
+  Eigen::VectorXd q_, qdot_, unclipped_;
+  Output out_;
+  std::uint32_t tick_flags_ = 0;
+  bool answered_ = false;
+  long ticks_ = 0;
+  std::atomic<long> last_rejected_count_{-1};
+  // The newest accepted state's run and stamp, for screen() on another thread (stamp written first).
+  std::atomic<bool> published_{false};
+  std::atomic<std::int64_t> published_run_{0}, published_utime_{0};
+};
+
+}  // namespace gravcomp::control

@@ -1,0 +1,257 @@
+#include "gravcomp/control/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <Eigen/LU>
+
+#include "gravcomp/compensation.hpp"
+#include "gravcomp/kinematics.hpp"
+#include "gravcomp/rotating_base.hpp"
+#include "gravcomp/sensor.hpp"
+
+namespace gravcomp::control {
+namespace {
+std::string count(int n) { return std::to_string(n); }
+
+bool positiveFinite(const Eigen::VectorXd& v) { return v.allFinite() && (v.array() > 0).all(); }
+
+// The per-joint limits the controller needs, from the configuration or the URDF.
+void resolveLimits(const Chain<double, Dynamic>& chain, ControllerConfig& c) {
+  const int n = chain.size();
+  if (c.max_torque.size() == 0) c.max_torque = chain.effortLimits();
+  if (c.max_torque.size() != n) throw ConfigError("max torque needs " + count(n) + " values");
+  for (int i = 0; i < n; ++i)
+    if (!(c.max_torque[i] > 0) || !std::isfinite(c.max_torque[i]))
+      throw ConfigError("joint '" + chain.jointNames()[static_cast<std::size_t>(i)] +
+                        "' has no finite, positive torque limit: give its URDF an effort limit, or a max torque");
+  if (c.max_velocity.size() == 0) {
+    c.max_velocity.resize(n);
+    for (int i = 0; i < n; ++i) {
+      const double urdf = chain.velocityLimits()[i];
+      c.max_velocity[i] = std::isfinite(urdf) && urdf > 0 ? 2.0 * urdf : (chain.jointType(i) == JointType::Revolute ? 50.0 : 5.0);
+    }
+  }
+  if (c.max_velocity.size() != n || !positiveFinite(c.max_velocity))
+    throw ConfigError("max velocity needs " + count(n) + " finite, positive values");
+  if (!(c.limit_margin_rad >= 0) || !(c.limit_margin_m >= 0) || !std::isfinite(c.limit_margin_rad) || !std::isfinite(c.limit_margin_m))
+    throw ConfigError("the limit margins must be finite and non-negative");
+  if (!(c.max_state_step > 0) || !std::isfinite(c.max_state_step)) throw ConfigError("the longest state step must be positive");
+  if (c.confirm_states < 1) throw ConfigError("confirming a new run takes at least one state");
+}
+
+void checkSensors(const AccelerometerConfig& a, const GyroConfig& g) {
+  if (!a.rotation_base_sensor.allFinite() || !a.position.allFinite() || !g.rotation_base_sensor.allFinite())
+    throw ConfigError("the sensor mountings must be finite");
+  if (!(a.range > 0) || !(a.stale_after > 0) || !(a.ramp_time >= 0) || !(a.level_gravity > 0) || !(a.lowpass_hz >= 0) ||
+      !(g.stale_after > 0) || !(g.range > 0))
+    throw ConfigError("the sensor range, staleness, ramp, level gravity and cutoff must be positive");
+}
+}  // namespace
+
+Controller::Controller(const Chain<double, Dynamic>& chain, const ControllerConfig& config)
+    : chain_(chain),
+      config_(config),
+      workspace_(chain),
+      gravity_(config.accel, &log_),
+      gyro_(config.gyro, &log_),
+      target_(chain, config.target),
+      clock_(config.max_state_step, config.confirm_states) {
+  const int n = chain.size();
+  if (config_.kp.rows() != n || config_.kp.cols() != n || config_.kd.rows() != n || config_.kd.cols() != n)
+    throw ConfigError("the gains must be " + count(n) + " x " + count(n));
+  if (!config_.kp.allFinite() || !config_.kd.allFinite()) throw ConfigError("the gains must be finite");
+  resolveLimits(chain, config_);
+  checkSensors(config_.accel, config_.gyro);
+  if (config_.transmission.size() > 0) {
+    const Eigen::MatrixXd& t = config_.transmission;
+    if (t.rows() != n || t.cols() != n || !t.allFinite()) throw ConfigError("the transmission must be a finite " + count(n) + " x " + count(n) + " matrix");
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(t);
+    if (!lu.isInvertible()) throw ConfigError("the transmission is singular: some joint has no motor");
+    motor_from_joint_torque_ = lu.inverse().transpose();
+    joint_from_motor_torque_ = t.transpose();
+    out_.motor_torque = Eigen::VectorXd::Zero(n);
+  }
+  if (config_.max_motor_torque.size() > 0 && (config_.transmission.size() == 0 || config_.max_motor_torque.size() != n ||
+                                              !positiveFinite(config_.max_motor_torque)))
+    throw ConfigError("motor torque limits need the transmission and " + count(n) + " finite, positive values");
+  for (Eigen::VectorXd* v : {&q_, &qdot_, &unclipped_, &out_.torque, &out_.target, &out_.target_velocity, &out_.position_error,
+                             &out_.velocity_error, &out_.pd, &out_.sg, &out_.dg, &out_.exact})
+    *v = Eigen::VectorXd::Zero(n);
+  out_.gravity = levelGravity(config_.accel.level_gravity);
+}
+
+TickVerdict Controller::reject(Rejection why, TickVerdict verdict) noexcept {
+  log_.count(why);
+  return verdict;
+}
+
+// A real arm stays within its joint limits (give or take the margin) and its speed limits; a
+// state that does not is a wrong or hostile message, and nothing is commanded for it.
+bool Controller::withinLimits(const JointState& state) const noexcept {
+  for (int i = 0; i < chain_.size(); ++i) {
+    const double margin = chain_.jointType(i) == JointType::Revolute ? config_.limit_margin_rad : config_.limit_margin_m;
+    const double q = state.position[i];
+    if (q < chain_.lowerLimits()[i] - margin || q > chain_.upperLimits()[i] + margin) return false;
+    if (std::abs(state.velocity[i]) > config_.max_velocity[i]) return false;
+  }
+  return true;
+}
+
+void Controller::restart() noexcept {
+  gravity_.reset();
+  gyro_.reset();
+  target_.reset();
+}
+
+TickVerdict Controller::checkContent(const JointState& state) noexcept {
+  const int n = chain_.size();
+  if (state.position.size() != n || state.velocity.size() != n) {
+    last_rejected_count_ = static_cast<long>(state.position.size());
+    return reject(Rejection::Size, TickVerdict::RejectedSize);
+  }
+  if (!state.position.allFinite() || !state.velocity.allFinite()) return reject(Rejection::NonFinite, TickVerdict::RejectedNonFinite);
+  if (!withinLimits(state)) return reject(Rejection::Limits, TickVerdict::RejectedLimits);
+  return TickVerdict::Commanded;
+}
+
+TickVerdict Controller::screen(const JointState& state) noexcept {
+  const TickVerdict content = checkContent(state);
+  if (content != TickVerdict::Commanded) return content;
+  if (published_.load(std::memory_order_acquire) && state.run_id == published_run_.load(std::memory_order_acquire) &&
+      state.utime < published_utime_.load(std::memory_order_acquire))
+    return reject(Rejection::Time, TickVerdict::RejectedTime);
+  return TickVerdict::Commanded;
+}
+
+TickVerdict Controller::admit(const JointState& state) noexcept {
+  const TickVerdict content = checkContent(state);
+  if (content != TickVerdict::Commanded) return content;
+  const bool first = !clock_.started();
+  const RunClock::Verdict when = clock_.judge(state.utime, state.run_id);
+  log_.count(Rejection::Time, clock_.takeDiscarded());
+  switch (when) {
+    case RunClock::Verdict::Older: return reject(Rejection::Time, TickVerdict::RejectedTime);
+    case RunClock::Verdict::Pending: return TickVerdict::Unconfirmed;
+    case RunClock::Verdict::Repeat:
+      if (answered_) return TickVerdict::Repeated;
+      break;
+    case RunClock::Verdict::Restart:
+      if (!first) restart();
+      break;
+    case RunClock::Verdict::Continue:
+    case RunClock::Verdict::Jump: break;
+  }
+  gravity_.noteState(state.utime);
+  gyro_.noteState(state.utime);
+  published_utime_.store(clock_.lastUtime(), std::memory_order_release);
+  published_run_.store(state.run_id, std::memory_order_release);
+  published_.store(true, std::memory_order_release);
+  return TickVerdict::Commanded;
+}
+
+TickVerdict Controller::tick(const JointState& state) noexcept {
+  const TickVerdict verdict = admit(state);
+  if (verdict == TickVerdict::Repeated) return verdict;  // the last command stands, and so does its report
+  out_.state_utime = state.utime;
+  tick_flags_ = 0;
+  if (verdict == TickVerdict::Commanded) {
+    out_.run_id = state.run_id;
+    computeTerms(state);
+    applyModeAndLimits();
+    describe();
+    ++ticks_;
+    answered_ = true;
+  }
+  finishFlags();
+  return verdict;
+}
+
+void Controller::computeTerms(const JointState& state) noexcept {
+  q_ = state.position;
+  qdot_ = state.velocity;
+  target_.at(static_cast<double>(clock_.runMicros()) * 1e-6, out_.target, out_.target_velocity);
+  out_.position_error = out_.target - q_;
+  if (config_.damping == Damping::VelocityError) out_.velocity_error = out_.target_velocity - qdot_;
+  else out_.velocity_error = -qdot_;
+  out_.pd.noalias() = config_.kp * out_.position_error;
+  out_.pd.noalias() += config_.kd * out_.velocity_error;
+
+  const GravityEstimator::Estimate g = gravity_.at(state.utime);
+  const GyroEstimator::Estimate w = gyro_.at(state.utime);
+  BaseMotionState<double> base;
+  base.specific_force = -g.gravity;
+  base.sensor_position = config_.accel.position;
+  base.angular_velocity = w.angular_velocity;
+  base.angular_acceleration = w.angular_acceleration;
+  // The state was checked; a term that still fails (an overflow) is zero, and flagged.
+  const bool terms_ok = (compensation(chain_, workspace_, q_, levelGravity(config_.accel.level_gravity), out_.sg) == Status::Ok) &
+                        (compensation(chain_, workspace_, q_, g.gravity, out_.dg) == Status::Ok) &
+                        (exactCompensation(chain_, workspace_, q_, base, out_.exact) == Status::Ok);
+  out_.gravity = g.gravity;
+  out_.sensor_age = g.age;
+  if (!terms_ok) tick_flags_ |= flag::kTermFailed;
+  if (g.none) tick_flags_ |= flag::kNoSensor;
+  if (g.stale) tick_flags_ |= flag::kSensorStale;
+  if (g.ramping) tick_flags_ |= flag::kGravityRamp;
+  if (!w.valid) tick_flags_ |= flag::kNoGyro;
+}
+
+// The mode's sum, then the limits: each joint clipped to its torque limit; with motor limits,
+// the whole command scaled down until every motor is within its own (scaling keeps the joint
+// limits and the command's direction).
+void Controller::applyModeAndLimits() noexcept {
+  switch (config_.mode) {
+    case Mode::PD: unclipped_ = out_.pd; break;
+    case Mode::PD_SG: unclipped_ = out_.pd + out_.sg; break;
+    case Mode::PD_DG: unclipped_ = out_.pd + out_.dg; break;
+    case Mode::DG: unclipped_ = out_.dg; break;
+    case Mode::SG: unclipped_ = out_.sg; break;
+    case Mode::PD_EXACT: unclipped_ = out_.pd + out_.exact; break;
+  }
+  bool clipped = false;
+  for (Eigen::Index i = 0; i < unclipped_.size(); ++i) {
+    if (!std::isfinite(unclipped_[i])) {  // an overflow in the PD term: nothing justifies any torque
+      unclipped_[i] = 0.0;
+      tick_flags_ |= flag::kTermFailed;
+    }
+    out_.torque[i] = std::clamp(unclipped_[i], -config_.max_torque[i], config_.max_torque[i]);
+    clipped = clipped || out_.torque[i] != unclipped_[i];
+  }
+  if (out_.motor_torque.size() > 0) {
+    out_.motor_torque.noalias() = motor_from_joint_torque_ * out_.torque;
+    if (config_.max_motor_torque.size() > 0) {
+      double scale = 1.0;
+      for (Eigen::Index i = 0; i < out_.motor_torque.size(); ++i)
+        if (std::abs(out_.motor_torque[i]) > config_.max_motor_torque[i])
+          scale = std::min(scale, config_.max_motor_torque[i] / std::abs(out_.motor_torque[i]));
+      if (scale < 1.0) {
+        out_.torque *= scale;
+        out_.motor_torque *= scale;
+        clipped = true;
+      }
+    }
+  }
+  if (clipped) tick_flags_ |= flag::kSaturated;
+}
+
+void Controller::describe() noexcept {
+  out_.tool_position = forwardKinematics(chain_, workspace_, q_) == Status::Ok ? toolPosition(chain_, workspace_)
+                                                                               : Eigen::Vector3d::Constant(std::nan(""));
+  out_.tool_target = target_.toolTarget();
+  if (target_.ikLimited()) tick_flags_ |= flag::kIkLimited;
+}
+
+void Controller::finishFlags() noexcept {
+  out_.flags = tick_flags_ | log_.takeFlags();
+  out_.counters = log_.totals();
+}
+
+void Controller::reportGap(std::int64_t gap_us) noexcept {
+  out_.longest_gap_us = std::max(out_.longest_gap_us, gap_us);
+  tick_flags_ = flag::kPlantGap;
+  finishFlags();
+}
+
+}  // namespace gravcomp::control

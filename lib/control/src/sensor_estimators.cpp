@@ -1,0 +1,106 @@
+#include "gravcomp/control/sensor_estimators.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gravcomp/sensor.hpp"
+
+namespace gravcomp::control {
+namespace {
+// Seconds from `then` to `now` (microsecond stamps), in double so no stamp can overflow.
+double secondsBetween(std::int64_t then, std::int64_t now) noexcept {
+  return (static_cast<double>(now) - static_cast<double>(then)) * 1e-6;
+}
+
+void countIn(RejectionLog* log, Verdict why) noexcept {
+  if (!log) return;
+  switch (why) {
+    case Verdict::NonFinite: log->count(Rejection::NonFinite); break;
+    case Verdict::OutOfRange: log->count(Rejection::OutOfRange); break;
+    case Verdict::BadTime: log->count(Rejection::Time); break;
+    case Verdict::Accepted: break;
+  }
+}
+}  // namespace
+
+
+Verdict GravityEstimator::reject(Verdict why) noexcept {
+  countIn(log_, why);
+  return why;
+}
+
+Verdict GravityEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading) noexcept {
+  if (!reading.allFinite()) return reject(Verdict::NonFinite);
+  if (!plausibleSpecificForce(reading, config_.range)) return reject(Verdict::OutOfRange);
+  bool forgot = false;
+  const bool in_time = handoff_.admit(utime, config_.stale_after, forgot);
+  if (forgot) have_ = false;
+  if (!in_time) return reject(Verdict::BadTime);
+  const Eigen::Vector3d in_base = config_.rotation_base_sensor * reading;
+  if (!have_ || config_.lowpass_hz <= 0.0) {
+    last_.specific_force_base = in_base;
+  } else {
+    const double dt = std::max(0.0, secondsBetween(last_.utime, utime));
+    const double tau = 1.0 / (2.0 * M_PI * config_.lowpass_hz);
+    last_.specific_force_base += (dt / (tau + dt)) * (in_base - last_.specific_force_base);
+  }
+  have_ = true;
+  last_.utime = utime;
+  handoff_.publish(last_);
+  return Verdict::Accepted;
+}
+
+GravityEstimator::Estimate GravityEstimator::at(std::int64_t now_utime) noexcept {
+  Estimate e;
+  const Eigen::Vector3d level = levelGravity(config_.level_gravity);
+  const Snapshot* newest = handoff_.newest(now_utime, config_.stale_after, log_);
+  if (!newest) {
+    e.gravity = level;
+    return e;
+  }
+  e.none = false;
+  e.age = std::max(0.0, secondsBetween(newest->utime, now_utime));
+  e.gravity = -newest->specific_force_base;
+  if (e.age > config_.stale_after) {
+    e.stale = true;
+    const double blend = config_.ramp_time > 0 ? std::min(1.0, (e.age - config_.stale_after) / config_.ramp_time) : 1.0;
+    e.ramping = blend < 1.0;
+    e.gravity = (1.0 - blend) * e.gravity + blend * level;
+  }
+  return e;
+}
+
+Verdict GyroEstimator::reject(Verdict why) noexcept {
+  countIn(log_, why);
+  return why;
+}
+
+Verdict GyroEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading) noexcept {
+  if (!reading.allFinite()) return reject(Verdict::NonFinite);
+  if (!(reading.array().abs() < config_.range).all()) return reject(Verdict::OutOfRange);
+  bool forgot = false;
+  const bool in_time = handoff_.admit(utime, config_.stale_after, forgot);
+  if (forgot) have_ = false;
+  if (!in_time) return reject(Verdict::BadTime);
+  const Eigen::Vector3d in_base = config_.rotation_base_sensor * reading;
+  const double dt = have_ ? secondsBetween(last_.utime, utime) : 0.0;
+  if (have_ && dt > 0 && dt <= config_.stale_after) last_.acceleration = (in_base - last_.rate) / dt;
+  else if (!have_ || dt > 0) last_.acceleration.setZero();  // a repeated stamp keeps the last derivative
+  last_.rate = in_base;
+  last_.utime = utime;
+  have_ = true;
+  handoff_.publish(last_);
+  return Verdict::Accepted;
+}
+
+GyroEstimator::Estimate GyroEstimator::at(std::int64_t now_utime) noexcept {
+  Estimate e;
+  const Snapshot* newest = handoff_.newest(now_utime, config_.stale_after, log_);
+  if (!newest || secondsBetween(newest->utime, now_utime) > config_.stale_after) return e;
+  e.valid = true;
+  e.angular_velocity = newest->rate;
+  e.angular_acceleration = newest->acceleration;
+  return e;
+}
+
+}  // namespace gravcomp::control

@@ -1,0 +1,624 @@
+// The control law against the library's compensation and against its own rules, state by state.
+#include <cmath>
+#include <limits>
+#include <atomic>
+#include <random>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "gravcomp/control.hpp"
+#include "gravcomp/gravcomp.hpp"
+
+namespace {
+using namespace gravcomp::control;
+using DynChain = gravcomp::Chain<double, gravcomp::Dynamic>;
+
+const DynChain& raven() {
+  static const DynChain chain(gravcomp::raven::spec(gravcomp::raven::Arm::Left));
+  return chain;
+}
+
+ControllerConfig config(Mode mode) {
+  ControllerConfig c;
+  c.mode = mode;
+  ravenJointGains(c.kp, c.kd);
+  c.target.home = gravcomp::raven::home();
+  c.max_torque = Eigen::Vector3d::Constant(1e6);  // these tests look at the terms; the limits have their own
+  c.max_state_step = 100.0;                       // and these step through time; the clock has its own
+  return c;
+}
+
+// A joint state of run 0 at rest (or moving at qdot).
+struct State {
+  std::int64_t utime;
+  Eigen::VectorXd q, qdot;
+  std::int64_t run_id = 0;
+  State(std::int64_t t, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero(), std::int64_t run = 0)
+      : utime(t), q(position), qdot(velocity), run_id(run) {}
+  JointState view() const { return JointState{utime, run_id, q, qdot}; }
+};
+TickVerdict tick(Controller& c, const State& s) { return c.tick(s.view()); }
+bool answered(Controller& c, const State& s) { return tick(c, s) == TickVerdict::Commanded; }
+void accel(Controller& c, std::int64_t utime, const Eigen::Vector3d& f) { (void)c.offerAccelerometer(utime, f); }
+void gyro(Controller& c, std::int64_t utime, const Eigen::Vector3d& w) { (void)c.offerGyro(utime, w); }
+bool has(const Controller& c, std::uint32_t bit) { return (c.output().flags & bit) != 0; }
+
+const Eigen::Vector3d kTilted(0.0, 9.81 * std::sin(0.35), 9.81 * std::cos(0.35));  // base tilted 0.35 rad about x
+const Eigen::Vector3d kQ(0.4, 1.4, 0.35);
+
+TEST(Controller, WithoutASensorUsesLevelGravityAndSaysSo) {
+  Controller c(raven(), config(Mode::PD_DG));
+  ASSERT_TRUE(answered(c, State(0, kQ)));
+  EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity()));
+  EXPECT_TRUE(has(c, flag::kNoSensor));
+  EXPECT_EQ(c.output().sensor_age, -1.0);
+  EXPECT_TRUE(c.output().dg.isApprox(c.output().sg, 1e-14));
+}
+
+TEST(Controller, EveryModeComputesEveryTermAndAppliesItsOwn) {
+  gravcomp::Workspace<double, gravcomp::Dynamic> ws(raven());
+  Eigen::VectorXd dg(3), sg(3);
+  ASSERT_EQ(gravcomp::compensation(raven(), ws, Eigen::VectorXd(kQ), Eigen::Vector3d(-kTilted), dg), gravcomp::Status::Ok);
+  ASSERT_EQ(gravcomp::compensation(raven(), ws, Eigen::VectorXd(kQ), gravcomp::levelGravity(), sg), gravcomp::Status::Ok);
+  Eigen::MatrixXd kp, kd;
+  ravenJointGains(kp, kd);
+  for (Mode mode : {Mode::PD, Mode::PD_SG, Mode::PD_DG, Mode::DG, Mode::SG, Mode::PD_EXACT}) {
+    SCOPED_TRACE(modeName(mode));
+    Controller c(raven(), config(mode));
+    accel(c, 0, kTilted);
+    ASSERT_TRUE(answered(c, State(1000, kQ, Eigen::Vector3d(0.1, -0.2, 0.01))));
+    const Output& out = c.output();
+    EXPECT_TRUE(out.dg.isApprox(dg, 1e-12));
+    EXPECT_TRUE(out.sg.isApprox(sg, 1e-12));
+    EXPECT_TRUE(out.exact.isApprox(dg, 1e-12));  // no gyro: no rotation
+    // PD: Kp (home - q) + Kd (0 - qdot), a held target having no velocity.
+    const Eigen::Vector3d pd = kp * (gravcomp::raven::home() - kQ) - kd * Eigen::Vector3d(0.1, -0.2, 0.01);
+    EXPECT_TRUE(out.pd.isApprox(pd, 1e-12));
+    const Eigen::Vector3d expected = mode == Mode::PD ? pd : mode == Mode::PD_SG ? Eigen::Vector3d(pd + sg)
+                                   : mode == Mode::DG ? Eigen::Vector3d(dg) : mode == Mode::SG ? Eigen::Vector3d(sg) : Eigen::Vector3d(pd + dg);
+    EXPECT_TRUE(out.torque.isApprox(expected, 1e-12));
+    EXPECT_EQ(out.state_utime, 1000);
+  }
+}
+
+TEST(Controller, ModesAreNamedAndParsed) {
+  for (Mode mode : {Mode::PD, Mode::PD_SG, Mode::PD_DG, Mode::DG, Mode::SG, Mode::PD_EXACT}) {
+    Mode parsed = Mode::PD_DG;
+    EXPECT_TRUE(parseMode(modeName(mode), parsed));
+    EXPECT_EQ(parsed, mode);
+  }
+  Mode untouched = Mode::SG;
+  EXPECT_FALSE(parseMode("pd+", untouched));
+  EXPECT_FALSE(parseMode("", untouched));
+  EXPECT_EQ(untouched, Mode::SG);
+}
+
+// The RAVEN software damps the velocity error (mpos_PD_control: mvel_d - mvel); absolute damping
+// is there for those who want the textbook law.
+TEST(Controller, DampingActsOnTheVelocityErrorUnlessAbsoluteIsAsked) {
+  ControllerConfig cfg = config(Mode::PD);
+  cfg.target.kind = TargetConfig::Kind::JointSine;
+  cfg.target.sine_amplitude = Eigen::Vector3d(0.1, 0.05, 0.01);
+  cfg.target.period = 2.0;
+  Eigen::MatrixXd kp, kd;
+  ravenJointGains(kp, kd);
+  for (Damping damping : {Damping::VelocityError, Damping::AbsoluteVelocity}) {
+    cfg.damping = damping;
+    Controller c(raven(), cfg);
+    ASSERT_TRUE(answered(c, State(0, gravcomp::raven::home())));
+    const Eigen::Vector3d qdot(0.2, 0.1, 0.0);
+    ASSERT_TRUE(answered(c, State(100000, gravcomp::raven::home(), qdot)));
+    const double w = 2 * M_PI / 2.0;
+    const Eigen::Vector3d qd_dot = Eigen::Vector3d(0.1, 0.05, 0.01) * w * std::cos(w * 0.1);
+    EXPECT_TRUE(c.output().target_velocity.isApprox(qd_dot, 1e-12));
+    const Eigen::Vector3d e = c.output().target - gravcomp::raven::home();
+    const Eigen::Vector3d expected = damping == Damping::VelocityError ? Eigen::Vector3d(kp * e + kd * (qd_dot - qdot))
+                                                                       : Eigen::Vector3d(kp * e - kd * qdot);
+    EXPECT_TRUE(c.output().pd.isApprox(expected, 1e-12));
+  }
+}
+
+TEST(Controller, TargetVelocitiesAreTheDerivativesOfTheTargets) {
+  // For every target kind the reported velocity matches a central difference of the positions.
+  for (auto kind : {TargetConfig::Kind::JointSine, TargetConfig::Kind::JointWaypoints, TargetConfig::Kind::Cartesian}) {
+    TargetConfig t;
+    t.home = gravcomp::raven::home();
+    t.kind = kind;
+    t.sine_amplitude = Eigen::Vector3d(0.1, 0.05, 0.01);
+    t.waypoints = {Eigen::Vector4d(0, 0.5, 1.5, 0.4), Eigen::Vector4d(2, 0.6, 1.4, 0.42), Eigen::Vector4d(3, 0.5, 1.5, 0.4)};
+    TargetGenerator g(raven(), t);
+    Eigen::VectorXd q0(3), q1(3), q(3), v(3), ignored(3);
+    for (double time : {0.3, 1.1, 2.5, 9.3, 17.7}) {
+      SCOPED_TRACE(time);
+      const double h = 1e-4;
+      // The Cartesian target's IK needs a few ticks to converge: run up to the point first.
+      for (double s = time - 0.05; s < time - h; s += 0.001) g.at(s, ignored, ignored);
+      g.at(time - h, q0, ignored);
+      g.at(time, q, v);
+      g.at(time + h, q1, ignored);
+      const Eigen::VectorXd difference = (q1 - q0) / (2 * h);
+      EXPECT_LT((v - difference).norm(), 2e-3 * std::max(1.0, difference.norm())) << v.transpose() << " vs " << difference.transpose();
+    }
+  }
+}
+
+TEST(Controller, StaleReadingHoldsThenRampsToLevel) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.accel.stale_after = 0.1;
+  cfg.accel.ramp_time = 1.0;
+  Controller c(raven(), cfg);
+  accel(c, 0, kTilted);
+  ASSERT_TRUE(answered(c, State(50000, kQ)));  // 50 ms old: fresh
+  EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
+  EXPECT_FALSE(has(c, flag::kSensorStale | flag::kGravityRamp));
+  EXPECT_NEAR(c.output().sensor_age, 0.05, 1e-12);
+  ASSERT_TRUE(answered(c, State(600000, kQ)));  // 0.6 s: half way down the ramp
+  EXPECT_TRUE(has(c, flag::kSensorStale));
+  EXPECT_TRUE(has(c, flag::kGravityRamp));
+  EXPECT_TRUE(c.output().gravity.isApprox(0.5 * (-kTilted) + 0.5 * gravcomp::levelGravity(), 1e-12));
+  ASSERT_TRUE(answered(c, State(2000000, kQ)));  // past the ramp: level
+  EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity(), 1e-14));
+  EXPECT_TRUE(has(c, flag::kSensorStale));
+  EXPECT_FALSE(has(c, flag::kGravityRamp));
+  accel(c, 2000000, kTilted);  // a fresh reading brings it back
+  ASSERT_TRUE(answered(c, State(2001000, kQ)));
+  EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
+  EXPECT_FALSE(has(c, flag::kSensorStale));
+}
+
+TEST(Controller, BadReadingsAreRejectedCountedAndNeverApplied) {
+  Controller c(raven(), config(Mode::PD_DG));
+  EXPECT_EQ(c.offerAccelerometer(0, kTilted), Verdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(1000, Eigen::Vector3d(std::nan(""), 0, 9.81)), Verdict::NonFinite);
+  EXPECT_EQ(c.offerAccelerometer(2000, Eigen::Vector3d(0, 0, std::numeric_limits<double>::infinity())), Verdict::NonFinite);
+  EXPECT_EQ(c.offerAccelerometer(3000, Eigen::Vector3d(0, 25.0, 9.81)), Verdict::OutOfRange);  // beyond the +-2 g range
+  EXPECT_EQ(c.offerAccelerometer(3500, Eigen::Vector3d(0, 1e300, 9.81)), Verdict::OutOfRange);
+  EXPECT_EQ(c.offerGyro(3500, Eigen::Vector3d(1e300, 0, 0)), Verdict::OutOfRange);
+  ASSERT_TRUE(answered(c, State(4000, kQ)));
+  EXPECT_EQ(c.output().counters.rejected_nan, 2);
+  EXPECT_EQ(c.output().counters.rejected_range, 3);
+  EXPECT_TRUE(has(c, flag::kRejectedNan));
+  EXPECT_TRUE(has(c, flag::kRejectedRange));
+  EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));  // the last good reading
+  EXPECT_NEAR(c.output().sensor_age, 0.004, 1e-12);
+  ASSERT_TRUE(answered(c, State(5000, kQ)));
+  EXPECT_FALSE(has(c, flag::kRejectedNan | flag::kRejectedRange));  // flags are per tick
+  EXPECT_EQ(c.output().counters.rejected_nan, 2);                   // counters are not
+  EXPECT_TRUE(c.output().torque.allFinite());
+}
+
+// The table's third row: a burst of NaN readings between two ticks counts every one, and so do
+// undecodable messages; counted on the receiving thread, before any hand-off.
+TEST(Controller, EveryRejectedReadingOfABurstIsCountedFromTheReceivingThread) {
+  Controller c(raven(), config(Mode::PD_DG));
+  ASSERT_TRUE(answered(c, State(1000, kQ)));
+  std::thread receiver([&] {
+    for (int k = 0; k < 30; ++k) accel(c, 1000 + k, Eigen::Vector3d(std::nan(""), 0, 9.8));
+    for (int k = 0; k < 4; ++k) gyro(c, 1000 + k, Eigen::Vector3d(0, std::nan(""), 0));
+    for (int k = 0; k < 5; ++k) c.countUndecodable();
+  });
+  receiver.join();
+  ASSERT_TRUE(answered(c, State(2000, kQ)));
+  EXPECT_EQ(c.output().counters.rejected_nan, 34);
+  EXPECT_EQ(c.output().counters.rejected_size, 5);
+  EXPECT_TRUE(has(c, flag::kRejectedNan | flag::kRejectedSize));
+}
+
+TEST(Controller, ReadingsArriveFromAnotherThreadWhileTheControlThreadTicks) {
+  // One thread offers a steady tilted reading and a gyro rate, the other ticks: every tick sees
+  // a whole reading (the tilted gravity or, before the first, level), never a torn or mixed one.
+  Controller c(raven(), config(Mode::PD_DG));
+  std::atomic<bool> done{false};
+  std::atomic<std::int64_t> now{0};
+  std::thread receiver([&] {
+    while (!done) {
+      accel(c, now.load(), kTilted);
+      gyro(c, now.load(), Eigen::Vector3d(0.1, 0.2, 0.3));
+    }
+  });
+  int tilted = 0;
+  for (std::int64_t k = 1; tilted < 2000 && k < 100000000; ++k) {
+    now = k * 10;
+    ASSERT_TRUE(answered(c, State(k * 10, kQ)));
+    const bool level = c.output().gravity.isApprox(gravcomp::levelGravity(), 1e-14);
+    const bool tilt = c.output().gravity.isApprox(-kTilted, 1e-14);
+    ASSERT_TRUE(level || tilt) << c.output().gravity.transpose();
+    tilted += tilt;
+  }
+  done = true;
+  receiver.join();
+  EXPECT_EQ(tilted, 2000);
+  EXPECT_EQ(c.output().counters.rejected_time, 0);
+}
+
+TEST(Controller, WrongJointCountOrNonFiniteStateIsRejected) {
+  Controller c(raven(), config(Mode::PD_DG));
+  const Eigen::Vector2d two(0.1, 0.2);
+  EXPECT_EQ(c.tick(JointState{0, 0, two, two}), TickVerdict::RejectedSize);
+  EXPECT_EQ(c.output().counters.rejected_size, 1);
+  EXPECT_TRUE(has(c, flag::kRejectedSize));
+  EXPECT_EQ(c.lastRejectedJointCount(), 2);
+  EXPECT_EQ(tick(c, State(0, kQ, Eigen::Vector3d(0, std::nan(""), 0))), TickVerdict::RejectedNonFinite);
+  EXPECT_EQ(c.output().counters.rejected_size, 1);
+  EXPECT_EQ(c.output().counters.rejected_nan, 1);
+  EXPECT_TRUE(has(c, flag::kRejectedNan));
+  c.countUndecodable();
+  ASSERT_TRUE(answered(c, State(1000, kQ)));
+  EXPECT_EQ(c.output().counters.rejected_size, 2);
+  EXPECT_TRUE(has(c, flag::kRejectedSize));
+}
+
+TEST(Controller, ReadingsStampedAheadOfTheStatesAreRejected) {
+  // A reading from the future could never go stale: it is refused, counted and flagged.
+  Controller c(raven(), config(Mode::PD_DG));
+  ASSERT_TRUE(answered(c, State(1000000, kQ)));
+  EXPECT_EQ(c.offerAccelerometer(100000000000LL, kTilted), Verdict::BadTime);
+  EXPECT_EQ(c.offerGyro(100000000000LL, Eigen::Vector3d(0.1, 0, 0)), Verdict::BadTime);
+  ASSERT_TRUE(answered(c, State(1001000, kQ)));
+  EXPECT_EQ(c.output().counters.rejected_time, 2);
+  EXPECT_TRUE(has(c, flag::kRejectedTime));
+  EXPECT_TRUE(has(c, flag::kNoSensor));
+  EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity()));
+}
+
+TEST(Controller, AReadingFromTheFutureBeforeAnyStateIsDroppedNotHeldForEver) {
+  // Before the first state nothing says what time it is; a reading stamped 2^62 is accepted, but
+  // the first state shows it cannot be right: it is dropped and counted, and later readings work.
+  Controller c(raven(), config(Mode::PD_DG));
+  EXPECT_EQ(c.offerAccelerometer(std::int64_t{1} << 62, kTilted), Verdict::Accepted);
+  ASSERT_TRUE(answered(c, State(1000, kQ)));
+  EXPECT_TRUE(has(c, flag::kNoSensor));
+  EXPECT_EQ(c.output().counters.rejected_time, 1);
+  EXPECT_EQ(c.offerAccelerometer(1500, Eigen::Vector3d(0, 0, 9.81)), Verdict::Accepted);
+  ASSERT_TRUE(answered(c, State(2000, kQ)));
+  EXPECT_FALSE(has(c, flag::kNoSensor));
+}
+
+TEST(Controller, AReadingOlderThanTheLastAcceptedIsRejected) {
+  Controller c(raven(), config(Mode::PD_DG));
+  EXPECT_EQ(c.offerAccelerometer(5000, kTilted), Verdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(4000, Eigen::Vector3d(0, 0, 9.81)), Verdict::BadTime) << "late or replayed";
+  EXPECT_EQ(c.offerGyro(5000, Eigen::Vector3d(0.1, 0, 0)), Verdict::Accepted);
+  EXPECT_EQ(c.offerGyro(100, Eigen::Vector3d(5, 0, 0)), Verdict::BadTime);
+  ASSERT_TRUE(answered(c, State(6000, kQ)));
+  EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
+  EXPECT_EQ(c.output().counters.rejected_time, 2);
+}
+
+TEST(Controller, APlantRestartForgetsTheOldReadings) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.confirm_states = 3;
+  Controller c(raven(), cfg);
+  accel(c, 5000000, kTilted);
+  ASSERT_TRUE(answered(c, State(5000000, kQ)));
+  EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
+  // A new run id: the plant started again. Three states in a row confirm it.
+  EXPECT_EQ(tick(c, State(0, kQ, Eigen::Vector3d::Zero(), 7)), TickVerdict::Unconfirmed);
+  EXPECT_EQ(tick(c, State(1000, kQ, Eigen::Vector3d::Zero(), 7)), TickVerdict::Unconfirmed);
+  ASSERT_TRUE(answered(c, State(2000, kQ, Eigen::Vector3d::Zero(), 7)));
+  EXPECT_EQ(c.output().run_id, 7) << "commands carry the run id of the state they answer";
+  EXPECT_TRUE(has(c, flag::kNoSensor));
+  EXPECT_EQ(c.output().counters.rejected_time, 0) << "a confirmed restart rejects nothing";
+  accel(c, 2500, Eigen::Vector3d(0, 0, 9.81));
+  ASSERT_TRUE(answered(c, State(3000, kQ, Eigen::Vector3d::Zero(), 7)));
+  EXPECT_FALSE(has(c, flag::kNoSensor));
+  EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity(), 1e-14));
+}
+
+TEST(Controller, LowPassFilterFollowsAFirstOrderLag) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.accel.lowpass_hz = 5.0;
+  Controller c(raven(), cfg);
+  const double tau = 1.0 / (2 * M_PI * 5.0), dt = 0.01;
+  Eigen::Vector3d expected = Eigen::Vector3d(0, 0, 9.81);
+  accel(c, 0, expected);
+  for (int k = 1; k <= 20; ++k) {
+    accel(c, k * 10000, kTilted);
+    expected += dt / (tau + dt) * (kTilted - expected);
+    ASSERT_TRUE(answered(c, State(k * 10000, kQ)));
+    EXPECT_TRUE(c.output().gravity.isApprox(-expected, 1e-12)) << k;
+  }
+  EXPECT_GT((c.output().gravity + kTilted).norm(), 1e-4);                   // still lagging after 0.2 s (about 6 tau)...
+  EXPECT_LT((c.output().gravity + kTilted).norm(), 0.05 * kTilted.norm());  // ...but nearly there
+}
+
+TEST(Controller, ExactModeUsesTheGyroRateAndItsDerivative) {
+  ControllerConfig cfg = config(Mode::PD_EXACT);
+  cfg.accel.position = Eigen::Vector3d(0.1, 0.0, -0.05);
+  Controller c(raven(), cfg);
+  accel(c, 0, kTilted);
+  gyro(c, 0, Eigen::Vector3d(0.5, 0, 0));
+  gyro(c, 10000, Eigen::Vector3d(0.6, 0, 0));
+  ASSERT_TRUE(answered(c, State(10000, kQ)));
+  EXPECT_FALSE(has(c, flag::kNoGyro));
+  gravcomp::BaseMotionState<double> base;
+  base.specific_force = kTilted;
+  base.sensor_position = cfg.accel.position;
+  base.angular_velocity = Eigen::Vector3d(0.6, 0, 0);
+  base.angular_acceleration = Eigen::Vector3d(10.0, 0, 0);  // (0.6 - 0.5) / 0.01 s
+  gravcomp::Workspace<double, gravcomp::Dynamic> ws(raven());
+  Eigen::VectorXd exact(3);
+  EXPECT_EQ(gravcomp::exactCompensation(raven(), ws, Eigen::VectorXd(kQ), base, exact), gravcomp::Status::Ok);
+  EXPECT_TRUE(c.output().exact.isApprox(exact, 1e-12));
+  EXPECT_TRUE(c.output().torque.isApprox(c.output().pd + exact, 1e-12));
+}
+
+TEST(Controller, RavenGainsMatchTheSoftwareInJointSpace) {
+  Eigen::MatrixXd kp, kd;
+  ravenJointGains(kp, kd);
+  // docs/design.md §3: about 454 N m/rad, 361 N m/rad, 57 000 N/m from the diagonal ratios alone; the
+  // cable coupling adds a few per cent to the shoulder (elbow and insertion cables cross it).
+  EXPECT_NEAR(kp(1, 1), 361.0 * (1 + 0.008077387 * 0.008077387 * 0.15 * 2158.6 * 2158.6 / (0.3 * 121.5 * 121.5)), 5.0);
+  EXPECT_NEAR(kp(2, 2), 57000.0, 600.0);
+  EXPECT_GT(kp(0, 0), 454.0);
+  EXPECT_LT(kp(0, 0), 454.0 * 1.05);
+  EXPECT_GT(kp(0, 1), 0.0);  // the cable coupling couples the joints
+}
+
+TEST(Controller, CartesianTargetFollowsTheThesisPathWithinTheLimits) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.target.kind = TargetConfig::Kind::Cartesian;
+  Controller c(raven(), cfg);
+  const double amplitude = c.target().usedAmplitude();
+  EXPECT_GT(amplitude, 0.0);
+  EXPECT_LE(amplitude, 0.078);
+  const double leg = 2 * 4.0;  // two cycles of 4 s per axis
+  gravcomp::Workspace<double, gravcomp::Dynamic> home_ws(raven());
+  ASSERT_EQ(gravcomp::forwardKinematics(raven(), home_ws, Eigen::VectorXd(gravcomp::raven::home())), gravcomp::Status::Ok);
+  const Eigen::Vector3d home_tool = gravcomp::toolPosition(raven(), home_ws);
+  const double first = 1.0;  // the trajectory's clock starts at the first joint state
+  for (double t : {first, first + 1.0, first + leg + 1.0, first + 2 * leg + 3.0}) {
+    ASSERT_TRUE(answered(c, State(static_cast<std::int64_t>(t * 1e6), gravcomp::raven::home())));
+    const double trajectory_time = t - first;
+    const int axis = static_cast<int>(trajectory_time / leg);
+    const Eigen::Vector3d q_target = c.output().target;
+    gravcomp::Workspace<double, gravcomp::Dynamic> ws(raven());
+    EXPECT_EQ(gravcomp::forwardKinematics(raven(), ws, Eigen::VectorXd(q_target)), gravcomp::Status::Ok);
+    const Eigen::Vector3d reached = gravcomp::toolPosition(raven(), ws);
+    const Eigen::Vector3d wanted = c.output().tool_target;
+    EXPECT_LT((reached - wanted).norm(), 2e-3) << t;  // IK tracks within a few iterations a tick
+    // Each leg moves the tool target sinusoidally along one base axis: x, then y, then z.
+    const double phase = 2.0 * M_PI * (trajectory_time - axis * leg) / 4.0;
+    const Eigen::Vector3d expected = amplitude * std::sin(phase) * Eigen::Vector3d::Unit(axis);
+    EXPECT_LT((wanted - home_tool - expected).norm(), 1e-12) << "t = " << t << ": " << (wanted - home_tool).transpose();
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_GE(q_target[i], raven().lowerLimits()[i]);
+      EXPECT_LE(q_target[i], raven().upperLimits()[i]);
+    }
+  }
+}
+
+TEST(Controller, GapReportIsFlaggedAndRemembered) {
+  Controller c(raven(), config(Mode::PD_DG));
+  c.reportGap(250000);
+  EXPECT_TRUE(has(c, flag::kPlantGap));
+  EXPECT_EQ(c.output().longest_gap_us, 250000);
+  c.reportGap(100000);
+  EXPECT_EQ(c.output().longest_gap_us, 250000);
+}
+
+TEST(Controller, BadConfigurationsAreRefusedAtConstruction) {
+  const auto refused = [](auto change) {
+    ControllerConfig cfg = config(Mode::PD_DG);
+    change(cfg);
+    try {
+      Controller c(raven(), cfg);
+    } catch (const ConfigError&) {
+      return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.kp.resize(2, 2); }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.kd(0, 0) = std::nan(""); }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.max_torque[1] = 0; }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.max_velocity = Eigen::Vector3d(1, -1, 1); }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.limit_margin_m = -0.1; }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.max_state_step = 0; }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.confirm_states = 0; }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.accel.stale_after = std::nan(""); }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.transmission = Eigen::Matrix3d::Zero(); }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.max_motor_torque = Eigen::Vector3d::Ones(); }));  // no transmission
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.target.home = Eigen::Vector2d::Zero(); }));
+  EXPECT_FALSE(refused([](ControllerConfig&) {}));
+}
+}  // namespace
+
+namespace {
+// Bounded by what the robot can do: the limits default to the arm's own, commands are clipped to
+// them, and joint states no real arm could be in are rejected and counted, with no command.
+TEST(Controller, TorqueLimitsDefaultToTheArmsOwn) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.max_torque.resize(0);
+  Controller c(raven(), cfg);
+  // Far from home: PD asks for far more than the RAVEN's 24 N m, 21 N m and 380 N.
+  ASSERT_TRUE(answered(c, State(1000, Eigen::Vector3d(0.1, 1.0, 0.25))));
+  EXPECT_TRUE(has(c, flag::kSaturated));
+  const Eigen::Vector3d limits = raven().effortLimits();
+  for (int i = 0; i < 3; ++i) EXPECT_LE(std::abs(c.output().torque[i]), limits[i]) << i;
+  EXPECT_EQ(std::abs(c.output().torque[0]), 24.0);
+  EXPECT_TRUE(c.config().max_torque.isApprox(limits));
+}
+
+TEST(Controller, AnArmWithoutEffortLimitsNeedsThemGiven) {
+  gravcomp::ChainSpec spec = gravcomp::raven::spec(gravcomp::raven::Arm::Left);
+  spec.joints[1].effort = std::numeric_limits<double>::infinity();
+  const gravcomp::Chain<double, gravcomp::Dynamic> unbounded(spec);
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.max_torque.resize(0);
+  EXPECT_THROW(Controller(unbounded, cfg), ConfigError);
+}
+
+TEST(Controller, MotorTorquesGoThroughTheTransmissionAndTheirLimits) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.max_torque.resize(0);
+  cfg.transmission = gravcomp::raven::motorTransmission();
+  Controller free_motors(raven(), cfg);
+  ASSERT_TRUE(answered(free_motors, State(1000, kQ)));
+  const Eigen::Vector3d joint = free_motors.output().torque, motor = free_motors.output().motor_torque;
+  // Virtual work: tau_joint = T^T tau_motor.
+  EXPECT_TRUE((cfg.transmission.transpose() * motor).isApprox(joint, 1e-12));
+  // Motor limits at half of what this command needs: the whole command scales down to fit.
+  cfg.max_motor_torque = 0.5 * motor.cwiseAbs().cwiseMax(1e-9);
+  Controller limited(raven(), cfg);
+  ASSERT_TRUE(answered(limited, State(1000, kQ)));
+  EXPECT_TRUE(has(limited, flag::kSaturated));
+  EXPECT_TRUE((limited.output().motor_torque.cwiseAbs().array() <= cfg.max_motor_torque.array() * (1 + 1e-12)).all());
+  EXPECT_TRUE((cfg.transmission.transpose() * limited.output().motor_torque).isApprox(limited.output().torque, 1e-12));
+  EXPECT_TRUE(limited.output().torque.isApprox(0.5 * joint, 1e-12)) << "scaled, direction kept";
+}
+
+// The table's first row: a finite but absurd position is rejected, counted and not answered; and
+// whatever the gains and the state, no command exceeds the limits.
+TEST(Controller, StatesNoArmCouldBeInAreRejectedAndCounted) {
+  Controller c(raven(), config(Mode::PD_DG));
+  ASSERT_TRUE(answered(c, State(1000, gravcomp::raven::home())));
+  const Eigen::VectorXd before = c.output().torque;
+  const auto rejected = [&](const State& s) {
+    return tick(c, s) == TickVerdict::RejectedLimits && has(c, flag::kRejectedLimits) && c.output().torque == before;
+  };
+  EXPECT_TRUE(rejected(State(2000, Eigen::Vector3d(1e300, 1.5, 0.4)))) << "a finite but absurd position";
+  EXPECT_TRUE(rejected(State(3000, Eigen::Vector3d(0.5, 1.5, 0.56 + 0.03)))) << "insertion 3 cm past its limit";
+  EXPECT_TRUE(rejected(State(4000, gravcomp::raven::home(), Eigen::Vector3d(13.0, 0, 0))))
+      << "faster than the bound (the shoulder's limit is 6 rad/s: twice that is the default bound)";
+  EXPECT_TRUE(rejected(State(4000, gravcomp::raven::home(), Eigen::Vector3d(0, -1e200, 0))));
+  EXPECT_EQ(c.output().counters.rejected_limits, 4);
+  // Within the margin (0.2 rad, 2 cm) and the bound: answered.
+  ASSERT_TRUE(answered(c, State(5000, Eigen::Vector3d(-0.15, 1.5, 0.575), Eigen::Vector3d(11.0, 0, 0))));
+  EXPECT_EQ(c.output().counters.rejected_limits, 4);
+}
+
+TEST(Controller, NoCommandEverExceedsTheLimits) {
+  // Absurd gains, every mode, states anywhere in the accepted region, sensors anywhere in range.
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.max_torque.resize(0);
+  cfg.kp = Eigen::Matrix3d::Constant(1e300);
+  cfg.kd = Eigen::Matrix3d::Constant(-1e300);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (Mode mode : {Mode::PD, Mode::PD_SG, Mode::PD_DG, Mode::DG, Mode::SG, Mode::PD_EXACT}) {
+    cfg.mode = mode;
+    Controller c(raven(), cfg);
+    for (int k = 0; k < 200; ++k) {
+      Eigen::Vector3d q, qdot, f, w;
+      for (int i = 0; i < 3; ++i) {
+        const double lo = raven().lowerLimits()[i] - 0.01, hi = raven().upperLimits()[i] + 0.01;
+        q[i] = lo + (hi - lo) * unit(rng);
+        qdot[i] = (2 * unit(rng) - 1) * c.config().max_velocity[i];
+        f[i] = (2 * unit(rng) - 1) * 19.0;
+        w[i] = (2 * unit(rng) - 1) * 30.0;
+      }
+      accel(c, 1000 * k, f);
+      gyro(c, 1000 * k, w);
+      ASSERT_TRUE(answered(c, State(1000 * k + 1, q, qdot)));
+      ASSERT_TRUE(c.output().torque.allFinite());
+      ASSERT_TRUE((c.output().torque.cwiseAbs().array() <= c.config().max_torque.array()).all()) << c.output().torque.transpose();
+    }
+  }
+}
+}  // namespace
+
+namespace {
+// The table's second row. Within one run the clock only goes forward: a state from the past is
+// rejected and counted, and nothing resets (a replayed log on the live hub must not restart the
+// controller); the target never jumps.
+TEST(Controller, AStateFromThePastOfTheSameRunIsRejected) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.max_state_step = 0.25;
+  cfg.target.kind = TargetConfig::Kind::Cartesian;
+  Controller c(raven(), cfg);
+  std::int64_t t = 1000000;
+  for (; t <= 2000000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home()))) << t;
+  t -= 1000;
+  accel(c, t - 5000, kTilted);
+  ASSERT_TRUE(answered(c, State(t + 1000, gravcomp::raven::home())));
+  const Eigen::Vector3d target_before = c.output().target, torque_before = c.output().torque;
+  EXPECT_EQ(tick(c, State(t + 1000 - 1000000, gravcomp::raven::home())), TickVerdict::RejectedTime) << "1 s in the past";
+  EXPECT_TRUE(has(c, flag::kRejectedTime));
+  EXPECT_EQ(c.output().counters.rejected_time, 1);
+  EXPECT_EQ(c.output().torque, torque_before) << "no command for it";
+  // The next state goes on where the run was: the same gravity estimate, no jump of the target.
+  ASSERT_TRUE(answered(c, State(t + 2000, gravcomp::raven::home())));
+  EXPECT_FALSE(has(c, flag::kNoSensor));
+  EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
+  EXPECT_LT((c.output().target - target_before).norm(), 1e-3) << "the target moves 1 ms along its path, not back";
+}
+
+TEST(Controller, OneStateFromTheFarFutureChangesNothing) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.max_state_step = 0.25;
+  cfg.target.kind = TargetConfig::Kind::JointSine;
+  cfg.target.sine_amplitude = Eigen::Vector3d(0.1, 0.1, 0.01);
+  Controller c(raven(), cfg);
+  for (std::int64_t t = 0; t <= 100000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home())));
+  const Eigen::Vector3d target_before = c.output().target;
+  EXPECT_EQ(tick(c, State(std::int64_t{1} << 62, gravcomp::raven::home())), TickVerdict::Unconfirmed);
+  EXPECT_EQ(tick(c, State(INT64_MAX, gravcomp::raven::home())), TickVerdict::Unconfirmed);
+  // The live stream goes on, answered, and the forged candidates are discarded and counted.
+  ASSERT_TRUE(answered(c, State(101000, gravcomp::raven::home())));
+  EXPECT_EQ(c.output().counters.rejected_time, 2);
+  EXPECT_LT((c.output().target - target_before).norm(), 2e-3);
+}
+
+TEST(Controller, AReplayedOldRunInterleavedWithTheLiveOneNeverTakesOver) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.max_state_step = 0.25;
+  Controller c(raven(), cfg);
+  accel(c, 0, kTilted);
+  int answered_live = 0;
+  for (int k = 0; k < 100; ++k) {
+    answered_live += answered(c, State(1000 * k, gravcomp::raven::home(), Eigen::Vector3d::Zero(), 11));
+    EXPECT_NE(tick(c, State(5000000 + 1000 * k, Eigen::Vector3d(0.3, 1.2, 0.4), Eigen::Vector3d::Zero(), 99)), TickVerdict::Commanded);
+    accel(c, 1000 * k + 500, kTilted);
+  }
+  EXPECT_EQ(answered_live, 100);
+  EXPECT_EQ(c.output().run_id, 11);
+  EXPECT_FALSE(has(c, flag::kNoSensor)) << "the estimators were never reset";
+  EXPECT_EQ(c.output().counters.rejected_time, 99) << "each interrupted candidate is counted (the last is still pending)";
+}
+
+TEST(Controller, ARobotThatPausedIsFollowedAfterItsStatesConfirmTheJump) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.max_state_step = 0.25;
+  cfg.confirm_states = 3;
+  Controller c(raven(), cfg);
+  ASSERT_TRUE(answered(c, State(1000, kQ)));
+  EXPECT_EQ(tick(c, State(5001000, kQ)), TickVerdict::Unconfirmed);
+  EXPECT_EQ(tick(c, State(5002000, kQ)), TickVerdict::Unconfirmed);
+  ASSERT_TRUE(answered(c, State(5003000, kQ)));
+  ASSERT_TRUE(answered(c, State(5004000, kQ)));
+  EXPECT_EQ(c.output().counters.rejected_time, 0);
+}
+
+TEST(Controller, ARepeatedStateGetsTheSameAnswer) {
+  Controller c(raven(), config(Mode::PD_DG));
+  accel(c, 0, kTilted);
+  ASSERT_TRUE(answered(c, State(1000, kQ)));
+  const Eigen::VectorXd first = c.output().torque;
+  accel(c, 1500, Eigen::Vector3d(0, 0, 9.81));
+  EXPECT_EQ(tick(c, State(1000, kQ)), TickVerdict::Repeated);
+  EXPECT_EQ(c.output().torque, first);
+  EXPECT_TRUE(commands(TickVerdict::Repeated));
+  EXPECT_FALSE(commands(TickVerdict::Unconfirmed));
+}
+}  // namespace
+
+namespace {
+// screen(): the checks a receiving thread makes before its hand-off, so that a burst of bad
+// states counts every one even though the hand-off keeps only the newest.
+TEST(Controller, ScreeningOnTheReceivingThreadCountsEveryBadStateOfABurst) {
+  Controller c(raven(), config(Mode::PD_DG));
+  ASSERT_TRUE(answered(c, State(5000, kQ)));
+  std::thread receiver([&] {
+    for (int k = 0; k < 30; ++k) EXPECT_EQ(c.screen(State(6000 + k, Eigen::Vector3d(1e300, 1.5, 0.4)).view()), TickVerdict::RejectedLimits);
+    for (int k = 0; k < 7; ++k) EXPECT_EQ(c.screen(State(4000 - k, kQ).view()), TickVerdict::RejectedTime);
+    EXPECT_EQ(c.screen(State(4000, kQ, Eigen::Vector3d::Zero(), 9).view()), TickVerdict::Commanded) << "another run: tick() judges it";
+    EXPECT_EQ(c.screen(State(7000, kQ).view()), TickVerdict::Commanded);
+  });
+  receiver.join();
+  ASSERT_TRUE(answered(c, State(7000, kQ)));
+  EXPECT_EQ(c.output().counters.rejected_limits, 30);
+  EXPECT_EQ(c.output().counters.rejected_time, 7);
+  EXPECT_TRUE(has(c, flag::kRejectedLimits | flag::kRejectedTime));
+}
+}  // namespace
