@@ -11,6 +11,9 @@ target_link_libraries(hold_raven PRIVATE gravcomp::gravcomp)
 if(TARGET gravcomp::urdf)                           # installed when urdfdom was there
   add_executable(hold_urdf hold_urdf.cpp)           # plus the URDF loader
   target_link_libraries(hold_urdf PRIVATE gravcomp::urdf)
+  # The control law is all gravcomp::control (Eigen only); the loader just reads the arm's URDF.
+  add_executable(control_loop control_loop.cpp)
+  target_link_libraries(control_loop PRIVATE gravcomp::control gravcomp::urdf)
 endif()
 
 if(TARGET gravcomp::simbody)                        # installed when Simbody was there

@@ -18,3 +18,11 @@ add_test(NAME packaging.core_header_is_eigen_only
     -DINCLUDES=${PROJECT_SOURCE_DIR}/lib/core/include|${EIGEN_INCLUDES}
     -DHEADER=gravcomp/gravcomp.hpp
     -P ${CMAKE_CURRENT_SOURCE_DIR}/header_dependencies.cmake)
+
+# So does the control law's: another robot links it without any messaging library.
+add_test(NAME packaging.control_header_is_eigen_only
+  COMMAND ${CMAKE_COMMAND}
+    -DCXX=${CMAKE_CXX_COMPILER}
+    -DINCLUDES=${PROJECT_SOURCE_DIR}/lib/core/include|${PROJECT_SOURCE_DIR}/lib/control/include|${EIGEN_INCLUDES}
+    -DHEADER=gravcomp/control.hpp
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/header_dependencies.cmake)

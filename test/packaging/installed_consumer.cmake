@@ -13,7 +13,8 @@ endfunction()
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 # A component's headers and targets are installed with it, and only then.
 set(paths_core include/gravcomp/gravcomp.hpp lib/cmake/gravcomp/gravcompConfig.cmake lib/cmake/gravcomp/gravcompTargets.cmake
-         share/gravcomp/urdf/raven_left.urdf)
+         include/gravcomp/control.hpp lib/cmake/gravcomp/gravcompControlTargets.cmake
+         share/gravcomp/urdf/raven_left.urdf share/gravcomp/urdf/six_axis_arm.urdf)
 set(paths_urdf include/gravcomp/urdf.hpp lib/cmake/gravcomp/gravcompUrdfTargets.cmake)
 set(paths_simbody include/gravcomp/simbody/harness.hpp lib/cmake/gravcomp/gravcompSimbodyTargets.cmake)
 foreach(component core urdf simbody)
@@ -49,6 +50,16 @@ if(WITH_URDF)
   run(${WORK_DIR}/build/hold_urdf ${prefix}/share/gravcomp/urdf/raven_left.urdf)
   if(NOT last_output MATCHES "shoulder -?[0-9.]+\nelbow -?[0-9.]+\ninsertion -?[0-9.]+")
     message(FATAL_ERROR "hold_urdf printed:\n${last_output}")
+  endif()
+endif()
+if(WITH_URDF)
+  # The whole control law, from the installed package: every state answered, the garbage reading
+  # counted, the command exact against the tilt, and bounded by the URDF's effort limits.
+  run(${WORK_DIR}/build/control_loop ${prefix}/share/gravcomp/urdf/six_axis_arm.urdf)
+  if(NOT last_output MATCHES "6 joints, 2000 of 2000 states answered, rejected readings 1\n"
+     OR NOT last_output MATCHES "holding torque: [-0-9.e+]+ N m \\(exact\\)"
+     OR NOT last_output MATCHES "torque limits from the URDF: 150 150 150 28 28 28")
+    message(FATAL_ERROR "control_loop printed:\n${last_output}")
   endif()
 endif()
 if(WITH_SIMBODY)
