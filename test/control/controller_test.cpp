@@ -344,6 +344,24 @@ TEST(Controller, ExactModeUsesTheGyroRateAndItsDerivative) {
   EXPECT_TRUE(c.output().torque.isApprox(c.output().pd + exact, 1e-12));
 }
 
+TEST(Controller, TheGyroDerivativeIsBounded) {
+  // Two readings 1 ms apart, 30 rad/s apart, would mean 30 000 rad/s^2: clipped to the bound.
+  ControllerConfig cfg = config(Mode::PD_EXACT);
+  Controller c(raven(), cfg);
+  accel(c, 0, kTilted);
+  gyro(c, 0, Eigen::Vector3d(-15, 0, 0));
+  gyro(c, 1000, Eigen::Vector3d(15, 0, 0));
+  ASSERT_TRUE(answered(c, State(1000, kQ)));
+  gravcomp::BaseMotionState<double> base;
+  base.specific_force = kTilted;
+  base.angular_velocity = Eigen::Vector3d(15, 0, 0);
+  base.angular_acceleration = Eigen::Vector3d(cfg.gyro.max_angular_acceleration, 0, 0);
+  gravcomp::Workspace<double, gravcomp::Dynamic> ws(raven());
+  Eigen::VectorXd exact(3);
+  ASSERT_EQ(gravcomp::exactCompensation(raven(), ws, Eigen::VectorXd(kQ), base, exact), gravcomp::Status::Ok);
+  EXPECT_TRUE(c.output().exact.isApprox(exact, 1e-12));
+}
+
 TEST(Controller, RavenGainsMatchTheSoftwareInJointSpace) {
   Eigen::MatrixXd kp, kd;
   ravenJointGains(kp, kd);

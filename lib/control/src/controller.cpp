@@ -45,7 +45,7 @@ void checkSensors(const AccelerometerConfig& a, const GyroConfig& g) {
   if (!a.rotation_base_sensor.allFinite() || !a.position.allFinite() || !g.rotation_base_sensor.allFinite())
     throw ConfigError("the sensor mountings must be finite");
   if (!(a.range > 0) || !(a.stale_after > 0) || !(a.ramp_time >= 0) || !(a.level_gravity > 0) || !(a.lowpass_hz >= 0) ||
-      !(g.stale_after > 0) || !(g.range > 0))
+      !(g.stale_after > 0) || !(g.range > 0) || !(g.max_angular_acceleration >= 0))
     throw ConfigError("the sensor range, staleness, ramp, level gravity and cutoff must be positive");
 }
 }  // namespace

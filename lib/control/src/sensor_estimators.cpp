@@ -86,6 +86,8 @@ Verdict GyroEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading)
   const double dt = have_ ? secondsBetween(last_.utime, utime) : 0.0;
   if (have_ && dt > 0 && dt <= config_.stale_after) last_.acceleration = (in_base - last_.rate) / dt;
   else if (!have_ || dt > 0) last_.acceleration.setZero();  // a repeated stamp keeps the last derivative
+  const double size = last_.acceleration.norm();
+  if (size > config_.max_angular_acceleration) last_.acceleration *= config_.max_angular_acceleration / size;
   last_.rate = in_base;
   last_.utime = utime;
   have_ = true;

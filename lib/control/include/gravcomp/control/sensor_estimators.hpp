@@ -40,6 +40,9 @@ struct GyroConfig {
   Eigen::Matrix3d rotation_base_sensor = Eigen::Matrix3d::Identity();
   double stale_after = 0.1;  ///< s: older readings count as no rotation information
   double range = 35.0;       ///< rad/s per axis (2000 deg/s, a common full scale): beyond is rejected
+  /// rad/s^2: the finite-difference derivative is clipped to this norm (a noisy or hostile pair
+  /// of readings 1 ms apart would otherwise imply any acceleration at all).
+  double max_angular_acceleration = 500.0;
 };
 
 enum class [[nodiscard]] Verdict { Accepted, NonFinite, OutOfRange, BadTime };
