@@ -66,7 +66,7 @@ void tick(benchmark::State& bench, Mode mode, TargetConfig::Kind target) {
     state.decode(bytes.data(), 0, static_cast<int>(bytes.size()));
     state.utime = utime;
     utime += 1000;
-    if (commands(controller.tick(gravcomp::controller::jointStateOf(state))))
+    if (commands(controller.tick(gravcomp::controller::jointStateOf(state), utime)))
       gravcomp::controller::fillCommand(controller.output(), utime, command);
     gravcomp::controller::fillStatus(controller, utime, status);
     benchmark::DoNotOptimize(command.encode(command_bytes.data(), 0, static_cast<int>(command_bytes.size())));

@@ -39,7 +39,8 @@ const char* kUsage =
     "           [--max-velocity v,...] (joint states faster are rejected; default twice the URDF's velocity)\n"
     "           [--limit-margin RAD,M] (joint states further outside the joint limits are rejected; 0.2,0.02)\n"
     "  clock:   [--max-state-step S] (0.25: a longer step between states of one run, or a new run id,\n"
-    "           is answered only after [--confirm-states N] (3) consecutive states that continue it)\n"
+    "           is answered only after [--confirm-states N] (3) consecutive states that continue it\n"
+    "           and [--takeover-silence S] (0.05) without a state of the current run)\n"
     "  other:   [--gap-limit S] [--duration S] [--settle S]\n"
     "  Every message is checked (size, finite, limits, stamps); a well-formed one is trusted: LCM has no\n"
     "  authentication, so keep the hub on loopback or a network only the robot uses.\n";
@@ -58,6 +59,13 @@ Eigen::Vector3d vector3(const Options& o, const std::string& name, const Eigen::
 
 double positive(const Options& o, const std::string& name, double fallback, bool allow_zero = false) {
   return cli::numberOption(o, name, fallback, !allow_zero);
+}
+
+// A positive number of seconds no larger than `most`.
+double bounded(const Options& o, const std::string& name, double fallback, double most) {
+  const double v = positive(o, name, fallback);
+  if (v > most) throw UsageError("--" + name + " must be at most " + std::to_string(static_cast<int>(most)) + " s");
+  return v;
 }
 
 std::vector<std::string> readLines(const std::string& path) {
@@ -184,7 +192,7 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   const Options o = cli::parseOptions(argc, argv,
       {"urdf", "tip", "base", "strict", "folded", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
        "waypoints", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
-       "max-torque", "max-velocity", "limit-margin", "damping", "max-state-step", "confirm-states", "gap-limit", "duration",
+       "max-torque", "max-velocity", "limit-margin", "damping", "max-state-step", "confirm-states", "takeover-silence", "gap-limit", "duration",
        "settle", "help"},
       cli::kUrdfFlags, {"folded"});
   ControllerOptions out;
@@ -203,14 +211,15 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   if (damping == "error") out.config.damping = control::Damping::VelocityError;
   else if (damping == "absolute") out.config.damping = control::Damping::AbsoluteVelocity;
   else throw UsageError("unknown damping '" + damping + "' (error, absolute)");
-  out.config.max_state_step = positive(o, "max-state-step", 0.25);
+  out.config.clock.max_step = bounded(o, "max-state-step", 0.25, 3600.0);
+  out.config.clock.takeover_silence = bounded(o, "takeover-silence", 0.05, 3600.0);
   const double confirm = positive(o, "confirm-states", 3.0);
   if (confirm != std::floor(confirm) || confirm > 1000) throw UsageError("--confirm-states must be a whole number from 1 to 1000");
-  out.config.confirm_states = static_cast<int>(confirm);
+  out.config.clock.confirm_states = static_cast<int>(confirm);
   readGains(o, raven, out.chain->size(), out.config);
   readTarget(o, raven, *out.chain, out.config.target);
   readSensors(o, out.config);
-  out.gap_limit = positive(o, "gap-limit", 0.05);
+  out.gap_limit = bounded(o, "gap-limit", 0.05, 60.0);
   out.duration = positive(o, "duration", 0.0, true);
   out.settle = positive(o, "settle", 0.0, true);
   return out;

@@ -30,7 +30,8 @@ std::int32_t count32(std::int64_t n) noexcept { return static_cast<std::int32_t>
 }  // namespace
 
 control::JointState jointStateOf(const gravcomp_lcm::lcmt_joint_state& message) noexcept {
-  const int n = std::clamp(message.num_joints, 0, kMax);
+  // A count the message cannot hold is a wrong size: an empty view, which no chain accepts.
+  const int n = message.num_joints >= 0 && message.num_joints <= kMax ? message.num_joints : 0;
   return control::JointState{message.utime, message.run_id, Eigen::Map<const Eigen::VectorXd>(message.position, n),
                              Eigen::Map<const Eigen::VectorXd>(message.velocity, n)};
 }

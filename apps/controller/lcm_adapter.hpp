@@ -11,7 +11,7 @@
 
 namespace gravcomp::controller {
 
-/// A view of the message's arrays (num_joints long, clamped to what the message holds).
+/// A view of the message's arrays, num_joints long (empty when the message cannot hold that many).
 control::JointState jointStateOf(const gravcomp_lcm::lcmt_joint_state& message) noexcept;
 /// The command answering the controller's last output; now_utime: the controller's clock.
 void fillCommand(const control::Output& output, std::int64_t now_utime, gravcomp_lcm::lcmt_torque_command& command) noexcept;

@@ -120,7 +120,8 @@ class ControlLoop {
         commands_(lcm, gravcomp::channels::GRAVCOMP_COMMAND),
         statuses_(lcm, gravcomp::channels::GRAVCOMP_STATUS),
         metrics_(options.chain->size(), options.settle),
-        last_state_(std::chrono::steady_clock::now()) {}
+        started_(std::chrono::steady_clock::now()),
+        last_state_(started_) {}
 
   Controller& controller() { return controller_; }
 
@@ -147,7 +148,8 @@ class ControlLoop {
     if (!inbox.state.take(state_)) return;
     seen_state_ = true;
     last_state_ = now;
-    const TickVerdict verdict = controller_.tick(jointStateOf(state_));
+    const auto since_start = std::chrono::duration_cast<std::chrono::microseconds>(now - started_).count();
+    const TickVerdict verdict = controller_.tick(jointStateOf(state_), since_start);
     const std::int64_t utime = gravcomp::apps::utimeNow();
     // A repeat (a lockstep plant asking again) gets the same answer, so the run stays deterministic.
     if (verdict == TickVerdict::Repeated) {
@@ -174,7 +176,7 @@ class ControlLoop {
   lcmt_joint_state state_{};
   lcmt_torque_command command_{};
   lcmt_controller_status status_{};
-  std::chrono::steady_clock::time_point last_state_;
+  std::chrono::steady_clock::time_point started_, last_state_;
   bool seen_state_ = false, warned_size_ = false;
 };
 

@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
       const Eigen::Vector3d reading(0.0, 9.81 * std::sin(tilt), 9.81 * std::cos(tilt));  // specific force, m/s^2
       (void)controller.offerAccelerometer(utime, reading);
       if (k == 700) (void)controller.offerAccelerometer(utime, Eigen::Vector3d(NAN, 0.0, 9.81));  // rejected, counted
-      const gravcomp::control::TickVerdict verdict = controller.tick({utime, /*run_id=*/1, q, qdot});
+      // The state, and when it arrived on this program's own clock (here: on time).
+      const gravcomp::control::TickVerdict verdict = controller.tick({utime, /*run_id=*/1, q, qdot}, utime);
       if (!gravcomp::control::commands(verdict)) continue;
       ++answered;  // a robot would send controller.output().torque now
       if (gravcomp::compensation(arm, workspace, q, Eigen::Vector3d(-reading), hold) == gravcomp::Status::Ok)

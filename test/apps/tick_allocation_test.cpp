@@ -91,7 +91,7 @@ TEST(TickAllocation, DecodeTickEncodeAllocatesNothing) {
       state_box.commit();
       // The control thread's side.
       if (!state_box.take(state)) continue;
-      if (commands(controller.tick(jointStateOf(state)))) {
+      if (commands(controller.tick(jointStateOf(state), state.utime))) {
         fillCommand(controller.output(), static_cast<std::int64_t>(k), command);
         encoded += command.encode(command_bytes.data(), 0, static_cast<int>(command_bytes.size()));
       }

@@ -25,20 +25,27 @@ ControllerConfig config(Mode mode) {
   ravenJointGains(c.kp, c.kd);
   c.target.home = gravcomp::raven::home();
   c.max_torque = Eigen::Vector3d::Constant(1e6);  // these tests look at the terms; the limits have their own
-  c.max_state_step = 100.0;                       // and these step through time; the clock has its own
+  c.clock.max_step = 100.0;                       // and these step through time; the clock has its own
+  c.clock.max_trajectory_step = 100.0;
   return c;
 }
 
-// A joint state of run 0 at rest (or moving at qdot).
+// A joint state of run 0 at rest (or moving at qdot), arriving at its own stamp on the
+// controller's clock unless `arrival` says otherwise.
 struct State {
   std::int64_t utime;
   Eigen::VectorXd q, qdot;
   std::int64_t run_id = 0;
+  std::int64_t arrival;
   State(std::int64_t t, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero(), std::int64_t run = 0)
-      : utime(t), q(position), qdot(velocity), run_id(run) {}
+      : utime(t), q(position), qdot(velocity), run_id(run), arrival(t) {}
+  State& at(std::int64_t arrival_us) {
+    arrival = arrival_us;
+    return *this;
+  }
   JointState view() const { return JointState{utime, run_id, q, qdot}; }
 };
-TickVerdict tick(Controller& c, const State& s) { return c.tick(s.view()); }
+TickVerdict tick(Controller& c, const State& s) { return c.tick(s.view(), s.arrival); }
 bool answered(Controller& c, const State& s) { return tick(c, s) == TickVerdict::Commanded; }
 void accel(Controller& c, std::int64_t utime, const Eigen::Vector3d& f) { (void)c.offerAccelerometer(utime, f); }
 void gyro(Controller& c, std::int64_t utime, const Eigen::Vector3d& w) { (void)c.offerGyro(utime, w); }
@@ -235,7 +242,7 @@ TEST(Controller, ReadingsArriveFromAnotherThreadWhileTheControlThreadTicks) {
 TEST(Controller, WrongJointCountOrNonFiniteStateIsRejected) {
   Controller c(raven(), config(Mode::PD_DG));
   const Eigen::Vector2d two(0.1, 0.2);
-  EXPECT_EQ(c.tick(JointState{0, 0, two, two}), TickVerdict::RejectedSize);
+  EXPECT_EQ(c.tick(JointState{0, 0, two, two}, 0), TickVerdict::RejectedSize);
   EXPECT_EQ(c.output().counters.rejected_size, 1);
   EXPECT_TRUE(has(c, flag::kRejectedSize));
   EXPECT_EQ(c.lastRejectedJointCount(), 2);
@@ -288,20 +295,21 @@ TEST(Controller, AReadingOlderThanTheLastAcceptedIsRejected) {
 
 TEST(Controller, APlantRestartForgetsTheOldReadings) {
   ControllerConfig cfg = config(Mode::PD_DG);
-  cfg.confirm_states = 3;
+  cfg.clock.confirm_states = 3;
   Controller c(raven(), cfg);
   accel(c, 5000000, kTilted);
   ASSERT_TRUE(answered(c, State(5000000, kQ)));
   EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
-  // A new run id: the plant started again. Three states in a row confirm it.
-  EXPECT_EQ(tick(c, State(0, kQ, Eigen::Vector3d::Zero(), 7)), TickVerdict::Unconfirmed);
-  EXPECT_EQ(tick(c, State(1000, kQ, Eigen::Vector3d::Zero(), 7)), TickVerdict::Unconfirmed);
-  ASSERT_TRUE(answered(c, State(2000, kQ, Eigen::Vector3d::Zero(), 7)));
+  // A new run id 0.1 s after the old run fell silent: the plant started again. Three states in a
+  // row confirm it.
+  EXPECT_EQ(tick(c, State(0, kQ, Eigen::Vector3d::Zero(), 7).at(5100000)), TickVerdict::Unconfirmed);
+  EXPECT_EQ(tick(c, State(1000, kQ, Eigen::Vector3d::Zero(), 7).at(5101000)), TickVerdict::Unconfirmed);
+  ASSERT_TRUE(answered(c, State(2000, kQ, Eigen::Vector3d::Zero(), 7).at(5102000)));
   EXPECT_EQ(c.output().run_id, 7) << "commands carry the run id of the state they answer";
   EXPECT_TRUE(has(c, flag::kNoSensor));
   EXPECT_EQ(c.output().counters.rejected_time, 0) << "a confirmed restart rejects nothing";
   accel(c, 2500, Eigen::Vector3d(0, 0, 9.81));
-  ASSERT_TRUE(answered(c, State(3000, kQ, Eigen::Vector3d::Zero(), 7)));
+  ASSERT_TRUE(answered(c, State(3000, kQ, Eigen::Vector3d::Zero(), 7).at(5103000)));
   EXPECT_FALSE(has(c, flag::kNoSensor));
   EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity(), 1e-14));
 }
@@ -432,8 +440,12 @@ TEST(Controller, BadConfigurationsAreRefusedAtConstruction) {
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.max_torque[1] = 0; }));
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.max_velocity = Eigen::Vector3d(1, -1, 1); }));
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.limit_margin_m = -0.1; }));
-  EXPECT_TRUE(refused([](ControllerConfig& c) { c.max_state_step = 0; }));
-  EXPECT_TRUE(refused([](ControllerConfig& c) { c.confirm_states = 0; }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.clock.max_step = 0; }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.clock.max_step = std::nan(""); }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.clock.takeover_silence = -1; }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.clock.confirm_states = 0; }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.accel.lowpass_hz = 1e300; }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.transmission = 1e-308 * Eigen::Matrix3d::Identity(); }));
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.accel.stale_after = std::nan(""); }));
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.transmission = Eigen::Matrix3d::Zero(); }));
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.max_motor_torque = Eigen::Vector3d::Ones(); }));  // no transmission
@@ -542,7 +554,7 @@ namespace {
 // controller); the target never jumps.
 TEST(Controller, AStateFromThePastOfTheSameRunIsRejected) {
   ControllerConfig cfg = config(Mode::PD_DG);
-  cfg.max_state_step = 0.25;
+  cfg.clock = RunClockSettings{};
   cfg.target.kind = TargetConfig::Kind::Cartesian;
   Controller c(raven(), cfg);
   std::int64_t t = 1000000;
@@ -564,29 +576,73 @@ TEST(Controller, AStateFromThePastOfTheSameRunIsRejected) {
 
 TEST(Controller, OneStateFromTheFarFutureChangesNothing) {
   ControllerConfig cfg = config(Mode::PD_DG);
-  cfg.max_state_step = 0.25;
+  cfg.clock = RunClockSettings{};
   cfg.target.kind = TargetConfig::Kind::JointSine;
   cfg.target.sine_amplitude = Eigen::Vector3d(0.1, 0.1, 0.01);
   Controller c(raven(), cfg);
   for (std::int64_t t = 0; t <= 100000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home())));
   const Eigen::Vector3d target_before = c.output().target;
-  EXPECT_EQ(tick(c, State(std::int64_t{1} << 62, gravcomp::raven::home())), TickVerdict::Unconfirmed);
-  EXPECT_EQ(tick(c, State(INT64_MAX, gravcomp::raven::home())), TickVerdict::Unconfirmed);
+  // Between two live states: one forged stamp, then three copies of another (a burst of copies
+  // continues itself, but the live run is not silent, so it never takes over).
+  EXPECT_EQ(tick(c, State(std::int64_t{1} << 62, gravcomp::raven::home()).at(100200)), TickVerdict::Unconfirmed);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(tick(c, State(INT64_MAX, gravcomp::raven::home()).at(100300 + k)), TickVerdict::Unconfirmed);
   // The live stream goes on, answered, and the forged candidates are discarded and counted.
   ASSERT_TRUE(answered(c, State(101000, gravcomp::raven::home())));
-  EXPECT_EQ(c.output().counters.rejected_time, 2);
+  EXPECT_EQ(c.output().counters.rejected_time, 4);
   EXPECT_LT((c.output().target - target_before).norm(), 2e-3);
+  for (std::int64_t t = 102000; t <= 200000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home())));
+}
+
+TEST(Controller, ABurstOfCopiesOfAnotherRunNeverTakesOverALiveRobot) {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.clock = RunClockSettings{};
+  cfg.target.kind = TargetConfig::Kind::JointSine;
+  cfg.target.sine_amplitude = Eigen::Vector3d(0.1, 0.1, 0.01);
+  Controller c(raven(), cfg);
+  accel(c, 0, kTilted);
+  for (std::int64_t t = 0; t <= 200000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home(), Eigen::Vector3d::Zero(), 42)));
+  const Eigen::Vector3d target_before = c.output().target;
+  for (int k = 0; k < 10; ++k)
+    EXPECT_EQ(tick(c, State(5, kQ, Eigen::Vector3d::Zero(), 777).at(200100 + k)), TickVerdict::Unconfirmed);
+  ASSERT_TRUE(answered(c, State(201000, gravcomp::raven::home(), Eigen::Vector3d::Zero(), 42)));
+  EXPECT_EQ(c.output().run_id, 42);
+  EXPECT_FALSE(has(c, flag::kNoSensor)) << "nothing was reset";
+  EXPECT_LT((c.output().target - target_before).norm(), 2e-3) << "the target did not jump";
+  EXPECT_EQ(c.output().counters.rejected_time, 10);
+}
+
+TEST(Controller, OneForgedStepForwardLocksTheRobotOutForAFewStatesAtMost) {
+  // A forged state of the live run, 0.25 s ahead (within the longest step, so accepted): the
+  // next live states are older than it, and three of them in a row rewind the clock to them.
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.clock = RunClockSettings{};
+  cfg.target.kind = TargetConfig::Kind::JointSine;
+  cfg.target.sine_amplitude = Eigen::Vector3d(0.1, 0.1, 0.01);
+  Controller c(raven(), cfg);
+  for (std::int64_t t = 0; t <= 100000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home())));
+  const Eigen::Vector3d target_before = c.output().target;
+  ASSERT_TRUE(answered(c, State(350000, gravcomp::raven::home()).at(100500))) << "well-formed and in the window: trusted";
+  const double fastest = Eigen::Vector3d(0.1, 0.1, 0.01).norm() * 2 * M_PI / cfg.target.period;  // rad/s
+  EXPECT_LE((c.output().target - target_before).norm(), 1.01 * fastest * cfg.clock.max_trajectory_step)
+      << "the trajectory moved by at most max_trajectory_step";
+  EXPECT_EQ(tick(c, State(101000, gravcomp::raven::home())), TickVerdict::RejectedTime);
+  EXPECT_EQ(tick(c, State(102000, gravcomp::raven::home())), TickVerdict::RejectedTime);
+  ASSERT_TRUE(answered(c, State(103000, gravcomp::raven::home())));
+  int answered_after = 0;
+  for (std::int64_t t = 104000; t <= 1104000; t += 1000) answered_after += answered(c, State(t, gravcomp::raven::home()));
+  EXPECT_EQ(answered_after, 1001);
 }
 
 TEST(Controller, AReplayedOldRunInterleavedWithTheLiveOneNeverTakesOver) {
   ControllerConfig cfg = config(Mode::PD_DG);
-  cfg.max_state_step = 0.25;
+  cfg.clock = RunClockSettings{};
   Controller c(raven(), cfg);
   accel(c, 0, kTilted);
   int answered_live = 0;
   for (int k = 0; k < 100; ++k) {
     answered_live += answered(c, State(1000 * k, gravcomp::raven::home(), Eigen::Vector3d::Zero(), 11));
-    EXPECT_NE(tick(c, State(5000000 + 1000 * k, Eigen::Vector3d(0.3, 1.2, 0.4), Eigen::Vector3d::Zero(), 99)), TickVerdict::Commanded);
+    EXPECT_NE(tick(c, State(5000000 + 1000 * k, Eigen::Vector3d(0.3, 1.2, 0.4), Eigen::Vector3d::Zero(), 99).at(1000 * k + 500)),
+              TickVerdict::Commanded);
     accel(c, 1000 * k + 500, kTilted);
   }
   EXPECT_EQ(answered_live, 100);
@@ -597,8 +653,7 @@ TEST(Controller, AReplayedOldRunInterleavedWithTheLiveOneNeverTakesOver) {
 
 TEST(Controller, ARobotThatPausedIsFollowedAfterItsStatesConfirmTheJump) {
   ControllerConfig cfg = config(Mode::PD_DG);
-  cfg.max_state_step = 0.25;
-  cfg.confirm_states = 3;
+  cfg.clock = RunClockSettings{};
   Controller c(raven(), cfg);
   ASSERT_TRUE(answered(c, State(1000, kQ)));
   EXPECT_EQ(tick(c, State(5001000, kQ)), TickVerdict::Unconfirmed);

@@ -61,14 +61,15 @@ TEST(ControlAllocation, EveryPathOfATickAllocatesNothing) {
           (void)controller.offerAccelerometer(utime, Eigen::Vector3d(std::nan(""), 0.5, 9.8));
           (void)controller.offerGyro(utime, Eigen::Vector3d(0.01 * k, 0, 0));
           const std::int64_t run = k < 50 ? 1 : 2;  // a restart at k = 50, confirmed at 52
-          const TickVerdict verdict = controller.tick(JointState{utime, run, positions[k], velocities[k]});
+          const std::int64_t arrival = k < 50 ? utime : utime + 100000;  // the restart comes after a silence
+          const TickVerdict verdict = controller.tick(JointState{utime, run, positions[k], velocities[k]}, arrival);
           if (commands(verdict)) {
             ++commanded;
             metrics.add(controller.output());
           }
-          if (k == 20) (void)controller.tick(JointState{utime, run, positions[k], velocities[k]});   // a repeat
-          if (k == 30) (void)controller.tick(JointState{utime - 500, run, positions[k], velocities[k]});  // older
-          if (k == 40) (void)controller.tick(JointState{utime, run, two, two});                       // wrong size
+          if (k == 20) (void)controller.tick(JointState{utime, run, positions[k], velocities[k]}, arrival);        // a repeat
+          if (k == 30) (void)controller.tick(JointState{utime - 500, run, positions[k], velocities[k]}, arrival);  // older
+          if (k == 40) (void)controller.tick(JointState{utime, run, two, two}, arrival);                       // wrong size
           if (k == 45) controller.reportGap(70000);
         }
         counts = armed.stop();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <Eigen/LU>
@@ -37,8 +38,10 @@ void resolveLimits(const Chain<double, Dynamic>& chain, ControllerConfig& c) {
     throw ConfigError("max velocity needs " + count(n) + " finite, positive values");
   if (!(c.limit_margin_rad >= 0) || !(c.limit_margin_m >= 0) || !std::isfinite(c.limit_margin_rad) || !std::isfinite(c.limit_margin_m))
     throw ConfigError("the limit margins must be finite and non-negative");
-  if (!(c.max_state_step > 0) || !std::isfinite(c.max_state_step)) throw ConfigError("the longest state step must be positive");
-  if (c.confirm_states < 1) throw ConfigError("confirming a new run takes at least one state");
+  const RunClockSettings& k = c.clock;
+  for (double v : {k.max_step, k.takeover_silence, k.max_trajectory_step})
+    if (!(v > 0) || !(v <= 1e6)) throw ConfigError("the clock's steps and silence must be positive and at most 1e6 s");
+  if (k.confirm_states < 1 || k.confirm_states > 1000000) throw ConfigError("confirming a new run takes 1 to 1e6 states");
 }
 
 void checkSensors(const AccelerometerConfig& a, const GyroConfig& g) {
@@ -47,35 +50,44 @@ void checkSensors(const AccelerometerConfig& a, const GyroConfig& g) {
   if (!(a.range > 0) || !(a.stale_after > 0) || !(a.ramp_time >= 0) || !(a.level_gravity > 0) || !(a.lowpass_hz >= 0) ||
       !(g.stale_after > 0) || !(g.range > 0) || !(g.max_angular_acceleration >= 0))
     throw ConfigError("the sensor range, staleness, ramp, level gravity and cutoff must be positive");
+  if (!(a.lowpass_hz <= 1e6) || !(a.level_gravity < 1e6)) throw ConfigError("the low-pass cutoff must be at most 1 MHz and level gravity below 1e6 m/s^2");
+}
+
+// Everything checked and the limits resolved, before any member is built from it.
+ControllerConfig validated(const Chain<double, Dynamic>& chain, ControllerConfig c) {
+  const int n = chain.size();
+  if (c.kp.rows() != n || c.kp.cols() != n || c.kd.rows() != n || c.kd.cols() != n)
+    throw ConfigError("the gains must be " + count(n) + " x " + count(n));
+  if (!c.kp.allFinite() || !c.kd.allFinite()) throw ConfigError("the gains must be finite");
+  resolveLimits(chain, c);
+  checkSensors(c.accel, c.gyro);
+  if (c.max_motor_torque.size() > 0 && (c.transmission.size() == 0 || c.max_motor_torque.size() != n || !positiveFinite(c.max_motor_torque)))
+    throw ConfigError("motor torque limits need the transmission and " + count(n) + " finite, positive values");
+  return c;
 }
 }  // namespace
 
 Controller::Controller(const Chain<double, Dynamic>& chain, const ControllerConfig& config)
     : chain_(chain),
-      config_(config),
+      config_(validated(chain, config)),
       workspace_(chain),
-      gravity_(config.accel, &log_),
-      gyro_(config.gyro, &log_),
-      target_(chain, config.target),
-      clock_(config.max_state_step, config.confirm_states) {
+      gravity_(config_.accel, &log_),
+      gyro_(config_.gyro, &log_),
+      target_(chain, config_.target),
+      clock_(config_.clock) {
   const int n = chain.size();
-  if (config_.kp.rows() != n || config_.kp.cols() != n || config_.kd.rows() != n || config_.kd.cols() != n)
-    throw ConfigError("the gains must be " + count(n) + " x " + count(n));
-  if (!config_.kp.allFinite() || !config_.kd.allFinite()) throw ConfigError("the gains must be finite");
-  resolveLimits(chain, config_);
-  checkSensors(config_.accel, config_.gyro);
   if (config_.transmission.size() > 0) {
     const Eigen::MatrixXd& t = config_.transmission;
     if (t.rows() != n || t.cols() != n || !t.allFinite()) throw ConfigError("the transmission must be a finite " + count(n) + " x " + count(n) + " matrix");
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(t);
-    if (!lu.isInvertible()) throw ConfigError("the transmission is singular: some joint has no motor");
+    // Ill-conditioned or with an inverse that overflows, it would turn finite torques into infinite ones.
+    if (!lu.isInvertible() || lu.rcond() < 1e-12) throw ConfigError("the transmission is singular or nearly so: some joint has no motor");
     motor_from_joint_torque_ = lu.inverse().transpose();
+    if (!motor_from_joint_torque_.allFinite() || motor_from_joint_torque_.cwiseAbs().maxCoeff() > 1e150)
+      throw ConfigError("the transmission's inverse is not representable");
     joint_from_motor_torque_ = t.transpose();
     out_.motor_torque = Eigen::VectorXd::Zero(n);
   }
-  if (config_.max_motor_torque.size() > 0 && (config_.transmission.size() == 0 || config_.max_motor_torque.size() != n ||
-                                              !positiveFinite(config_.max_motor_torque)))
-    throw ConfigError("motor torque limits need the transmission and " + count(n) + " finite, positive values");
   for (Eigen::VectorXd* v : {&q_, &qdot_, &unclipped_, &out_.torque, &out_.target, &out_.target_velocity, &out_.position_error,
                              &out_.velocity_error, &out_.pd, &out_.sg, &out_.dg, &out_.exact})
     *v = Eigen::VectorXd::Zero(n);
@@ -125,11 +137,11 @@ TickVerdict Controller::screen(const JointState& state) noexcept {
   return TickVerdict::Commanded;
 }
 
-TickVerdict Controller::admit(const JointState& state) noexcept {
+TickVerdict Controller::admit(const JointState& state, std::int64_t now_us) noexcept {
   const TickVerdict content = checkContent(state);
   if (content != TickVerdict::Commanded) return content;
   const bool first = !clock_.started();
-  const RunClock::Verdict when = clock_.judge(state.utime, state.run_id);
+  const RunClock::Verdict when = clock_.judge(state.utime, state.run_id, now_us);
   log_.count(Rejection::Time, clock_.takeDiscarded());
   switch (when) {
     case RunClock::Verdict::Older: return reject(Rejection::Time, TickVerdict::RejectedTime);
@@ -141,7 +153,8 @@ TickVerdict Controller::admit(const JointState& state) noexcept {
       if (!first) restart();
       break;
     case RunClock::Verdict::Continue:
-    case RunClock::Verdict::Jump: break;
+    case RunClock::Verdict::Jump:
+    case RunClock::Verdict::Rewind: break;
   }
   gravity_.noteState(state.utime);
   gyro_.noteState(state.utime);
@@ -151,8 +164,8 @@ TickVerdict Controller::admit(const JointState& state) noexcept {
   return TickVerdict::Commanded;
 }
 
-TickVerdict Controller::tick(const JointState& state) noexcept {
-  const TickVerdict verdict = admit(state);
+TickVerdict Controller::tick(const JointState& state, std::int64_t now_us) noexcept {
+  const TickVerdict verdict = admit(state, now_us);
   if (verdict == TickVerdict::Repeated) return verdict;  // the last command stands, and so does its report
   out_.state_utime = state.utime;
   tick_flags_ = 0;
@@ -221,12 +234,18 @@ void Controller::applyModeAndLimits() noexcept {
   }
   if (out_.motor_torque.size() > 0) {
     out_.motor_torque.noalias() = motor_from_joint_torque_ * out_.torque;
+    if (!out_.motor_torque.allFinite()) {  // cannot happen with a checked transmission; never send it
+      out_.torque.setZero();
+      out_.motor_torque.setZero();
+      tick_flags_ |= flag::kTermFailed;
+    }
     if (config_.max_motor_torque.size() > 0) {
       double scale = 1.0;
       for (Eigen::Index i = 0; i < out_.motor_torque.size(); ++i)
         if (std::abs(out_.motor_torque[i]) > config_.max_motor_torque[i])
           scale = std::min(scale, config_.max_motor_torque[i] / std::abs(out_.motor_torque[i]));
       if (scale < 1.0) {
+        scale *= 1.0 - 4 * std::numeric_limits<double>::epsilon();  // the product must not round past a limit
         out_.torque *= scale;
         out_.motor_torque *= scale;
         clipped = true;

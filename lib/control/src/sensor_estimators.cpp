@@ -42,7 +42,7 @@ Verdict GravityEstimator::offer(std::int64_t utime, const Eigen::Vector3d& readi
   } else {
     const double dt = std::max(0.0, secondsBetween(last_.utime, utime));
     const double tau = 1.0 / (2.0 * M_PI * config_.lowpass_hz);
-    last_.specific_force_base += (dt / (tau + dt)) * (in_base - last_.specific_force_base);
+    if (dt > 0) last_.specific_force_base += (dt / (tau + dt)) * (in_base - last_.specific_force_base);
   }
   have_ = true;
   last_.utime = utime;

@@ -51,10 +51,10 @@ struct ControllerConfig {
   /// A joint state faster than this is rejected: rad/s and m/s. Empty: twice the URDF's velocity
   /// limit, or 50 rad/s and 5 m/s where it gives none.
   Eigen::VectorXd max_velocity;
-  /// The robot's clock: the longest step between two states of a run (s), and how many
-  /// consistent states confirm a new run id or a longer step (RunClock).
-  double max_state_step = 0.25;
-  int confirm_states = 3;
+  /// Which states to answer by their stamps and run ids (RunClock): the longest step between two
+  /// states of a run, how many consistent states and how long a silence of the current run
+  /// confirm a new run id or a longer step, and the most the trajectory moves per state.
+  RunClockSettings clock;
   AccelerometerConfig accel;
   GyroConfig gyro;
   TargetConfig target;
@@ -77,7 +77,7 @@ enum class [[nodiscard]] TickVerdict {
   RejectedNonFinite,  ///< a NaN or infinity
   RejectedLimits,     ///< beyond the joint limits plus the margin, or too fast
   RejectedTime,       ///< older than the last state of its run
-  Unconfirmed,        ///< a new run id or a long step forward, not yet confirmed (see RunClock)
+  Unconfirmed,        ///< a new run id or a long step forward, not yet confirmed (RunClock)
 };
 /// True when the verdict comes with a command to send.
 inline bool commands(TickVerdict verdict) noexcept { return verdict == TickVerdict::Commanded || verdict == TickVerdict::Repeated; }
@@ -118,8 +118,10 @@ class Controller {
   /// tick()" (which checks again, and judges the rest); anything else: drop it, it is counted.
   TickVerdict screen(const JointState& state) noexcept;
 
-  /// Control thread: one step for a joint state.
-  TickVerdict tick(const JointState& state) noexcept;
+  /// Control thread: one step for a joint state that arrived at `now_us` on the controller's own
+  /// monotonic clock (microseconds, e.g. std::chrono::steady_clock; it only measures how long
+  /// the current run has been silent).
+  TickVerdict tick(const JointState& state, std::int64_t now_us) noexcept;
   /// Control thread: no joint state for `gap_us`; output() says so (flags, longest gap).
   void reportGap(std::int64_t gap_us) noexcept;
 
@@ -133,7 +135,7 @@ class Controller {
   long lastRejectedJointCount() const noexcept { return last_rejected_count_; }
 
  private:
-  TickVerdict admit(const JointState& state) noexcept;
+  TickVerdict admit(const JointState& state, std::int64_t now_us) noexcept;
   TickVerdict checkContent(const JointState& state) noexcept;
   TickVerdict reject(Rejection why, TickVerdict verdict) noexcept;
   bool withinLimits(const JointState& state) const noexcept;
