@@ -30,6 +30,15 @@ ControllerConfig config(Mode mode) {
   return c;
 }
 
+// PD+DG on a joint sine, with the default clock rules (the other tests widen them).
+ControllerConfig movingTargetWithTheRealClock() {
+  ControllerConfig cfg = config(Mode::PD_DG);
+  cfg.clock = RunClockSettings{};
+  cfg.target.kind = TargetConfig::Kind::JointSine;
+  cfg.target.sine_amplitude = Eigen::Vector3d(0.1, 0.1, 0.01);
+  return cfg;
+}
+
 // A joint state of run 0 at rest (or moving at qdot), arriving at its own stamp on the
 // controller's clock unless `arrival` says otherwise.
 struct State {
@@ -575,10 +584,7 @@ TEST(Controller, AStateFromThePastOfTheSameRunIsRejected) {
 }
 
 TEST(Controller, OneStateFromTheFarFutureChangesNothing) {
-  ControllerConfig cfg = config(Mode::PD_DG);
-  cfg.clock = RunClockSettings{};
-  cfg.target.kind = TargetConfig::Kind::JointSine;
-  cfg.target.sine_amplitude = Eigen::Vector3d(0.1, 0.1, 0.01);
+  ControllerConfig cfg = movingTargetWithTheRealClock();
   Controller c(raven(), cfg);
   for (std::int64_t t = 0; t <= 100000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home())));
   const Eigen::Vector3d target_before = c.output().target;
@@ -594,10 +600,7 @@ TEST(Controller, OneStateFromTheFarFutureChangesNothing) {
 }
 
 TEST(Controller, ABurstOfCopiesOfAnotherRunNeverTakesOverALiveRobot) {
-  ControllerConfig cfg = config(Mode::PD_DG);
-  cfg.clock = RunClockSettings{};
-  cfg.target.kind = TargetConfig::Kind::JointSine;
-  cfg.target.sine_amplitude = Eigen::Vector3d(0.1, 0.1, 0.01);
+  ControllerConfig cfg = movingTargetWithTheRealClock();
   Controller c(raven(), cfg);
   accel(c, 0, kTilted);
   for (std::int64_t t = 0; t <= 200000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home(), Eigen::Vector3d::Zero(), 42)));
@@ -614,10 +617,7 @@ TEST(Controller, ABurstOfCopiesOfAnotherRunNeverTakesOverALiveRobot) {
 TEST(Controller, OneForgedStepForwardLocksTheRobotOutForAFewStatesAtMost) {
   // A forged state of the live run, 0.25 s ahead (within the longest step, so accepted): the
   // next live states are older than it, and three of them in a row rewind the clock to them.
-  ControllerConfig cfg = config(Mode::PD_DG);
-  cfg.clock = RunClockSettings{};
-  cfg.target.kind = TargetConfig::Kind::JointSine;
-  cfg.target.sine_amplitude = Eigen::Vector3d(0.1, 0.1, 0.01);
+  ControllerConfig cfg = movingTargetWithTheRealClock();
   Controller c(raven(), cfg);
   for (std::int64_t t = 0; t <= 100000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home())));
   const Eigen::Vector3d target_before = c.output().target;
