@@ -9,9 +9,10 @@ include(GoogleTest)
 add_library(gravcomp_test_main STATIC common/test_main.cpp)
 target_link_libraries(gravcomp_test_main PUBLIC GTest::gtest)
 
-# gravcomp_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable, each TEST a ctest test.
+# gravcomp_add_test(NAME SOURCES... LIBS ... [PROPERTIES ...]): one GoogleTest executable, each
+# TEST a ctest test (with those ctest properties, e.g. RUN_SERIAL TRUE for a timing-sensitive one).
 function(gravcomp_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} gravcomp_test_main gravcomp_testing_support)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test/common)
@@ -19,7 +20,11 @@ function(gravcomp_add_test name)
                                              GRAVCOMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-bin)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_PROPERTIES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARG_PROPERTIES})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # Each layer's tests, when the layer was built.

@@ -1,4 +1,10 @@
-# gravcomp-hub: LCM tcpq hub on loopback (no LCM library needed: it speaks the wire protocol).
+# gravcomp-hub: LCM tcpq hub on loopback (no LCM library needed: it speaks the wire protocol). The
+# pattern matcher and the request parser are a library of their own, for the tests and fuzzers.
+add_library(gravcomp_hub_core STATIC channel_pattern.cpp requests.cpp hub.cpp)
+target_include_directories(gravcomp_hub_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(gravcomp_hub_core PRIVATE -Wall -Wextra)
+
 add_executable(gravcomp-hub main.cpp)
+target_link_libraries(gravcomp-hub PRIVATE gravcomp_hub_core)
 target_compile_options(gravcomp-hub PRIVATE -Wall -Wextra)
 install(TARGETS gravcomp-hub RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

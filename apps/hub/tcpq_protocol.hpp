@@ -26,7 +26,6 @@ inline constexpr std::uint32_t MESSAGE_TYPE_UNSUBSCRIBE = 3;
 
 // gravcomp-hub's own limits (LCM's protocol has none): a client breaking them is disconnected.
 inline constexpr std::uint32_t MAX_CHANNEL_BYTES = 4096;
-inline constexpr std::uint32_t MAX_DATA_BYTES = 256u << 20;      // 256 MiB per message
-inline constexpr std::uint64_t MAX_QUEUED_BYTES = 512ull << 20;  // unread by one client
+inline constexpr std::uint32_t MAX_DATA_BYTES = 256u << 20;  // 256 MiB per message
 
 }  // namespace gravcomp::tcpq

@@ -17,3 +17,14 @@ foreach(_t test_lcm_hub test_lcm_log)
   target_compile_definitions(${_t} PRIVATE ${_lcm_tool_definitions})
   add_dependencies(${_t} gravcomp-hub gravcomp-log)
 endforeach()
+
+# The hub's pattern matcher and request parser, in process.
+gravcomp_add_test(test_hub_core SOURCES channel_pattern_test.cpp LIBS gravcomp_hub_core)
+
+# The hub under attack, as a process. Its latency bounds are what the attack must not break, so it
+# runs alone.
+gravcomp_add_test(test_hub_stress SOURCES hub_stress_test.cpp LIBS PROPERTIES RUN_SERIAL TRUE)
+target_include_directories(test_hub_stress PRIVATE ${PROJECT_SOURCE_DIR}/apps/hub)
+target_compile_definitions(test_hub_stress PRIVATE GRAVCOMP_HUB_EXE="$<TARGET_FILE:gravcomp-hub>")
+target_link_libraries(test_hub_stress PRIVATE gravcomp::lcm_common Threads::Threads)
+add_dependencies(test_hub_stress gravcomp-hub)
