@@ -67,4 +67,18 @@ double numberOption(const CommandLine& options, const std::string& name, double 
   return v;
 }
 
+std::string oneLine(const std::string& message) {
+  std::string out;
+  for (const char c : message) {
+    const bool space = c == '\n' || c == '\r' || c == '\t' || c == ' ';
+    if (space) {
+      if (!out.empty() && out.back() != ' ') out += ' ';
+    } else {
+      out += c;
+    }
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
 }  // namespace gravcomp::cli

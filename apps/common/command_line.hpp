@@ -45,4 +45,8 @@ std::vector<double> parseNumbers(const std::string& option, const std::string& t
 /// `positive` is asked for.
 double numberOption(const CommandLine& options, const std::string& name, double fallback, bool positive);
 
+/// An error message as one line: line breaks and tabs become spaces, runs of spaces one (some
+/// libraries, Simbody among them, write messages over several lines).
+std::string oneLine(const std::string& message);
+
 }  // namespace gravcomp::cli

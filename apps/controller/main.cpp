@@ -253,9 +253,9 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const gravcomp::cli::UsageError& e) {
-    std::cerr << "gravcomp-controller: " << e.what() << "\n";
+    std::cerr << "gravcomp-controller: " << gravcomp::cli::oneLine(e.what()) << "\n";
   } catch (const std::exception& e) {
-    std::cerr << "gravcomp-controller: " << e.what() << "\n";
+    std::cerr << "gravcomp-controller: " << gravcomp::cli::oneLine(e.what()) << "\n";
   }
   return 2;
 }

@@ -182,11 +182,11 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const UsageError& e) {
-    std::cerr << "gravcomp-eval: " << e.what() << "\n";
+    std::cerr << "gravcomp-eval: " << gravcomp::cli::oneLine(e.what()) << "\n";
   } catch (const gravcomp::Error& e) {
-    std::cerr << "gravcomp-eval: " << e.what() << "\n";
+    std::cerr << "gravcomp-eval: " << gravcomp::cli::oneLine(e.what()) << "\n";
   } catch (const std::exception& e) {
-    std::cerr << "gravcomp-eval: " << e.what() << "\n";
+    std::cerr << "gravcomp-eval: " << gravcomp::cli::oneLine(e.what()) << "\n";
   }
   return 2;
 }

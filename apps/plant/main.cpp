@@ -40,19 +40,57 @@ using Clock = std::chrono::steady_clock;
 std::atomic<bool> g_stop{false};
 void onSignal(int) { g_stop = true; }
 
+// The stamps of the joint states this plant sent lately: a command must answer one of them.
+class SentStamps {
+ public:
+  void add(std::int64_t utime) {
+    stamps_[next_++ % kKept] = utime;
+    newest_ = utime;
+    any_ = true;
+  }
+  bool contains(std::int64_t utime) const {
+    if (!any_ || utime > newest_) return false;  // not from the future
+    for (std::int64_t s : stamps_)
+      if (s == utime) return true;
+    return false;
+  }
+
+ private:
+  static constexpr std::size_t kKept = 256;  // 0.256 s at 1 kHz, far beyond any --command-timeout in use
+  std::int64_t stamps_[kKept] = {};
+  std::size_t next_ = 0;
+  std::int64_t newest_ = 0;
+  bool any_ = false;
+};
+
 struct CommandInbox {
   gravcomp_lcm::lcmt_torque_command latest{};
   bool have = false;
   long received = 0, rejected = 0;
   int joints = 0;
   std::int64_t run_id = 0;  // this run's: commands for another (an old log replayed, say) are rejected
+  SentStamps sent;
 };
+
+// A command counts only when it answers a state this plant sent: this run, a stamp it published
+// (so none from the future), one finite torque per joint.
+bool answersThisPlant(const gravcomp_lcm::lcmt_torque_command& command, const CommandInbox& inbox) {
+  if (command.num_joints != inbox.joints || command.run_id != inbox.run_id || !inbox.sent.contains(command.state_utime)) return false;
+  for (int i = 0; i < inbox.joints; ++i)
+    if (!std::isfinite(command.torque[i])) return false;
+  return true;
+}
 
 void onCommand(const lcm_recv_buf_t* buffer, const char*, void* user) {
   auto& inbox = *static_cast<CommandInbox*>(user);
   gravcomp_lcm::lcmt_torque_command command;
   if (command.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) != static_cast<int>(buffer->data_size) ||
-      command.num_joints != inbox.joints || command.run_id != inbox.run_id) {
+      !answersThisPlant(command, inbox)) {
+    ++inbox.rejected;
+    return;
+  }
+  // An older answer than the one held (a late or replayed one) does not replace it.
+  if (inbox.have && command.state_utime < inbox.latest.state_utime) {
     ++inbox.rejected;
     return;
   }
@@ -152,14 +190,17 @@ std::int64_t drawRunId() {
 }
 
 struct RunCounts {
-  long ticks = 0, missed = 0, stale_commands = 0;
+  long ticks = 0, missed = 0, without_command = 0;
 };
 
 // The command to apply for the state stamped `utime`: the latest one while it is younger than
-// --command-timeout, else zero torque rather than the last command forever.
-void currentCommand(const CommandInbox& inbox, std::int64_t utime, double timeout, Eigen::VectorXd& command, RunCounts& counts) {
-  const bool current = inbox.have && (utime - inbox.latest.state_utime) * 1e-6 <= timeout;
-  if (!current && inbox.have) ++counts.stale_commands;
+// --command-timeout (its stamp is one this plant sent, so the age is never negative); without
+// one, the brakes (or zero torque), never the last command forever.
+void applyCurrentCommand(const CommandInbox& inbox, std::int64_t utime, const plant::PlantAppOptions& o, simbody::SimbodyPlant& robot,
+                         Eigen::VectorXd& command, RunCounts& counts) {
+  const bool current = inbox.have && static_cast<double>(utime - inbox.latest.state_utime) * 1e-6 <= o.command_timeout;
+  if (!current) ++counts.without_command;
+  robot.setBrakes(!current && o.brake_on_timeout);
   for (int i = 0; i < command.size(); ++i) command[i] = current ? inbox.latest.torque[i] : 0.0;
 }
 
@@ -201,8 +242,9 @@ int run(int argc, char** argv) {
   description.num_joints = n;
   description.joint_names = robot.jointNames();
 
-  std::printf("gravcomp-plant: %s, %d joints, %s, motion '%s', lcm %s\n", o.urdf.c_str(), n, o.lockstep ? "lockstep" : "real time",
-              o.motion.description.c_str(), o.lcm_url.c_str());
+  std::printf("gravcomp-plant: %s, %d joints, %s, motion '%s', lcm %s, without a command: %s\n", o.urdf.c_str(), n,
+              o.lockstep ? "lockstep" : "real time", o.motion.description.c_str(), o.lcm_url.c_str(),
+              o.brake_on_timeout ? "brake" : "zero torque");
   std::fflush(stdout);
   const auto started = Clock::now();
   RunCounts counts;
@@ -216,6 +258,7 @@ int run(int argc, char** argv) {
     if (counts.ticks % accel_every == 0) publishSensors(*lcm, robot, o, utime, rng, unit);
     if (counts.ticks % truth_every == 0) publishTruth(*lcm, robot, truth, utime);
     const gravcomp_lcm::lcmt_joint_state state = jointState(robot, utime, inbox.run_id);
+    inbox.sent.add(utime);
     send(*lcm, channels::GRAVCOMP_JOINT_STATE, state);
 
     if (o.lockstep) {
@@ -226,14 +269,15 @@ int run(int argc, char** argv) {
       if (!(inbox.have && inbox.latest.state_utime == utime)) ++counts.missed;
     }
     if (g_stop) break;
-    currentCommand(inbox, utime, o.command_timeout, command, counts);
+    applyCurrentCommand(inbox, utime, o, robot, command, counts);
     robot.step(command, dt);
     ++counts.ticks;
   }
   const double wall = std::chrono::duration<double>(Clock::now() - started).count();
   std::printf("gravcomp-plant: %.3f s simulated in %.3f s, %ld ticks, %ld commands (%ld rejected), %ld ticks without a fresh command, "
-              "%ld with zero torque after --command-timeout\n",
-              robot.time(), wall, counts.ticks, inbox.received, inbox.rejected, counts.missed, counts.stale_commands);
+              "%ld %s without a valid command\n",
+              robot.time(), wall, counts.ticks, inbox.received, inbox.rejected, counts.missed, counts.without_command,
+              o.brake_on_timeout ? "braked" : "with zero torque");
   return 0;
 }
 
@@ -243,7 +287,7 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {
-    std::cerr << "gravcomp-plant: " << e.what() << "\n";
+    std::cerr << "gravcomp-plant: " << cli::oneLine(e.what()) << "\n";
   }
   return 2;
 }

@@ -20,9 +20,14 @@ const char* kUsage =
     "       [--duration S] [--rate HZ] [--accel-rate HZ] [--accel-noise M/S2] [--accel-range M/S2]\n"
     "       [--gyro-noise RAD/S] [--truth-rate HZ] [--sensor-pos x,y,z] [--sensor-rpy r,p,y] [--seed N]\n"
     "       [--rotor-inertia v,...] (RAVEN default 1.3e-5 kg m^2 per motor through its transmission)\n"
-    "       [--no-rotors] [--viscous v,...] [--coulomb v,...] [--max-torque v,...] [--q0 q,...]\n"
+    "       [--no-rotors] [--viscous v,...] [--coulomb v,...] [--q0 q,...]\n"
+    "       [--max-torque v,...] (commands are clipped to it; default the URDF's effort limits)\n"
     "       [--accuracy A] [--wait-limit S] (lockstep, default 10; 0 = forever)\n"
-    "       [--command-timeout S] (simulated time a command stays valid, default 0.02; then zero torque)\n";
+    "       [--command-timeout S] (simulated time a command stays valid, default 0.02)\n"
+    "       [--on-timeout brake|zero] (without a valid command: lock the joints, as a real arm's brakes, until\n"
+    "                                  commands return (default), or apply zero torque)\n"
+    "  A command is applied only when it answers a joint state this plant sent (its run id and one of its\n"
+    "  recent stamps, none from the future) and has one torque per joint; others are rejected and counted.\n";
 
 double number(const Options& o, const std::string& name, double fallback, bool positive_only) {
   return cli::numberOption(o, name, fallback, positive_only);
@@ -53,7 +58,7 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   const Options o = cli::parseOptions(argc, argv,
       {"urdf", "tip", "base", "strict", "folded", "lcm-url", "realtime", "lockstep", "motion", "scenario", "duration", "rate", "accel-rate",
        "accel-noise", "accel-range", "gyro-noise", "truth-rate", "sensor-pos", "sensor-rpy", "seed", "rotor-inertia",
-       "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "help"},
+       "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "on-timeout", "help"},
       {"realtime", "lockstep", "no-rotors", "strict"}, {"folded"});
   PlantAppOptions out;
   if (o.count("help")) {
@@ -75,6 +80,9 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   out.truth_rate = number(o, "truth-rate", 100.0, true);
   out.wait_limit = number(o, "wait-limit", 10.0, false);
   out.command_timeout = number(o, "command-timeout", 0.02, true);
+  const std::string on_timeout = o.count("on-timeout") ? o.at("on-timeout") : "brake";
+  if (on_timeout != "brake" && on_timeout != "zero") throw cli::UsageError("--on-timeout takes brake or zero, got '" + on_timeout + "'");
+  out.brake_on_timeout = on_timeout == "brake";
   out.seed = static_cast<unsigned>(number(o, "seed", 1.0, false));
   if (o.count("sensor-pos")) {
     const auto v = parseNumbers("sensor-pos", o.at("sensor-pos"), 3);

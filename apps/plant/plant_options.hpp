@@ -25,7 +25,8 @@ struct PlantAppOptions {
   double gyro_noise = 0.0;    ///< rad/s
   double truth_rate = 100.0;  ///< Hz
   double wait_limit = 10.0;   ///< lockstep: s of wall time to wait for a command before giving up; 0: forever
-  double command_timeout = 0.02;  ///< s of simulated time a command stays valid; then zero torque
+  double command_timeout = 0.02;  ///< s of simulated time a command stays valid; then `on_timeout`
+  bool brake_on_timeout = true;   ///< --on-timeout brake (lock the joints) or zero (no torque)
   bool raven = false;         ///< the URDF is a RAVEN II arm (its root link is named raven_*)
   Eigen::VectorXd zero_pose;  ///< zeros clipped into the joint limits
   unsigned seed = 1;

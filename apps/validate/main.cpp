@@ -199,7 +199,7 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {
-    std::cerr << "gravcomp-validate: " << e.what() << "\n";
+    std::cerr << "gravcomp-validate: " << gravcomp::cli::oneLine(e.what()) << "\n";
   }
   return 2;
 }

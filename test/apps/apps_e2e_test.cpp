@@ -399,3 +399,96 @@ TEST(AppsEndToEnd, ForgedStatesOnTheLiveHubAreNeverAnswered) {
   EXPECT_EQ(controller->signalAndWait(SIGINT, 10000), 0);
 }
 }  // namespace
+
+namespace {
+// The plant's side of the same rules: only commands that answer a state it sent are applied, and
+// without one it brakes (or, if asked, applies zero torque) — never the last command for ever.
+struct PlantWatch {
+  std::vector<gravcomp_lcm::lcmt_joint_state> states;
+  void collect(const gravcomp::testing::Recorder& recorder) {
+    states.clear();
+    for (const auto& r : recorder.got) {
+      if (r.channel != "GRAVCOMP_JOINT_STATE") continue;
+      gravcomp_lcm::lcmt_joint_state s{};
+      if (s.decode(r.data.data(), 0, static_cast<int>(r.data.size())) > 0) states.push_back(s);
+    }
+  }
+  // The largest joint movement between the states stamped in [from, to] seconds.
+  double movement(double from, double to) const {
+    double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9}, most = 0;
+    for (const auto& s : states) {
+      if (s.utime * 1e-6 < from || s.utime * 1e-6 > to) continue;
+      for (int i = 0; i < 3; ++i) {
+        lo[i] = std::min(lo[i], s.position[i]);
+        hi[i] = std::max(hi[i], s.position[i]);
+        most = std::max(most, hi[i] - lo[i]);
+      }
+    }
+    return most;
+  }
+};
+
+std::string plantRunWithoutController(const std::vector<std::string>& extra, PlantWatch& watch, bool forge_future_command) {
+  auto hub = startHub();
+  EXPECT_GT(hub.port, 0);
+  auto connection = gravcomp::apps::openLcm(hub.url());
+  gravcomp::testing::Recorder recorder;
+  connection->subscribe("GRAVCOMP_JOINT_STATE", &gravcomp::testing::Recorder::onMessage, &recorder);
+  EXPECT_TRUE(gravcomp::testing::syncWithHub(*connection));
+  std::vector<std::string> args = {GRAVCOMP_PLANT_EXE, "--lcm-url", hub.url(), "--duration", "1"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  Child plant(args, Child::Pipe, Child::Inherit);
+  EXPECT_TRUE(gravcomp::testing::pumpUntil(*connection, [&] { return recorder.count("GRAVCOMP_JOINT_STATE") > 50; }, 10000));
+  if (forge_future_command) {
+    watch.collect(recorder);
+    gravcomp_lcm::lcmt_torque_command command{};
+    command.num_joints = 3;
+    command.run_id = watch.states.back().run_id;
+    command.state_utime = std::int64_t{1} << 62;  // "answers" a state from the far future
+    command.torque[0] = 20.0;
+    command.torque[1] = -20.0;
+    command.torque[2] = 300.0;
+    connection->publish("GRAVCOMP_COMMAND", &command);
+    command.state_utime = watch.states.back().utime + 1;  // a stamp it never sent
+    connection->publish("GRAVCOMP_COMMAND", &command);
+  }
+  while (plant.running()) gravcomp::testing::pumpFor(*connection, 20);
+  EXPECT_EQ(plant.wait(1000), 0);
+  watch.collect(recorder);
+  return plant.readAll(1000);
+}
+
+TEST(AppsEndToEnd, WithoutCommandsThePlantBrakesByDefault) {
+  PlantWatch braked, falling;
+  const std::string out = plantRunWithoutController({}, braked, true);
+  EXPECT_NE(out.find("without a command: brake"), std::string::npos) << out;
+  EXPECT_NE(out.find("(2 rejected)"), std::string::npos) << "the forged commands were counted: " << out;
+  EXPECT_LT(braked.movement(0.0, 1.0), 1e-9) << "the brakes held every joint for the whole run";
+  const std::string zero = plantRunWithoutController({"--on-timeout", "zero"}, falling, false);
+  EXPECT_NE(zero.find("without a command: zero torque"), std::string::npos) << zero;
+  EXPECT_GT(falling.movement(0.0, 1.0), 0.01) << "with zero torque the arm falls";
+}
+
+TEST(AppsEndToEnd, AKilledControllerLeavesTheArmBraked) {
+  auto hub = startHub();
+  ASSERT_GT(hub.port, 0);
+  auto controller = startController(hub.url(), {"--mode", "pd+dg"});
+  auto connection = gravcomp::apps::openLcm(hub.url());
+  gravcomp::testing::Recorder recorder;
+  connection->subscribe("GRAVCOMP_JOINT_STATE", &gravcomp::testing::Recorder::onMessage, &recorder);
+  ASSERT_TRUE(gravcomp::testing::syncWithHub(*connection));
+  Child plant({GRAVCOMP_PLANT_EXE, "--lcm-url", hub.url(), "--duration", "2", "--motion", "tilt axis=y deg=15"}, Child::Pipe,
+              Child::Inherit);
+  PlantWatch watch;
+  ASSERT_TRUE(gravcomp::testing::pumpUntil(*connection, [&] { return recorder.count("GRAVCOMP_JOINT_STATE") > 700; }, 10000));
+  controller->signalAndWait(SIGKILL, 5000);
+  while (plant.running()) gravcomp::testing::pumpFor(*connection, 20);
+  EXPECT_EQ(plant.wait(1000), 0);
+  watch.collect(recorder);
+  ASSERT_FALSE(watch.states.empty());
+  const double killed_at = 0.75;  // a little after the 700th state
+  EXPECT_LT(watch.movement(killed_at + 0.1, 2.0), 1e-9) << "braked once the commands stopped";
+  const std::string out = plant.readAll(1000);
+  EXPECT_NE(out.find("braked without a valid command"), std::string::npos) << out;
+}
+}  // namespace

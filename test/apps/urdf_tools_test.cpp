@@ -75,6 +75,20 @@ TEST(UrdfTools, HostileFilesEndInOneLineAndExitTwo) {
   }
 }
 
+// Simbody writes some errors over several lines: every tool folds them into one.
+TEST(UrdfTools, SimbodysErrorsEndInOneLine) {
+  std::ifstream in(GRAVCOMP_SOURCE_DIR "/urdf/six_axis_arm.urdf");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "<origin xyz=\"0 0 0.28\"/>";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "<origin xyz=\"0 0 1e200\"/>");  // a COM Simbody cannot hold
+  const std::string huge = write("tools_huge_com.urdf", text);
+  const ToolRun r = run(GRAVCOMP_VALIDATE_EXE, "--urdf " + huge + " --poses 1");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("Simbody"), std::string::npos) << r.err;
+}
+
 TEST(UrdfTools, EveryToolTakesTheBaseAndStrict) {
   for (const std::string& tool : kTools) {
     SCOPED_TRACE(tool);

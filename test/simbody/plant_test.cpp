@@ -79,6 +79,41 @@ TEST(SimbodyPlant, CoulombFrictionHoldsBelowItAndTakesItsShareAbove) {
   EXPECT_NEAR(plant.velocities()[0], (0.5 - 0.3) / kLinkInertia * 0.5, 2e-3);
 }
 
+// A pendulum: a revolute joint about y, 2 kg at 0.3 m along x, so gravity loads it, with an
+// effort limit of 7 N m.
+std::string pendulum() {
+  const std::string path = ::testing::TempDir() + "/plant_pendulum.urdf";
+  std::ofstream(path) << "<robot name=\"p\"><link name=\"base\"/><link name=\"l1\"><inertial><origin xyz=\"0.3 0 0\"/>"
+                         "<mass value=\"2\"/><inertia ixx=\"0.02\" ixy=\"0\" ixz=\"0\" iyy=\"0.04\" iyz=\"0\" izz=\"0.05\"/>"
+                         "</inertial></link><joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"l1\"/>"
+                         "<axis xyz=\"0 1 0\"/><limit lower=\"-3\" upper=\"3\" effort=\"7\" velocity=\"5\"/></joint></robot>";
+  return path;
+}
+
+TEST(SimbodyPlant, TheTorqueLimitsAreTheUrdfsUnlessGiven) {
+  SimbodyPlant plant(pendulum(), gravcomp::simbody::BaseMotion{}, precise());
+  EXPECT_EQ(plant.torqueLimits()[0], 7.0);
+  plant.step(Eigen::VectorXd::Constant(1, 100.0), 1e-3);
+  EXPECT_EQ(plant.appliedTorque()[0], 7.0);
+  SimbodyPlant unlimited(oneJoint(), gravcomp::simbody::BaseMotion{}, precise());
+  EXPECT_TRUE(std::isinf(unlimited.torqueLimits()[0])) << "a joint without an effort limit";
+}
+
+TEST(SimbodyPlant, BrakesHoldTheArmWhereItIsUntilReleased) {
+  SimbodyPlant plant(pendulum(), gravcomp::simbody::BaseMotion{}, precise());
+  plant.reset(0.0, Eigen::VectorXd::Constant(1, 0.2), Eigen::VectorXd::Constant(1, 0.5));
+  plant.setBrakes(true);
+  EXPECT_TRUE(plant.brakesEngaged());
+  for (int k = 0; k < 500; ++k) plant.step(Eigen::VectorXd::Constant(1, 5.0), 1e-3);  // gravity and a command: nothing moves
+  EXPECT_NEAR(plant.positions()[0], 0.2, 1e-9);
+  EXPECT_EQ(plant.velocities()[0], 0.0);
+  EXPECT_EQ(plant.appliedTorque()[0], 0.0) << "braked, the actuators are off";
+  EXPECT_NEAR(plant.time(), 0.5, 1e-9);
+  plant.setBrakes(false);
+  for (int k = 0; k < 200; ++k) plant.step(Eigen::VectorXd::Zero(1), 1e-3);
+  EXPECT_GT(std::abs(plant.positions()[0] - 0.2), 0.05) << "released, it falls";
+}
+
 TEST(SimbodyPlant, CommandsAreClippedToTheTorqueLimit) {
   gravcomp::simbody::PlantOptions options = precise();
   options.max_torque = Eigen::VectorXd::Constant(1, 0.25);

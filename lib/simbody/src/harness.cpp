@@ -15,10 +15,14 @@ struct SimbodyArm::Impl {
   SimTK::Vector generalized;  // reused by gravityCompensation()
 
   void realize(double t) {
-    state.setTime(t);
-    model.system.realize(state, SimTK::Stage::Time);
-    model.system.prescribe(state);
-    model.system.realize(state, SimTK::Stage::Acceleration);
+    try {
+      state.setTime(t);
+      model.system.realize(state, SimTK::Stage::Time);
+      model.system.prescribe(state);
+      model.system.realize(state, SimTK::Stage::Acceleration);
+    } catch (const std::exception& e) {
+      model.fail("Simbody cannot compute the state at t = " + std::to_string(t) + " s: " + detail::firstWords(e));
+    }
   }
 
   void setPositions(const Eigen::VectorXd& q) {
@@ -69,11 +73,15 @@ void SimbodyArm::gravityCompensation(double t, const Eigen::VectorXd& q, Eigen::
     throw HarnessError("harness: gravityCompensation needs " + std::to_string(jointCount()) + " joint positions and torques");
   SimTK::State& s = impl_->state;
   impl_->setPositions(q);
-  s.setTime(t);
-  impl_->model.system.realize(s, SimTK::Stage::Time);
-  impl_->model.system.prescribe(s);
-  impl_->model.system.realize(s, SimTK::Stage::Position);
-  impl_->model.matter.multiplyBySystemJacobianTranspose(s, impl_->model.gravity.getBodyForces(s), impl_->generalized);
+  try {
+    s.setTime(t);
+    impl_->model.system.realize(s, SimTK::Stage::Time);
+    impl_->model.system.prescribe(s);
+    impl_->model.system.realize(s, SimTK::Stage::Position);
+    impl_->model.matter.multiplyBySystemJacobianTranspose(s, impl_->model.gravity.getBodyForces(s), impl_->generalized);
+  } catch (const std::exception& e) {
+    impl_->model.fail("Simbody cannot compute the gravity torques at t = " + std::to_string(t) + " s: " + detail::firstWords(e));
+  }
   for (int i = 0; i < jointCount(); ++i)
     tau[i] = -impl_->generalized[impl_->model.chain[static_cast<std::size_t>(i)].getFirstUIndex(s)];
 }

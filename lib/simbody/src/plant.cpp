@@ -51,6 +51,7 @@ struct SimbodyPlant::Impl {
   Eigen::VectorXd command, viscous, coulomb, max_torque;
   Eigen::VectorXd q, qdot;
   std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator;
+  bool braked = false;
 
   void readBack() {
     const SimTK::State& s = integrator->getState();
@@ -69,7 +70,7 @@ SimbodyPlant::SimbodyPlant(const std::string& urdf_path, const BaseMotion& motio
   p.viscous = orZeros(options.viscous, n, "viscous friction");
   p.coulomb = orZeros(options.coulomb, n, "Coulomb friction");
   p.max_torque = options.max_torque.size() ? orZeros(options.max_torque, n, "max torque")
-                                           : Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+                                           : Eigen::Map<const Eigen::VectorXd>(p.model.effort.data(), n);
   p.command = Eigen::VectorXd::Zero(n);
   p.q = Eigen::VectorXd::Zero(n);
   p.qdot = Eigen::VectorXd::Zero(n);
@@ -125,6 +126,8 @@ void SimbodyPlant::reset(double t, const Eigen::VectorXd& q, const Eigen::Vector
   if (q.size() != jointCount() || qdot.size() != jointCount() || !q.allFinite() || !qdot.allFinite() || !std::isfinite(t))
     throw HarnessError("plant: reset needs " + std::to_string(jointCount()) + " finite positions and velocities");
   SimTK::State s = p.integrator->getState();
+  for (const SimTK::MobilizedBody& joint : p.model.chain) joint.unlock(s);  // a reset releases the brakes
+  p.braked = false;
   s.setTime(t);
   for (int i = 0; i < jointCount(); ++i) {
     p.model.chain[static_cast<std::size_t>(i)].setOneQ(s, 0, q[i]);
@@ -146,7 +149,7 @@ void SimbodyPlant::step(const Eigen::VectorXd& command, double dt) {
   if (command.size() != jointCount()) throw HarnessError("plant: a command needs " + std::to_string(jointCount()) + " torques");
   if (!(dt > 0) || !std::isfinite(dt)) throw HarnessError("plant: the step must be a positive time");
   for (int i = 0; i < jointCount(); ++i) {
-    const double wanted = std::isfinite(command[i]) ? command[i] : 0.0;  // a NaN command applies nothing
+    const double wanted = std::isfinite(command[i]) && !p.braked ? command[i] : 0.0;  // a NaN command applies nothing
     p.command[i] = std::clamp(wanted, -p.max_torque[i], p.max_torque[i]);
   }
   // The command lives outside the State: drop the cached forces and tell the integrator the
@@ -154,11 +157,37 @@ void SimbodyPlant::step(const Eigen::VectorXd& command, double dt) {
   p.integrator->updAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
   p.integrator->reinitialize(SimTK::Stage::Dynamics, false);
   const double target = p.integrator->getTime() + dt;
-  // The first stepTo() after initialize() only reports the start of the interval.
-  for (int calls = 0; p.integrator->getTime() < target && calls < 100; ++calls) p.integrator->stepTo(target);
+  try {
+    // The first stepTo() after initialize() only reports the start of the interval.
+    for (int calls = 0; p.integrator->getTime() < target && calls < 100; ++calls) p.integrator->stepTo(target);
+  } catch (const std::exception& e) {
+    throw HarnessError("plant: Simbody's integrator failed before t = " + std::to_string(target) + " s: " + detail::firstWords(e));
+  }
   if (p.integrator->getTime() < target) throw HarnessError("plant: the integrator could not reach t = " + std::to_string(target));
   p.readBack();
 }
+
+void SimbodyPlant::setBrakes(bool engaged) {
+  Impl& p = *impl_;
+  if (engaged == p.braked) return;
+  // A lock is an Instance-stage change: the integrator starts again from the locked state.
+  SimTK::State s = p.integrator->getState();
+  for (const SimTK::MobilizedBody& joint : p.model.chain) {
+    if (engaged) joint.lock(s, SimTK::Motion::Position);
+    else joint.unlock(s);
+  }
+  try {
+    p.model.system.realize(s, SimTK::Stage::Position);
+    p.integrator->initialize(s);
+  } catch (const std::exception& e) {
+    throw HarnessError(std::string("plant: Simbody cannot ") + (engaged ? "engage" : "release") + " the brakes: " + detail::firstWords(e));
+  }
+  p.braked = engaged;
+  p.readBack();
+}
+
+bool SimbodyPlant::brakesEngaged() const { return impl_->braked; }
+const Eigen::VectorXd& SimbodyPlant::torqueLimits() const { return impl_->max_torque; }
 
 double SimbodyPlant::time() const { return impl_->integrator->getState().getTime(); }
 const Eigen::VectorXd& SimbodyPlant::positions() const { return impl_->q; }

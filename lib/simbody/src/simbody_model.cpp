@@ -204,7 +204,11 @@ void SimbodyModel::build(const std::string& urdf_path, const BaseMotion& base_mo
     if (joint.mimic_of >= 0)
       positions[joint.name] = joint.multiplier * positions.at(spec.folded[static_cast<std::size_t>(joint.mimic_of)].name) + joint.offset;
   names.clear();
-  for (const JointSpec& joint : spec.joints) names.push_back(joint.name);
+  effort.clear();
+  for (const JointSpec& joint : spec.joints) {
+    names.push_back(joint.name);
+    effort.push_back(joint.effort);
+  }
   // The path from the base to the tip, by climbing urdfdom's parents from the tip (the loader
   // has refused loops, so this ends at the base).
   std::vector<std::string> path_links;

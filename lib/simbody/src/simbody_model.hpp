@@ -38,6 +38,7 @@ struct SimbodyModel {
   std::vector<SimTK::MobilizedBody> chain;  ///< root to tip
   std::vector<bool> slides;                 ///< per chain joint: prismatic
   std::vector<std::string> names;           ///< chain joint names
+  std::vector<double> effort;               ///< chain joint effort limits (URDF; infinity where none)
   double gravity_magnitude = kStandardGravity;
 
   /// Builds the base, the chain with what hangs from it, and gravity (not yet realized). The

@@ -24,7 +24,9 @@ struct PlantOptions : ChainChoice {
   Eigen::VectorXd rotor_inertia; ///< kg m^2 per motor, about its axis
   Eigen::VectorXd viscous;       ///< per joint: N m s/rad or N s/m (empty: none)
   Eigen::VectorXd coulomb;       ///< per joint: N m or N, smoothed below 1e-3 rad/s (empty: none)
-  Eigen::VectorXd max_torque;    ///< per joint: |command| is clipped to it (empty: no limit)
+  /// Per joint: |command| is clipped to it. Empty: the URDF's effort limits (no limit for a joint
+  /// without one), the same limits a controller built from that URDF uses.
+  Eigen::VectorXd max_torque;
   double accuracy = 1e-6;        ///< integrator accuracy (Runge-Kutta-Merson, error controlled)
 };
 
@@ -39,8 +41,15 @@ class SimbodyPlant {
 
   /// Sets time, joint positions and velocities (rotors follow through T).
   void reset(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot);
-  /// Applies `command` (joint space, N m or N; clipped to max_torque) for dt seconds.
+  /// Applies `command` (joint space, N m or N; clipped to max_torque) for dt seconds. Throws
+  /// HarnessError, in one line, when Simbody's integrator fails.
   void step(const Eigen::VectorXd& command, double dt);
+  /// Brakes, as a real arm's: engaged, every joint is locked where it is (velocity zero) and
+  /// commands have no effect until they are released.
+  void setBrakes(bool engaged);
+  bool brakesEngaged() const;
+  /// The torque limits in force (max_torque, or the URDF's).
+  const Eigen::VectorXd& torqueLimits() const;
 
   double time() const;
   const Eigen::VectorXd& positions() const;
