@@ -15,6 +15,13 @@ endif()
 option(GRAVCOMP_BUILD_APPS "Build gravcomp-eval and the apps" ON)
 option(GRAVCOMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRAVCOMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything built here (scripts/test.sh runs
+# the whole suite this way too); any finding fails the test that hit it.
+option(GRAVCOMP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(GRAVCOMP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 include(GNUInstallDirs)
 set(GRAVCOMP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gravcomp)

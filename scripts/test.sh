@@ -1,8 +1,28 @@
 #!/usr/bin/env bash
-# The whole test job from a fresh clone: install what is missing, configure, build, run every test.
+# The whole test job from a fresh clone: install what is missing, configure, build, run every test
+# — once as released (build/) and once under AddressSanitizer and UndefinedBehaviorSanitizer
+# (build-sanitize/), where any finding fails its test.
+#   bash scripts/test.sh             both (what CI runs)
+#   bash scripts/test.sh --plain     the released build only
+#   bash scripts/test.sh --sanitize  the sanitized build only
 set -euo pipefail
 cd "$(dirname "$0")/.."
+mode=${1:-both}
+case "$mode" in
+  both | --plain | --sanitize) ;;
+  *) echo "usage: bash scripts/test.sh [--plain | --sanitize]" >&2; exit 2 ;;
+esac
 bash scripts/setup.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build --parallel 2
-ctest --test-dir build --output-on-failure --parallel 2
+
+if [ "$mode" != --sanitize ]; then
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+  cmake --build build --parallel 2
+  ctest --test-dir build --output-on-failure --parallel 2
+fi
+if [ "$mode" != --plain ]; then
+  # The benchmarks measure speed, which a sanitized build does not have: left out.
+  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAVCOMP_SANITIZE=ON -DGRAVCOMP_BUILD_BENCHMARKS=OFF
+  cmake --build build-sanitize --parallel 2
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --test-dir build-sanitize --output-on-failure --parallel 2
+fi

@@ -38,9 +38,10 @@ const char* kUsage =
     "  limits:  [--max-torque v,...] (default: the URDF's effort limits; a joint without one needs it)\n"
     "           [--max-velocity v,...] (joint states faster are rejected; default twice the URDF's velocity)\n"
     "           [--limit-margin RAD,M] (joint states further outside the joint limits are rejected; 0.2,0.02)\n"
-    "  clock:   [--max-state-step S] (0.25: a longer step between states of one run, or a new run id,\n"
-    "           is answered only after [--confirm-states N] (3) consecutive states that continue it\n"
-    "           and [--takeover-silence S] (0.05) without a state of the current run)\n"
+    "  clock:   a state is answered when it continues the run followed: its run id, a step forward of at\n"
+    "           most [--step-slack S] (0.005) + [--rate-tolerance R] (20) x the time since the last one;\n"
+    "           others take over after [--confirm-states N] (3) in a row that continue one another\n"
+    "           (a new run id: also [--takeover-silence S] (0.05) without a state of the current run)\n"
     "  other:   [--gap-limit S] [--duration S] [--settle S]\n"
     "  Every message is checked (size, finite, limits, stamps); a well-formed one is trusted: LCM has no\n"
     "  authentication, so keep the hub on loopback or a network only the robot uses.\n";
@@ -192,7 +193,7 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   const Options o = cli::parseOptions(argc, argv,
       {"urdf", "tip", "base", "strict", "folded", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
        "waypoints", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
-       "max-torque", "max-velocity", "limit-margin", "damping", "max-state-step", "confirm-states", "takeover-silence", "gap-limit", "duration",
+       "max-torque", "max-velocity", "limit-margin", "damping", "step-slack", "rate-tolerance", "confirm-states", "takeover-silence", "gap-limit", "duration",
        "settle", "help"},
       cli::kUrdfFlags, {"folded"});
   ControllerOptions out;
@@ -211,7 +212,9 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   if (damping == "error") out.config.damping = control::Damping::VelocityError;
   else if (damping == "absolute") out.config.damping = control::Damping::AbsoluteVelocity;
   else throw UsageError("unknown damping '" + damping + "' (error, absolute)");
-  out.config.clock.max_step = bounded(o, "max-state-step", 0.25, 3600.0);
+  out.config.clock.step_slack = bounded(o, "step-slack", 0.005, 3600.0);
+  out.config.clock.rate_tolerance = positive(o, "rate-tolerance", 20.0);
+  if (out.config.clock.rate_tolerance < 1 || out.config.clock.rate_tolerance > 1e6) throw UsageError("--rate-tolerance must be from 1 to 1e6");
   out.config.clock.takeover_silence = bounded(o, "takeover-silence", 0.05, 3600.0);
   const double confirm = positive(o, "confirm-states", 3.0);
   if (confirm != std::floor(confirm) || confirm > 1000) throw UsageError("--confirm-states must be a whole number from 1 to 1000");

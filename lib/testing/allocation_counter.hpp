@@ -5,7 +5,8 @@
 // stretch should call GoogleTest, whose assertions allocate.
 #include <cstdlib>  // defines __GLIBC__ where it applies
 
-#if defined(__GLIBC__)
+// Under AddressSanitizer the malloc family is the sanitizer's own: only operator new is counted.
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
 #define GRAVCOMP_TEST_COUNTS_MALLOC 1
 #else
 #define GRAVCOMP_TEST_COUNTS_MALLOC 0

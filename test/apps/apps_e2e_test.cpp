@@ -254,7 +254,7 @@ TEST(AppsEndToEnd, ARepeatedStateGetsTheSameAnswerAgain) {
   state.position[0] = 0.6;
   state.position[1] = 1.5;
   state.position[2] = 0.41;
-  for (std::int64_t utime : {0, 100000, 100000, 200000}) {  // the second 0.1 s state is a repeat
+  for (std::int64_t utime : {0, 1000, 1000, 2000}) {  // the second 1 ms state is a repeat
     state.utime = utime;
     connection->publish("GRAVCOMP_JOINT_STATE", &state);
     const std::size_t before = recorder.count("GRAVCOMP_COMMAND");
@@ -264,7 +264,7 @@ TEST(AppsEndToEnd, ARepeatedStateGetsTheSameAnswerAgain) {
   for (const auto& r : recorder.got) {
     gravcomp_lcm::lcmt_torque_command c{};
     ASSERT_GT(c.decode(r.data.data(), 0, static_cast<int>(r.data.size())), 0);
-    if (c.state_utime == 100000) answers.push_back(c);
+    if (c.state_utime == 1000) answers.push_back(c);
   }
   ASSERT_EQ(answers.size(), 2u);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(answers[0].torque[i], answers[1].torque[i]);

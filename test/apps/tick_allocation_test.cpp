@@ -1,7 +1,6 @@
-// Proof that gravcomp-controller's per-tick path allocates nothing after start-up: bytes in
-// (decode into persistent messages) -> sensor readings offered, the joint state through the
-// lock-free hand-off -> gravcomp::control's tick -> the adapter -> bytes out (encode into
-// preallocated buffers). A counting global operator new sees every allocation of this
+// Proof that gravcomp-controller's per-message path allocates nothing after start-up: bytes in
+// (decode into persistent messages) -> sensor readings offered, the joint state ticked by
+// gravcomp::control -> the adapter -> bytes out (encode into preallocated buffers). A counting global operator new sees every allocation of this
 // program; it is armed only around the ticks.
 #include <atomic>
 #include <cstdlib>
@@ -12,7 +11,6 @@
 
 #include "allocation_counter.hpp"
 #include "gravcomp/control.hpp"
-#include "gravcomp/control/latest_value.hpp"
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp_lcm/lcmt_accelerometer.hpp"
 #include "gravcomp_lcm/lcmt_gyro.hpp"
@@ -69,7 +67,6 @@ TEST(TickAllocation, DecodeTickEncodeAllocatesNothing) {
     g.angular_velocity[0] = 0.01 * k;
     gyros.push_back(bytesOf(g));
   }
-  LatestValue<gravcomp_lcm::lcmt_joint_state> state_box;
   gravcomp_lcm::lcmt_joint_state state{};
   gravcomp_lcm::lcmt_accelerometer accel{};
   gravcomp_lcm::lcmt_gyro gyro{};
@@ -82,15 +79,12 @@ TEST(TickAllocation, DecodeTickEncodeAllocatesNothing) {
   {
     Armed armed;
     for (std::size_t k = 0; k < states.size(); ++k) {
-      // The LCM thread's side: sensors decoded and offered, the state into the hand-off slot.
+      // As LCM's handler does: sensors decoded and offered, then the state decoded and answered.
       accel.decode(accels[k].data(), 0, static_cast<int>(accels[k].size()));
       (void)controller.offerAccelerometer(accel.utime, Eigen::Map<const Eigen::Vector3d>(accel.specific_force));
       gyro.decode(gyros[k].data(), 0, static_cast<int>(gyros[k].size()));
       (void)controller.offerGyro(gyro.utime, Eigen::Map<const Eigen::Vector3d>(gyro.angular_velocity));
-      state_box.writeSlot().decode(states[k].data(), 0, static_cast<int>(states[k].size()));
-      state_box.commit();
-      // The control thread's side.
-      if (!state_box.take(state)) continue;
+      state.decode(states[k].data(), 0, static_cast<int>(states[k].size()));
       if (commands(controller.tick(jointStateOf(state), state.utime))) {
         fillCommand(controller.output(), static_cast<std::int64_t>(k), command);
         encoded += command.encode(command_bytes.data(), 0, static_cast<int>(command_bytes.size()));

@@ -25,8 +25,8 @@ ControllerConfig config(Mode mode) {
   ravenJointGains(c.kp, c.kd);
   c.target.home = gravcomp::raven::home();
   c.max_torque = Eigen::Vector3d::Constant(1e6);  // these tests look at the terms; the limits have their own
-  c.clock.max_step = 100.0;                       // and these step through time; the clock has its own
-  c.clock.max_trajectory_step = 100.0;
+  c.clock.step_slack = 1000.0;                    // and these step through time; the clock has its own
+  c.clock.max_trajectory_step = 1000.0;
   return c;
 }
 
@@ -278,17 +278,26 @@ TEST(Controller, ReadingsStampedAheadOfTheStatesAreRejected) {
   EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity()));
 }
 
-TEST(Controller, AReadingFromTheFutureBeforeAnyStateIsDroppedNotHeldForEver) {
+TEST(Controller, AReadingFromTheFutureBeforeAnyStateIsNotUsedNorHeldForEver) {
   // Before the first state nothing says what time it is; a reading stamped 2^62 is accepted, but
-  // the first state shows it cannot be right: it is dropped and counted, and later readings work.
+  // the first state shows it cannot be right: it is not used, and the next good reading replaces it.
   Controller c(raven(), config(Mode::PD_DG));
   EXPECT_EQ(c.offerAccelerometer(std::int64_t{1} << 62, kTilted), Verdict::Accepted);
   ASSERT_TRUE(answered(c, State(1000, kQ)));
   EXPECT_TRUE(has(c, flag::kNoSensor));
-  EXPECT_EQ(c.output().counters.rejected_time, 1);
+  EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity()));
   EXPECT_EQ(c.offerAccelerometer(1500, Eigen::Vector3d(0, 0, 9.81)), Verdict::Accepted);
   ASSERT_TRUE(answered(c, State(2000, kQ)));
   EXPECT_FALSE(has(c, flag::kNoSensor));
+}
+
+TEST(Controller, AReadingFarAheadOfTheStatesCannotShutOutTheRealOnes) {
+  Controller c(raven(), config(Mode::PD_DG));
+  ASSERT_TRUE(answered(c, State(1000, kQ)));
+  EXPECT_EQ(c.offerAccelerometer(1000 + 98000, Eigen::Vector3d(3, 0, 9)), Verdict::BadTime) << "more than max_lead ahead";
+  EXPECT_EQ(c.offerAccelerometer(1500, kTilted), Verdict::Accepted);
+  ASSERT_TRUE(answered(c, State(2000, kQ)));
+  EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
 }
 
 TEST(Controller, AReadingOlderThanTheLastAcceptedIsRejected) {
@@ -449,8 +458,8 @@ TEST(Controller, BadConfigurationsAreRefusedAtConstruction) {
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.max_torque[1] = 0; }));
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.max_velocity = Eigen::Vector3d(1, -1, 1); }));
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.limit_margin_m = -0.1; }));
-  EXPECT_TRUE(refused([](ControllerConfig& c) { c.clock.max_step = 0; }));
-  EXPECT_TRUE(refused([](ControllerConfig& c) { c.clock.max_step = std::nan(""); }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.clock.step_slack = 0; }));
+  EXPECT_TRUE(refused([](ControllerConfig& c) { c.clock.rate_tolerance = std::nan(""); }));
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.clock.takeover_silence = -1; }));
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.clock.confirm_states = 0; }));
   EXPECT_TRUE(refused([](ControllerConfig& c) { c.accel.lowpass_hz = 1e300; }));
@@ -615,13 +624,13 @@ TEST(Controller, ABurstOfCopiesOfAnotherRunNeverTakesOverALiveRobot) {
 }
 
 TEST(Controller, OneForgedStepForwardLocksTheRobotOutForAFewStatesAtMost) {
-  // A forged state of the live run, 0.25 s ahead (within the longest step, so accepted): the
-  // next live states are older than it, and three of them in a row rewind the clock to them.
+  // A forged state of the live run as far ahead as the clock lets it be (14 ms, 0.5 ms after the
+  // last): the next live states are older than it, and three of them in a row take the track back.
   ControllerConfig cfg = movingTargetWithTheRealClock();
   Controller c(raven(), cfg);
   for (std::int64_t t = 0; t <= 100000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home())));
   const Eigen::Vector3d target_before = c.output().target;
-  ASSERT_TRUE(answered(c, State(350000, gravcomp::raven::home()).at(100500))) << "well-formed and in the window: trusted";
+  ASSERT_TRUE(answered(c, State(114000, gravcomp::raven::home()).at(100500))) << "well-formed and in the window: trusted";
   const double fastest = Eigen::Vector3d(0.1, 0.1, 0.01).norm() * 2 * M_PI / cfg.target.period;  // rad/s
   EXPECT_LE((c.output().target - target_before).norm(), 1.01 * fastest * cfg.clock.max_trajectory_step)
       << "the trajectory moved by at most max_trajectory_step";
@@ -651,15 +660,14 @@ TEST(Controller, AReplayedOldRunInterleavedWithTheLiveOneNeverTakesOver) {
   EXPECT_EQ(c.output().counters.rejected_time, 99) << "each interrupted candidate is counted (the last is still pending)";
 }
 
-TEST(Controller, ARobotThatPausedIsFollowedAfterItsStatesConfirmTheJump) {
+TEST(Controller, ARobotThatPausedIsFollowedWhenItResumes) {
   ControllerConfig cfg = config(Mode::PD_DG);
   cfg.clock = RunClockSettings{};
   Controller c(raven(), cfg);
   ASSERT_TRUE(answered(c, State(1000, kQ)));
-  EXPECT_EQ(tick(c, State(5001000, kQ)), TickVerdict::Unconfirmed);
-  EXPECT_EQ(tick(c, State(5002000, kQ)), TickVerdict::Unconfirmed);
-  ASSERT_TRUE(answered(c, State(5003000, kQ)));
-  ASSERT_TRUE(answered(c, State(5004000, kQ)));
+  // Paused for 5 s on both clocks: the step is what the controller's clock allows.
+  ASSERT_TRUE(answered(c, State(5001000, kQ)));
+  ASSERT_TRUE(answered(c, State(5002000, kQ)));
   EXPECT_EQ(c.output().counters.rejected_time, 0);
 }
 
@@ -684,14 +692,15 @@ TEST(Controller, ScreeningOnTheReceivingThreadCountsEveryBadStateOfABurst) {
   ASSERT_TRUE(answered(c, State(5000, kQ)));
   std::thread receiver([&] {
     for (int k = 0; k < 30; ++k) EXPECT_EQ(c.screen(State(6000 + k, Eigen::Vector3d(1e300, 1.5, 0.4)).view()), TickVerdict::RejectedLimits);
-    for (int k = 0; k < 7; ++k) EXPECT_EQ(c.screen(State(4000 - k, kQ).view()), TickVerdict::RejectedTime);
-    EXPECT_EQ(c.screen(State(4000, kQ, Eigen::Vector3d::Zero(), 9).view()), TickVerdict::Commanded) << "another run: tick() judges it";
+    // Stamps are tick()'s to judge: it knows the run it follows.
+    EXPECT_EQ(c.screen(State(4000, kQ).view()), TickVerdict::Commanded);
+    EXPECT_EQ(c.screen(State(4000, kQ, Eigen::Vector3d::Zero(), 9).view()), TickVerdict::Commanded);
     EXPECT_EQ(c.screen(State(7000, kQ).view()), TickVerdict::Commanded);
   });
   receiver.join();
   ASSERT_TRUE(answered(c, State(7000, kQ)));
   EXPECT_EQ(c.output().counters.rejected_limits, 30);
-  EXPECT_EQ(c.output().counters.rejected_time, 7);
-  EXPECT_TRUE(has(c, flag::kRejectedLimits | flag::kRejectedTime));
+  EXPECT_EQ(c.output().counters.rejected_time, 0);
+  EXPECT_TRUE(has(c, flag::kRejectedLimits));
 }
 }  // namespace

@@ -39,8 +39,9 @@ void resolveLimits(const Chain<double, Dynamic>& chain, ControllerConfig& c) {
   if (!(c.limit_margin_rad >= 0) || !(c.limit_margin_m >= 0) || !std::isfinite(c.limit_margin_rad) || !std::isfinite(c.limit_margin_m))
     throw ConfigError("the limit margins must be finite and non-negative");
   const RunClockSettings& k = c.clock;
-  for (double v : {k.max_step, k.takeover_silence, k.max_trajectory_step})
-    if (!(v > 0) || !(v <= 1e6)) throw ConfigError("the clock's steps and silence must be positive and at most 1e6 s");
+  for (double v : {k.step_slack, k.takeover_silence, k.max_trajectory_step})
+    if (!(v > 0) || !(v <= 1e6)) throw ConfigError("the clock's slack, silence and trajectory step must be positive and at most 1e6 s");
+  if (!(k.rate_tolerance >= 1) || !(k.rate_tolerance <= 1e6)) throw ConfigError("the clock's rate tolerance must be from 1 to 1e6");
   if (k.confirm_states < 1 || k.confirm_states > 1000000) throw ConfigError("confirming a new run takes 1 to 1e6 states");
 }
 
@@ -48,7 +49,7 @@ void checkSensors(const AccelerometerConfig& a, const GyroConfig& g) {
   if (!a.rotation_base_sensor.allFinite() || !a.position.allFinite() || !g.rotation_base_sensor.allFinite())
     throw ConfigError("the sensor mountings must be finite");
   if (!(a.range > 0) || !(a.stale_after > 0) || !(a.ramp_time >= 0) || !(a.level_gravity > 0) || !(a.lowpass_hz >= 0) ||
-      !(g.stale_after > 0) || !(g.range > 0) || !(g.max_angular_acceleration >= 0))
+      !(g.stale_after > 0) || !(g.range > 0) || !(g.max_angular_acceleration >= 0) || !(a.max_lead >= 0) || !(g.max_lead >= 0))
     throw ConfigError("the sensor range, staleness, ramp, level gravity and cutoff must be positive");
   if (!(a.lowpass_hz <= 1e6) || !(a.level_gravity < 1e6)) throw ConfigError("the low-pass cutoff must be at most 1 MHz and level gravity below 1e6 m/s^2");
 }
@@ -128,14 +129,7 @@ TickVerdict Controller::checkContent(const JointState& state) noexcept {
   return TickVerdict::Commanded;
 }
 
-TickVerdict Controller::screen(const JointState& state) noexcept {
-  const TickVerdict content = checkContent(state);
-  if (content != TickVerdict::Commanded) return content;
-  if (published_.load(std::memory_order_acquire) && state.run_id == published_run_.load(std::memory_order_acquire) &&
-      state.utime < published_utime_.load(std::memory_order_acquire))
-    return reject(Rejection::Time, TickVerdict::RejectedTime);
-  return TickVerdict::Commanded;
-}
+TickVerdict Controller::screen(const JointState& state) noexcept { return checkContent(state); }
 
 TickVerdict Controller::admit(const JointState& state, std::int64_t now_us) noexcept {
   const TickVerdict content = checkContent(state);
@@ -153,20 +147,19 @@ TickVerdict Controller::admit(const JointState& state, std::int64_t now_us) noex
       if (!first) restart();
       break;
     case RunClock::Verdict::Continue:
-    case RunClock::Verdict::Jump:
-    case RunClock::Verdict::Rewind: break;
+    case RunClock::Verdict::Resync: break;
   }
   gravity_.noteState(state.utime);
   gyro_.noteState(state.utime);
-  published_utime_.store(clock_.lastUtime(), std::memory_order_release);
-  published_run_.store(state.run_id, std::memory_order_release);
-  published_.store(true, std::memory_order_release);
   return TickVerdict::Commanded;
 }
 
 TickVerdict Controller::tick(const JointState& state, std::int64_t now_us) noexcept {
   const TickVerdict verdict = admit(state, now_us);
-  if (verdict == TickVerdict::Repeated) return verdict;  // the last command stands, and so does its report
+  if (verdict == TickVerdict::Repeated) {  // the last command stands, and so does its report
+    out_.state_utime = state.utime;
+    return verdict;
+  }
   out_.state_utime = state.utime;
   tick_flags_ = 0;
   if (verdict == TickVerdict::Commanded) {

@@ -18,19 +18,11 @@ std::int64_t micros(double seconds) noexcept {
 }  // namespace
 
 RunClock::RunClock(const RunClockSettings& s) noexcept
-    : max_step_(micros(s.max_step)),
+    : confirm_(std::max(1, s.confirm_states)),
+      slack_(micros(s.step_slack)),
       silence_(micros(s.takeover_silence)),
       max_trajectory_step_(micros(s.max_trajectory_step)),
-      confirm_(std::max(1, s.confirm_states)) {}
-
-bool RunClock::Streak::extend(std::int64_t utime, std::int64_t run_id, std::int64_t max_step) noexcept {
-  const std::int64_t step = stepBetween(last, utime);
-  const bool continues = count > 0 && run_id == run && step >= 0 && step <= max_step;
-  count = continues ? count + 1 : 1;
-  run = run_id;
-  last = utime;
-  return continues;
-}
+      rate_(std::isfinite(s.rate_tolerance) && s.rate_tolerance > 0 ? std::min(s.rate_tolerance, 1e6) : 1.0) {}
 
 std::int64_t RunClock::takeDiscarded() noexcept {
   const std::int64_t n = discarded_;
@@ -38,71 +30,67 @@ std::int64_t RunClock::takeDiscarded() noexcept {
   return n;
 }
 
-void RunClock::discardCandidate() noexcept {
-  discarded_ += candidate_.count;
-  candidate_.count = 0;
+void RunClock::discardChallenger() noexcept {
+  discarded_ += challenger_.uncounted;
+  challenger_ = Track{};
 }
 
-void RunClock::live(std::int64_t now_us) noexcept {
-  last_live_ = now_us;
-  discardCandidate();
-  behind_.count = 0;
+// Forward by at most the slack plus what the controller's clock allows since the track moved.
+bool RunClock::continues(const Track& t, std::int64_t utime, std::int64_t now_us) const noexcept {
+  const std::int64_t step = stepBetween(t.last, utime);
+  if (step <= 0) return false;
+  const double elapsed = std::max(0.0, static_cast<double>(stepBetween(t.last_now, now_us)));
+  return static_cast<double>(step) <= static_cast<double>(slack_) + rate_ * elapsed;
 }
 
-void RunClock::start(std::int64_t utime, std::int64_t run_id, std::int64_t now_us) noexcept {
-  started_ = true;
-  run_ = run_id;
-  last_ = before_last_ = utime;
-  run_micros_ = 0;
-  live(now_us);
-}
-
-bool RunClock::confirms(std::int64_t utime, std::int64_t run_id, std::int64_t now_us) noexcept {
-  const int before = candidate_.count;
-  if (!candidate_.extend(utime, run_id, max_step_)) discarded_ += before;
-  return candidate_.count >= confirm_ && stepBetween(last_live_, now_us) >= silence_;
+// Adds a challenger; true when the challengers now confirm one another.
+bool RunClock::challenge(std::int64_t utime, std::int64_t run_id, std::int64_t now_us, bool counted) noexcept {
+  Track& c = challenger_;
+  const bool same_stream = c.count > 0 && run_id == c.run;
+  if (same_stream && utime == c.last) {
+    // A copy: evidence only when it comes as a robot repeating itself would, not in a burst.
+    if (stepBetween(c.last_now, now_us) < silence_) {
+      if (!counted) ++c.uncounted;
+      return false;
+    }
+  } else if (!same_stream || !continues(c, utime, now_us)) {
+    discardChallenger();
+    c.run = run_id;
+  }
+  c.last = utime;
+  c.last_now = now_us;
+  ++c.count;
+  if (!counted) ++c.uncounted;
+  return c.count >= confirm_;
 }
 
 RunClock::Verdict RunClock::judge(std::int64_t utime, std::int64_t run_id, std::int64_t now_us) noexcept {
   if (!started_) {
-    start(utime, run_id, now_us);
+    started_ = true;
+    track_ = Track{run_id, utime, now_us};
+    run_micros_ = 0;
     return Verdict::Restart;
   }
-  if (run_id != run_) {
-    if (!confirms(utime, run_id, now_us)) return Verdict::Pending;
-    candidate_.count = 0;
-    start(utime, run_id, now_us);
-    return Verdict::Restart;
+  if (run_id == track_.run) {
+    if (utime == track_.last) return Verdict::Repeat;
+    if (continues(track_, utime, now_us)) {
+      const std::int64_t advance = std::min(stepBetween(track_.last, utime), max_trajectory_step_);
+      run_micros_ = run_micros_ > INT64_MAX - advance ? INT64_MAX : run_micros_ + advance;
+      track_.last = utime;
+      track_.last_now = now_us;
+      discardChallenger();
+      return Verdict::Continue;
+    }
   }
-  const std::int64_t step = stepBetween(last_, utime);
-  if (step == 0) {
-    live(now_us);
-    return Verdict::Repeat;
+  const bool older = run_id == track_.run && utime < track_.last;
+  const bool restart = run_id != track_.run;
+  if (challenge(utime, run_id, now_us, older) && (!restart || stepBetween(track_.last_now, now_us) >= silence_)) {
+    challenger_ = Track{};  // it is the track now: nothing of it was wrong
+    track_ = Track{run_id, utime, now_us};
+    if (restart) run_micros_ = 0;
+    return restart ? Verdict::Restart : Verdict::Resync;
   }
-  if (step > 0 && step <= max_step_) {
-    live(now_us);
-    const std::int64_t advance = std::min(step, max_trajectory_step_);
-    run_micros_ = run_micros_ > INT64_MAX - advance ? INT64_MAX : run_micros_ + advance;
-    before_last_ = last_;
-    last_ = utime;
-    return Verdict::Continue;
-  }
-  if (step < 0) {
-    // Older. After the state before the last accepted one, and confirmed: the last step was
-    // the wrong one, and the stream goes on from here.
-    if (utime <= before_last_) return Verdict::Older;
-    behind_.extend(utime, run_id, max_step_);
-    if (behind_.count < confirm_) return Verdict::Older;
-    last_ = utime;
-    live(now_us);
-    return Verdict::Rewind;
-  }
-  if (!confirms(utime, run_id, now_us)) return Verdict::Pending;
-  candidate_.count = 0;
-  before_last_ = last_;
-  last_ = utime;  // a paused robot resumed: the trajectory clock goes on from where it was
-  live(now_us);
-  return Verdict::Jump;
+  return older ? Verdict::Older : Verdict::Pending;
 }
 
 }  // namespace gravcomp::control

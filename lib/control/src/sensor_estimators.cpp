@@ -33,7 +33,7 @@ Verdict GravityEstimator::offer(std::int64_t utime, const Eigen::Vector3d& readi
   if (!reading.allFinite()) return reject(Verdict::NonFinite);
   if (!plausibleSpecificForce(reading, config_.range)) return reject(Verdict::OutOfRange);
   bool forgot = false;
-  const bool in_time = handoff_.admit(utime, config_.stale_after, forgot);
+  const bool in_time = handoff_.admit(utime, config_.max_lead, forgot);
   if (forgot) have_ = false;
   if (!in_time) return reject(Verdict::BadTime);
   const Eigen::Vector3d in_base = config_.rotation_base_sensor * reading;
@@ -53,7 +53,7 @@ Verdict GravityEstimator::offer(std::int64_t utime, const Eigen::Vector3d& readi
 GravityEstimator::Estimate GravityEstimator::at(std::int64_t now_utime) noexcept {
   Estimate e;
   const Eigen::Vector3d level = levelGravity(config_.level_gravity);
-  const Snapshot* newest = handoff_.newest(now_utime, config_.stale_after, log_);
+  const Snapshot* newest = handoff_.newest(now_utime, config_.max_lead);
   if (!newest) {
     e.gravity = level;
     return e;
@@ -79,7 +79,7 @@ Verdict GyroEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading)
   if (!reading.allFinite()) return reject(Verdict::NonFinite);
   if (!(reading.array().abs() < config_.range).all()) return reject(Verdict::OutOfRange);
   bool forgot = false;
-  const bool in_time = handoff_.admit(utime, config_.stale_after, forgot);
+  const bool in_time = handoff_.admit(utime, config_.max_lead, forgot);
   if (forgot) have_ = false;
   if (!in_time) return reject(Verdict::BadTime);
   const Eigen::Vector3d in_base = config_.rotation_base_sensor * reading;
@@ -97,7 +97,7 @@ Verdict GyroEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading)
 
 GyroEstimator::Estimate GyroEstimator::at(std::int64_t now_utime) noexcept {
   Estimate e;
-  const Snapshot* newest = handoff_.newest(now_utime, config_.stale_after, log_);
+  const Snapshot* newest = handoff_.newest(now_utime, config_.max_lead);
   if (!newest || secondsBetween(newest->utime, now_utime) > config_.stale_after) return e;
   e.valid = true;
   e.angular_velocity = newest->rate;

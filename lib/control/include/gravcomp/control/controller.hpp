@@ -51,9 +51,9 @@ struct ControllerConfig {
   /// A joint state faster than this is rejected: rad/s and m/s. Empty: twice the URDF's velocity
   /// limit, or 50 rad/s and 5 m/s where it gives none.
   Eigen::VectorXd max_velocity;
-  /// Which states to answer by their stamps and run ids (RunClock): the longest step between two
-  /// states of a run, how many consistent states and how long a silence of the current run
-  /// confirm a new run id or a longer step, and the most the trajectory moves per state.
+  /// Which states to answer by their stamps, run ids and arrival (RunClock): how far a state may
+  /// step ahead, how many consistent states (and, for a new run id, how long a silence of the
+  /// current one) move the track, and the most the trajectory moves per state.
   RunClockSettings clock;
   AccelerometerConfig accel;
   GyroConfig gyro;
@@ -77,7 +77,7 @@ enum class [[nodiscard]] TickVerdict {
   RejectedNonFinite,  ///< a NaN or infinity
   RejectedLimits,     ///< beyond the joint limits plus the margin, or too fast
   RejectedTime,       ///< older than the last state of its run
-  Unconfirmed,        ///< a new run id or a long step forward, not yet confirmed (RunClock)
+  Unconfirmed,        ///< not (yet) continuing the run the controller follows (RunClock)
 };
 /// True when the verdict comes with a command to send.
 inline bool commands(TickVerdict verdict) noexcept { return verdict == TickVerdict::Commanded || verdict == TickVerdict::Repeated; }
@@ -113,9 +113,9 @@ class Controller {
   Verdict offerGyro(std::int64_t utime, const Eigen::Vector3d& angular_velocity) noexcept { return gyro_.offer(utime, angular_velocity); }
   /// Any thread: a message that did not decode (counted with the wrong-size states).
   void countUndecodable() noexcept { log_.count(Rejection::Size); }
-  /// Any one receiving thread, optional: the checks that need no history (size, finite, limits)
-  /// and "older than the newest state of its run", counted here. Commanded means "pass it on to
-  /// tick()" (which checks again, and judges the rest); anything else: drop it, it is counted.
+  /// Any one receiving thread, optional: the checks that need no history (size, finite, limits),
+  /// counted here. Commanded means "pass it on to tick()" (which checks again and judges the
+  /// stamps); anything else: drop it, it is counted.
   TickVerdict screen(const JointState& state) noexcept;
 
   /// Control thread: one step for a joint state that arrived at `now_us` on the controller's own
@@ -160,9 +160,6 @@ class Controller {
   bool answered_ = false;
   long ticks_ = 0;
   std::atomic<long> last_rejected_count_{-1};
-  // The newest accepted state's run and stamp, for screen() on another thread (stamp written first).
-  std::atomic<bool> published_{false};
-  std::atomic<std::int64_t> published_run_{0}, published_utime_{0};
 };
 
 }  // namespace gravcomp::control

@@ -1,34 +1,38 @@
 #pragma once
-// Which joint states to answer, judged by their stamps, their run ids and when they arrive. A
-// robot draws a run id when it starts and stamps its states on its own clock; within a run that
-// clock goes forward in steps no longer than `max_step`. Anything else is a wrong, late, replayed
-// or forged message until the stream itself proves otherwise:
-//  * the same stamp again is a repeat (a lockstep robot asking again);
-//  * an older state is rejected (late or replayed) — unless `confirm_states` of them in a row
-//    continue one another from after the state before the last accepted one: then that last
-//    step was the forgery, and the clock rewinds to them (one forged step locks no one out);
-//  * a new run id, or a step forward longer than `max_step`, is followed only after
-//    `confirm_states` consecutive states that continue one another AND once the current run has
-//    been silent for `takeover_silence` on the controller's own clock (a restarted or paused
-//    robot); until then such states are pending, unanswered, and an interrupted candidate is
-//    discarded and counted. A burst of copies cannot take over a live robot.
-// The very first state is accepted at once. The trajectory clock advances only by accepted steps,
-// each at most `max_trajectory_step`, so no stamp can make a target jump.
+// Which joint states to answer, judged by their stamps, their run ids and when they arrive on the
+// controller's own monotonic clock. A robot draws a run id when it starts and stamps its states
+// on its own clock. The clock follows one track — the run id and stamp of the last state it
+// accepted — and a state continues it when it has that run id and steps forward by no more than
+// `step_slack` + `rate_tolerance` x (controller time since the track last moved): a robot's clock
+// may run faster than the controller's (a lockstep simulation), but not without bound.
+//  * The same stamp again is a repeat (a lockstep robot asking again), answered as before.
+//  * Anything else — older, too far ahead, another run id — is a challenger. `confirm_states`
+//    challengers in a row that continue one another (each by the same rule; a copy counts only
+//    `takeover_silence` after the one before, as a lockstep robot repeats itself), with no state
+//    continuing the track in between, become the track: the same run id resynchronizes (a forged
+//    or replayed state cannot lock the robot out for more than that many states), another run id
+//    is a restart and needs the track to have been silent for `takeover_silence` too (a burst of
+//    forgeries cannot take over a robot that is still talking).
+//  * Challengers are not answered. Older states of the track's run are counted as time rejections
+//    at once; other challengers when they are discarded (interrupted by the track).
+// The first state starts the track at once. The trajectory clock advances only when the track
+// does, by at most `max_trajectory_step` a state, so no stamp can make a target jump.
 
 #include <cstdint>
 
 namespace gravcomp::control {
 
 struct RunClockSettings {
-  double max_step = 0.25;             ///< s, robot clock
   int confirm_states = 3;
+  double step_slack = 0.005;          ///< s: a step this short always continues the track
+  double rate_tolerance = 20.0;       ///< how much faster than the controller's the robot's clock may run
   double takeover_silence = 0.05;     ///< s, controller clock
   double max_trajectory_step = 0.05;  ///< s: the most the trajectory clock moves in one state
 };
 
 class RunClock {
  public:
-  enum class Verdict { Continue, Restart, Jump, Rewind, Repeat, Older, Pending };
+  enum class Verdict { Continue, Restart, Resync, Repeat, Older, Pending };
 
   /// The settings must be valid (positive, finite; the Controller checks them).
   explicit RunClock(const RunClockSettings& settings) noexcept;
@@ -37,29 +41,26 @@ class RunClock {
 
   /// Microseconds of the current run on the trajectory clock (0 at its first state).
   std::int64_t runMicros() const noexcept { return run_micros_; }
-  std::int64_t lastUtime() const noexcept { return last_; }
+  std::int64_t lastUtime() const noexcept { return track_.last; }
   bool started() const noexcept { return started_; }
-  /// Candidate states discarded since the last call (each was counted as a time rejection).
+  /// Challengers discarded since the last call that were not counted on arrival.
   std::int64_t takeDiscarded() noexcept;
 
  private:
-  // A run of states that continue one another (same run id, steps of 0 to max_step).
-  struct Streak {
-    int count = 0;
-    std::int64_t run = 0, last = 0;
-    bool extend(std::int64_t utime, std::int64_t run_id, std::int64_t max_step) noexcept;  // false: started over
+  struct Track {
+    std::int64_t run = 0, last = 0, last_now = 0;
+    int count = 0, uncounted = 0;  // challengers: states so far, and those not yet counted
   };
-  bool confirms(std::int64_t utime, std::int64_t run_id, std::int64_t now_us) noexcept;
-  void discardCandidate() noexcept;
-  void live(std::int64_t now_us) noexcept;
-  void start(std::int64_t utime, std::int64_t run_id, std::int64_t now_us) noexcept;
+  bool continues(const Track& t, std::int64_t utime, std::int64_t now_us) const noexcept;
+  bool challenge(std::int64_t utime, std::int64_t run_id, std::int64_t now_us, bool counted) noexcept;
+  void discardChallenger() noexcept;
 
-  std::int64_t max_step_, silence_, max_trajectory_step_;
   int confirm_;
+  std::int64_t slack_, silence_, max_trajectory_step_;
+  double rate_;
   bool started_ = false;
-  std::int64_t run_ = 0, last_ = 0, before_last_ = 0, run_micros_ = 0, last_live_ = 0;
-  Streak candidate_, behind_;
-  std::int64_t discarded_ = 0;
+  Track track_, challenger_;
+  std::int64_t run_micros_ = 0, discarded_ = 0;
 };
 
 }  // namespace gravcomp::control

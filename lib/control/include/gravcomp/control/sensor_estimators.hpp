@@ -4,9 +4,10 @@
 //  * no accelerometer reading yet -> level gravity, flagged (as the thesis does);
 //  * a reading older than `stale_after` -> the last good value, then a linear ramp to level
 //    gravity over `ramp_time`, flagged;
-//  * a non-finite reading, one beyond the sensor's range, one stamped more than `stale_after`
-//    ahead of the newest joint state (its age could never be judged) or one older than the last
-//    accepted reading (late or replayed) -> rejected, counted, never applied;
+//  * a non-finite reading, one beyond the sensor's range, one stamped more than `max_lead`
+//    ahead of the newest joint state (its age could never be judged, and it would shut out the
+//    readings after it) or one older than the last accepted reading (late or replayed) ->
+//    rejected, counted, never applied;
 //  * an optional first-order low-pass on the specific force: cutoff fc, so a latency (group delay
 //    at low frequencies) of 1 / (2 pi fc) — 16 ms at 10 Hz.
 //
@@ -31,6 +32,7 @@ struct AccelerometerConfig {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, sensor in the base frame (exact term)
   double range = 2.0 * kStandardGravity;  ///< m/s^2 per axis: readings at or beyond are rejected (BMA180 at +-2 g)
   double stale_after = 0.1;               ///< s
+  double max_lead = 0.01;                 ///< s a reading may be stamped ahead of the newest joint state
   double ramp_time = 1.0;                 ///< s, from the last good reading to level gravity
   double level_gravity = kStandardGravity;  ///< m/s^2
   double lowpass_hz = 0.0;                ///< cutoff; 0 = no filter
@@ -39,6 +41,7 @@ struct AccelerometerConfig {
 struct GyroConfig {
   Eigen::Matrix3d rotation_base_sensor = Eigen::Matrix3d::Identity();
   double stale_after = 0.1;  ///< s: older readings count as no rotation information
+  double max_lead = 0.01;    ///< s a reading may be stamped ahead of the newest joint state
   double range = 35.0;       ///< rad/s per axis (2000 deg/s, a common full scale): beyond is rejected
   /// rad/s^2: the finite-difference derivative is clipped to this norm (a noisy or hostile pair
   /// of readings 1 ms apart would otherwise imply any acceleration at all).
@@ -49,16 +52,17 @@ enum class [[nodiscard]] Verdict { Accepted, NonFinite, OutOfRange, BadTime };
 
 namespace detail {
 // The stamp rules and the hand-off shared by both estimators. Receiving side: admit() a stamp
-// (not ahead of the newest joint state by more than stale_after, not older than the last
-// accepted reading), then publish() what it produced. Control side: newest() takes what was
-// published, reset() makes the receiving side forget (an epoch it sees on its next reading).
+// (not more than max_lead ahead of the newest joint state; not older than the last accepted
+// reading, unless that one was itself too far ahead to be right), then publish() what it
+// produced. Control side: newest() takes what was published, reset() makes the receiving side
+// forget (an epoch it sees on its next reading).
 template <typename Snapshot>  // a struct with std::uint32_t epoch and std::int64_t utime
 class ReadingHandoff {
  public:
   static constexpr std::int64_t kNone = INT64_MIN;
 
   /// Receiving side: false when `utime` must be rejected; `forgot` says a reset was asked for.
-  bool admit(std::int64_t utime, double stale_after, bool& forgot) noexcept {
+  bool admit(std::int64_t utime, double max_lead, bool& forgot) noexcept {
     const std::uint32_t epoch = epoch_.load(std::memory_order_acquire);
     forgot = epoch != producer_epoch_;
     if (forgot) {
@@ -66,8 +70,9 @@ class ReadingHandoff {
       last_ = kNone;
     }
     const std::int64_t newest = newest_state_.load(std::memory_order_acquire);
-    if (newest != kNone && (static_cast<double>(utime) - static_cast<double>(newest)) * 1e-6 > stale_after) return false;
-    return last_ == kNone || utime >= last_;
+    if (newest != kNone && secondsAhead(utime, newest) > max_lead) return false;
+    if (last_ == kNone || utime >= last_) return true;
+    return newest != kNone && secondsAhead(last_, newest) > max_lead;  // the last one was not right either
   }
   void publish(Snapshot snapshot) noexcept {
     snapshot.epoch = producer_epoch_;
@@ -75,17 +80,14 @@ class ReadingHandoff {
     handoff_.publish(snapshot);
   }
 
-  /// Control side: the newest reading of the current epoch, or null. One stamped more than
-  /// stale_after ahead of `now_utime` (accepted before any joint state said what time it is)
-  /// could never go stale: it is dropped and counted.
-  const Snapshot* newest(std::int64_t now_utime, double stale_after, RejectionLog* log) noexcept {
+  /// Control side: the newest reading of the current epoch, or null; a reading stamped more than
+  /// max_lead ahead of `now_utime` (accepted before any joint state said what time it is) is not
+  /// used, and the next good reading replaces it.
+  const Snapshot* newest(std::int64_t now_utime, double max_lead) noexcept {
     if (handoff_.take(latest_)) have_latest_ = true;
     if (have_latest_ && latest_.epoch != epoch_.load(std::memory_order_acquire)) have_latest_ = false;
-    if (have_latest_ && (static_cast<double>(latest_.utime) - static_cast<double>(now_utime)) * 1e-6 > stale_after) {
-      if (log) log->count(Rejection::Time);
-      reset();
-    }
-    return have_latest_ ? &latest_ : nullptr;
+    if (!have_latest_ || secondsAhead(latest_.utime, now_utime) > max_lead) return nullptr;
+    return &latest_;
   }
   void reset() noexcept {
     epoch_.fetch_add(1, std::memory_order_acq_rel);
@@ -97,6 +99,10 @@ class ReadingHandoff {
   std::atomic<std::uint32_t> epoch_{0};
   std::atomic<std::int64_t> newest_state_{kNone};
   LatestValue<Snapshot> handoff_;
+  static double secondsAhead(std::int64_t a, std::int64_t b) noexcept {
+    return (static_cast<double>(a) - static_cast<double>(b)) * 1e-6;
+  }
+
   std::uint32_t producer_epoch_ = 0;  // receiving side
   std::int64_t last_ = kNone;         // receiving side
   Snapshot latest_{};                 // control side
