@@ -22,6 +22,11 @@ if(GRAVCOMP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
+# libFuzzer programs of test/fuzz (clang only; scripts/fuzz.sh): coverage on everything built here.
+option(GRAVCOMP_FUZZ "Build test/fuzz as libFuzzer programs (clang)" OFF)
+if(GRAVCOMP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 set(GRAVCOMP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gravcomp)
