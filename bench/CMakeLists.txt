@@ -42,3 +42,14 @@ if(TARGET gravcomp_controller_lcm AND TARGET gravcomp-hub AND TARGET gravcomp-co
   set_target_properties(tick_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_dependencies(tick_bench gravcomp-hub gravcomp-controller)
 endif()
+
+# --- real-time jitter: hub, controller and plant in real time, with and without --rt ------------
+if(TARGET gravcomp-hub AND TARGET gravcomp-controller AND TARGET gravcomp-plant)
+  add_executable(jitter_bench jitter_bench.cpp)
+  target_link_libraries(jitter_bench PRIVATE benchmark::benchmark gravcomp_testing_support)
+  target_compile_definitions(jitter_bench PRIVATE GRAVCOMP_HUB_EXE="$<TARGET_FILE:gravcomp-hub>"
+    GRAVCOMP_CONTROLLER_EXE="$<TARGET_FILE:gravcomp-controller>" GRAVCOMP_PLANT_EXE="$<TARGET_FILE:gravcomp-plant>")
+  target_compile_options(jitter_bench PRIVATE -Wall -Wextra)
+  set_target_properties(jitter_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(jitter_bench gravcomp-hub gravcomp-controller gravcomp-plant)
+endif()

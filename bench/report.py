@@ -121,7 +121,8 @@ def load(paths):
             entry = runs.setdefault(name, {"cpu": [], "real": [], "counters": {}})
             entry["cpu"].append(b["cpu_time"] * scale)
             entry["real"].append(b["real_time"] * scale)
-            for counter in ("goal_ns", "revolute_joints", "p50_ns", "p99_ns", "p999_ns"):
+            for counter in ("goal_ns", "revolute_joints", "p50_ns", "p99_ns", "p999_ns",
+                            "p50_us", "p99_us", "p999_us", "max_us", "ticks", "missed", "late"):
                 if counter in b:
                     entry["counters"][counter] = b[counter]
     return runs, context or {}
@@ -243,6 +244,24 @@ def report(runs, context, repetitions_hint):
                 add(f"| `{name}` ({clock}) | {fmt_time(med)} | {fmt_time(worst)} | median < {fmt_time(goal)} | {mark(ok)} |")
             goal_results.append((f"`{name}` ({text}): median {fmt_time(med)}, goal < {fmt_time(goal)}", ok, ""))
     add("")
+
+    # --- real-time jitter -----------------------------------------------------------------------
+    jitter = sorted(n for n in runs if n.startswith("jitter/"))
+    if jitter:
+        add("## Real-time jitter (hub, controller and plant at 1 kHz, 3 s each)")
+        add("")
+        add("Tick-to-tick jitter is |interval - 1 ms| between the plant's tick starts; a missed deadline is a tick "
+            "whose command had not arrived when the tick ended; `--rt` is SCHED_FIFO, locked memory, one CPU each and "
+            "absolute-deadline pacing; the hog is one busy process per CPU at normal priority.")
+        add("")
+        add("| case | p50 | p99 | p99.9 | max | missed deadlines | ticks a period late |")
+        add("|---|---:|---:|---:|---:|---:|---:|")
+        for name in jitter:
+            c = runs[name]["counters"]
+            ticks = max(c.get("ticks", 0), 1)
+            add(f"| `{name}` | {c['p50_us']:.0f} us | {c['p99_us']:.0f} us | {c['p999_us']:.0f} us | {c['max_us']:.0f} us | "
+                f"{c['missed']:.0f} of {ticks:.0f} ({100 * c['missed'] / ticks:.1f} %) | {c['late']:.0f} |")
+        add("")
 
     # --- goals ------------------------------------------------------------------------------------
     add("## Goals (from this run)")

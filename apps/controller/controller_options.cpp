@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "command_line.hpp"
+#include "realtime.hpp"
 #include "gravcomp/control/raven_gains.hpp"
 #include "gravcomp/raven.hpp"
 #include "gravcomp/sensor.hpp"
@@ -43,6 +44,7 @@ const char* kUsage =
     "           others take over after [--confirm-states N] (3) in a row that continue one another\n"
     "           (a new run id: also [--takeover-silence S] (0.05) without a state of the current run)\n"
     "  other:   [--gap-limit S] [--duration S] [--settle S]\n"
+    "           [--rt [--rt-priority P] [--rt-cpu N]] SCHED_FIFO (80), memory locked, pinned to a CPU\n"
     "  Every message is checked (size, finite, limits, stamps); a well-formed one is trusted: LCM has no\n"
     "  authentication, so keep the hub on loopback or a network only the robot uses.\n";
 
@@ -194,8 +196,8 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
       {"urdf", "tip", "base", "strict", "folded", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
        "waypoints", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
        "max-torque", "max-velocity", "limit-margin", "damping", "step-slack", "rate-tolerance", "confirm-states", "takeover-silence", "gap-limit", "duration",
-       "settle", "help"},
-      cli::kUrdfFlags, {"folded"});
+       "settle", "rt", "rt-priority", "rt-cpu", "help"},
+      {"strict", "rt"}, {"folded"});
   ControllerOptions out;
   if (o.count("help")) {
     out.help = true;
@@ -223,6 +225,7 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   readTarget(o, raven, *out.chain, out.config.target);
   readSensors(o, out.config);
   out.gap_limit = bounded(o, "gap-limit", 0.05, 60.0);
+  out.rt = cli::realtimeRequest(o);
   out.duration = positive(o, "duration", 0.0, true);
   out.settle = positive(o, "settle", 0.0, true);
   return out;

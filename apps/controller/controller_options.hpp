@@ -7,6 +7,7 @@
 
 #include "gravcomp/chain.hpp"
 #include "gravcomp/control/controller.hpp"
+#include "realtime.hpp"
 
 namespace gravcomp::controller {
 
@@ -18,6 +19,7 @@ struct ControllerOptions {
   double duration = 0.0;    ///< s of wall time; 0: until SIGINT / SIGTERM
   double gap_limit = 0.05;  ///< s without a joint state before a plant gap is reported
   double settle = 0.0;      ///< s of plant time before the summary's metrics start
+  cli::RealtimeRequest rt;  ///< --rt
 };
 
 /// Throws gravcomp::cli::UsageError or a gravcomp::Error with a one-line message.

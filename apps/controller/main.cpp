@@ -177,6 +177,7 @@ int run(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
 
   const auto& chain = *options.chain;
+  if (const std::string rt = gravcomp::cli::enableRealtime(options.rt); !rt.empty()) std::printf("gravcomp-controller: --rt: %s\n", rt.c_str());
   std::printf("gravcomp-controller: %s on %s, %d joints, mode %s\n", options.lcm_url.c_str(), gravcomp::printable(chain.baseName()).c_str(),
               chain.size(), gravcomp::control::modeName(options.config.mode));
   std::fflush(stdout);

@@ -7,7 +7,11 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <ctime>
+#include <vector>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -189,6 +193,47 @@ std::int64_t drawRunId() {
   return static_cast<std::int64_t>((bits >> 1) | 1u);
 }
 
+// Real time: when each tick started, for the tick-to-tick jitter printed at the end (storage
+// reserved up front: no allocation in the loop for a run of known duration).
+class TickTimes {
+ public:
+  explicit TickTimes(double expected_ticks) { intervals_.reserve(static_cast<std::size_t>(std::clamp(expected_ticks, 0.0, 3.6e6)) + 16); }
+  void mark(Clock::time_point now) {
+    if (have_ && intervals_.size() < intervals_.capacity()) intervals_.push_back(std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+    have_ = true;
+  }
+  // "tick-to-tick jitter ... us": percentiles of |interval - dt|, and the ticks late by more than dt.
+  void print(double dt) {
+    if (intervals_.empty()) return;
+    std::vector<double> deviation;
+    deviation.reserve(intervals_.size());
+    long late = 0;
+    for (double interval : intervals_) {
+      deviation.push_back(std::abs(interval - dt) * 1e6);
+      late += interval > 2 * dt;
+    }
+    std::sort(deviation.begin(), deviation.end());
+    const auto at = [&](double q) { return deviation[static_cast<std::size_t>(q * static_cast<double>(deviation.size() - 1))]; };
+    std::printf("gravcomp-plant: tick-to-tick jitter p50 %.1f us, p99 %.1f us, p99.9 %.1f us, max %.1f us over %zu intervals; %ld ticks "
+                "started over a period late\n",
+                at(0.5), at(0.99), at(0.999), deviation.back(), deviation.size(), late);
+  }
+
+ private:
+  std::vector<double> intervals_;
+  Clock::time_point last_{};
+  bool have_ = false;
+};
+
+// Sleeps to an absolute time on the monotonic clock (steady_clock is CLOCK_MONOTONIC on Linux).
+void sleepUntil(Clock::time_point when) {
+  const auto since = std::chrono::duration_cast<std::chrono::nanoseconds>(when.time_since_epoch()).count();
+  timespec t{static_cast<time_t>(since / 1000000000), static_cast<long>(since % 1000000000)};
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &t, nullptr) == EINTR && !g_stop) {
+  }
+}
+
 struct RunCounts {
   long ticks = 0, missed = 0, without_command = 0;
 };
@@ -246,10 +291,14 @@ int run(int argc, char** argv) {
               o.lockstep ? "lockstep" : "real time", o.motion.description.c_str(), o.lcm_url.c_str(),
               o.brake_on_timeout ? "brake" : "zero torque");
   std::fflush(stdout);
+  if (const std::string rt = cli::enableRealtime(o.rt); !rt.empty()) std::printf("gravcomp-plant: --rt: %s\n", rt.c_str());
+  std::fflush(stdout);
+  TickTimes tick_times(o.lockstep ? 0 : o.duration * o.rate);
   const auto started = Clock::now();
   RunCounts counts;
   Eigen::VectorXd command = Eigen::VectorXd::Zero(n);
   while (!g_stop && (o.duration <= 0 || robot.time() < o.duration - 0.5 * dt)) {
+    tick_times.mark(Clock::now());
     const auto utime = static_cast<std::int64_t>(std::llround(robot.time() * 1e6));
     if (counts.ticks % description_every == 0) {
       description.utime = utime;
@@ -263,21 +312,28 @@ int run(int argc, char** argv) {
 
     if (o.lockstep) {
       awaitAnswer(*lcm, inbox, state, o.wait_limit);
-    } else {
-      const auto deadline = started + std::chrono::duration<double>((counts.ticks + 1) * dt);
-      handleFor(lcm->getUnderlyingLCM(), std::chrono::duration<double>(deadline - Clock::now()).count(), [] { return false; });
-      if (!(inbox.have && inbox.latest.state_utime == utime)) ++counts.missed;
+    }
+    const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((counts.ticks + 1) * dt));
+    const auto answered = [&] { return inbox.have && inbox.latest.state_utime == utime; };
+    if (!o.lockstep) {
+      // Plain: commands are handled until the deadline. --rt: until the answer (or the
+      // deadline), then the step, then a sleep to the absolute deadline of the next tick.
+      if (o.rt.enabled) handleFor(lcm->getUnderlyingLCM(), std::chrono::duration<double>(deadline - Clock::now()).count(), answered);
+      else handleFor(lcm->getUnderlyingLCM(), std::chrono::duration<double>(deadline - Clock::now()).count(), [] { return false; });
+      if (!answered()) ++counts.missed;
     }
     if (g_stop) break;
     applyCurrentCommand(inbox, utime, o, robot, command, counts);
     robot.step(command, dt);
     ++counts.ticks;
+    if (!o.lockstep && o.rt.enabled) sleepUntil(deadline);
   }
   const double wall = std::chrono::duration<double>(Clock::now() - started).count();
   std::printf("gravcomp-plant: %.3f s simulated in %.3f s, %ld ticks, %ld commands (%ld rejected), %ld ticks without a fresh command, "
               "%ld %s without a valid command\n",
               robot.time(), wall, counts.ticks, inbox.received, inbox.rejected, counts.missed, counts.without_command,
               o.brake_on_timeout ? "braked" : "with zero torque");
+  if (!o.lockstep) tick_times.print(dt);
   return 0;
 }
 

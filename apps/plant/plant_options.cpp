@@ -1,6 +1,7 @@
 #include "plant_options.hpp"
 
 #include "command_line.hpp"
+#include "realtime.hpp"
 #include "gravcomp/raven.hpp"
 #include "gravcomp/sensor.hpp"
 #include "gravcomp/urdf.hpp"
@@ -26,6 +27,8 @@ const char* kUsage =
     "       [--command-timeout S] (simulated time a command stays valid, default 0.02)\n"
     "       [--on-timeout brake|zero] (without a valid command: lock the joints, as a real arm's brakes, until\n"
     "                                  commands return (default), or apply zero torque)\n"
+    "       [--rt [--rt-priority P] [--rt-cpu N]] SCHED_FIFO (80), memory locked, pinned; real time: each\n"
+    "                                  tick starts at its absolute deadline (clock_nanosleep)\n"
     "  A command is applied only when it answers a joint state this plant sent (its run id and one of its\n"
     "  recent stamps, none from the future) and has one torque per joint; others are rejected and counted.\n";
 
@@ -58,8 +61,8 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   const Options o = cli::parseOptions(argc, argv,
       {"urdf", "tip", "base", "strict", "folded", "lcm-url", "realtime", "lockstep", "motion", "scenario", "duration", "rate", "accel-rate",
        "accel-noise", "accel-range", "gyro-noise", "truth-rate", "sensor-pos", "sensor-rpy", "seed", "rotor-inertia",
-       "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "on-timeout", "help"},
-      {"realtime", "lockstep", "no-rotors", "strict"}, {"folded"});
+       "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "on-timeout", "rt", "rt-priority", "rt-cpu", "help"},
+      {"realtime", "lockstep", "no-rotors", "strict", "rt"}, {"folded"});
   PlantAppOptions out;
   if (o.count("help")) {
     out.help = true;
@@ -80,6 +83,7 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   out.truth_rate = number(o, "truth-rate", 100.0, true);
   out.wait_limit = number(o, "wait-limit", 10.0, false);
   out.command_timeout = number(o, "command-timeout", 0.02, true);
+  out.rt = cli::realtimeRequest(o);
   const std::string on_timeout = o.count("on-timeout") ? o.at("on-timeout") : "brake";
   if (on_timeout != "brake" && on_timeout != "zero") throw cli::UsageError("--on-timeout takes brake or zero, got '" + on_timeout + "'");
   out.brake_on_timeout = on_timeout == "brake";

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "gravcomp/simbody/base_motion.hpp"
+#include "realtime.hpp"
 #include "gravcomp/simbody/harness.hpp"
 #include "gravcomp/simbody/plant.hpp"
 
@@ -27,6 +28,7 @@ struct PlantAppOptions {
   double wait_limit = 10.0;   ///< lockstep: s of wall time to wait for a command before giving up; 0: forever
   double command_timeout = 0.02;  ///< s of simulated time a command stays valid; then `on_timeout`
   bool brake_on_timeout = true;   ///< --on-timeout brake (lock the joints) or zero (no torque)
+  cli::RealtimeRequest rt;        ///< --rt
   bool raven = false;         ///< the URDF is a RAVEN II arm (its root link is named raven_*)
   Eigen::VectorXd zero_pose;  ///< zeros clipped into the joint limits
   unsigned seed = 1;
