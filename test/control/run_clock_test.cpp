@@ -69,15 +69,48 @@ TEST(RunClock, ANewRunIdNeedsConsecutiveStatesAndASilentCurrentRun) {
   EXPECT_EQ(clock.takeDiscarded(), 1);
 }
 
-TEST(RunClock, ARealTimeRestartIsFollowedAtOnceAfterTheSilence) {
+TEST(RunClock, ARealTimeRestartIsFollowedOnceItHasTalkedForTheSilence) {
   RunClock clock(settings());
   ASSERT_EQ(live(clock, 0, 500000), 501);
-  // The robot died at 0.5 s; its successor starts its clock at 0 at 0.8 s.
-  EXPECT_EQ(clock.judge(0, 2, 800000), V::Pending);
-  EXPECT_EQ(clock.judge(1000, 2, 801000), V::Pending);
-  EXPECT_EQ(clock.judge(2000, 2, 802000), V::Restart);
-  EXPECT_EQ(clock.judge(3000, 2, 803000), V::Continue);
+  // The robot died at 0.5 s; its successor starts its clock at 0 at 0.8 s, and is followed once
+  // its own states span the 50 ms a burst of forgeries cannot.
+  for (int k = 0; k < 50; ++k) ASSERT_EQ(clock.judge(1000 * k, 2, 800000 + 1000 * k), V::Pending) << k;
+  EXPECT_EQ(clock.judge(50000, 2, 850000), V::Restart);
+  EXPECT_EQ(clock.judge(51000, 2, 851000), V::Continue);
   EXPECT_EQ(clock.takeDiscarded(), 0);
+}
+
+TEST(RunClock, ALockstepRobotWaitingForItsAnswerIsStillTalking) {
+  // Lockstep: 1 ms of robot time every 0.2 ms. A forged step locks it out; it repeats its state
+  // every 0.1 s; a forged new run 50 ms later must not take over, because the robot is heard.
+  RunClock clock(settings());
+  std::int64_t t = 0, now = 0;
+  ASSERT_EQ(clock.judge(t, 1, now), V::Restart);
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(clock.judge(t += 1000, 1, now += 200), V::Continue);
+  ASSERT_EQ(clock.judge(t + 5000, 1, now + 100), V::Continue);  // forged
+  EXPECT_EQ(clock.judge(t + 1000, 1, now + 200), V::Older);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(clock.judge(42 + k, 7, now + 50000 + k), V::Pending);
+  EXPECT_EQ(clock.judge(t + 1000, 1, now + 100200), V::Older);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(clock.judge(45 + k, 7, now + 150000 + k), V::Pending);
+  EXPECT_EQ(clock.judge(t + 1000, 1, now + 200200), V::Resync) << "its repeats take the track back";
+}
+
+TEST(RunClock, AForgedRunCannotBeatARealRestartToTheTrack) {
+  RunClock clock(settings());
+  ASSERT_EQ(live(clock, 0, 1000000), 1001);
+  // Run 1 went silent at 1.000 s; run 2 talks from 1.005 s; a forger's burst of run 7 at 1.0601 s.
+  int restarts_of_7 = 0;
+  for (int k = 0; k < 120; ++k) {
+    const std::int64_t now = 1005000 + 1000 * k;
+    const V v = clock.judge(1000 * k, 2, now);
+    if (now == 1060000)
+      for (int j = 0; j < 3; ++j) restarts_of_7 += clock.judge(5 + j, 7, now + 100 + j) == V::Restart;
+    if (v == V::Restart) {
+      EXPECT_EQ(k, 50) << "run 2, once its states span 50 ms";
+      break;
+    }
+  }
+  EXPECT_EQ(restarts_of_7, 0);
 }
 
 TEST(RunClock, BurstsOfForgeriesNeverTakeOverALiveRobot) {

@@ -60,8 +60,8 @@ TEST(ControlAllocation, EveryPathOfATickAllocatesNothing) {
           (void)controller.offerAccelerometer(utime, Eigen::Vector3d(0.0, 0.5, 9.8));
           (void)controller.offerAccelerometer(utime, Eigen::Vector3d(std::nan(""), 0.5, 9.8));
           (void)controller.offerGyro(utime, Eigen::Vector3d(0.01 * k, 0, 0));
-          const std::int64_t run = k < 50 ? 1 : 2;  // a restart at k = 50, confirmed at 52
-          const std::int64_t arrival = k < 50 ? utime : utime + 100000;  // the restart comes after a silence
+          const std::int64_t run = k < 50 ? 1 : 2;  // a restart at k = 50, after a silence, followed at k = 55
+          const std::int64_t arrival = k < 50 ? utime : 150000 + (k - 50) * 10000;
           const TickVerdict verdict = controller.tick(JointState{utime, run, positions[k], velocities[k]}, arrival);
           if (commands(verdict)) {
             ++commanded;
@@ -75,7 +75,7 @@ TEST(ControlAllocation, EveryPathOfATickAllocatesNothing) {
         counts = armed.stop();
       }
       EXPECT_EQ(counts.total(), 0) << counts.news << " new, " << counts.mallocs << " malloc";
-      EXPECT_EQ(commanded, 56);
+      EXPECT_EQ(commanded, 53);
       EXPECT_EQ(controller.output().counters.rejected_limits, 1);
       EXPECT_EQ(controller.output().counters.rejected_nan, 61);
       EXPECT_EQ(controller.output().counters.rejected_time, 1);

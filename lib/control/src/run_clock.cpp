@@ -30,9 +30,9 @@ std::int64_t RunClock::takeDiscarded() noexcept {
   return n;
 }
 
-void RunClock::discardChallenger() noexcept {
-  discarded_ += challenger_.uncounted;
-  challenger_ = Track{};
+void RunClock::discard(Track& challenger) noexcept {
+  discarded_ += challenger.uncounted;
+  challenger = Track{};
 }
 
 // Forward by at most the slack plus what the controller's clock allows since the track moved.
@@ -44,8 +44,7 @@ bool RunClock::continues(const Track& t, std::int64_t utime, std::int64_t now_us
 }
 
 // Adds a challenger; true when the challengers now confirm one another.
-bool RunClock::challenge(std::int64_t utime, std::int64_t run_id, std::int64_t now_us, bool counted) noexcept {
-  Track& c = challenger_;
+bool RunClock::challenge(Track& c, std::int64_t utime, std::int64_t run_id, std::int64_t now_us, bool counted) noexcept {
   const bool same_stream = c.count > 0 && run_id == c.run;
   if (same_stream && utime == c.last) {
     // A copy: evidence only when it comes as a robot repeating itself would, not in a burst.
@@ -54,12 +53,13 @@ bool RunClock::challenge(std::int64_t utime, std::int64_t run_id, std::int64_t n
       return false;
     }
   } else if (!same_stream || !continues(c, utime, now_us)) {
-    discardChallenger();
+    discard(c);
     c.run = run_id;
+    c.first_now = now_us;
   }
   c.last = utime;
   c.last_now = now_us;
-  ++c.count;
+  c.count = std::min(c.count + 1, confirm_);
   if (!counted) ++c.uncounted;
   return c.count >= confirm_;
 }
@@ -67,26 +67,32 @@ bool RunClock::challenge(std::int64_t utime, std::int64_t run_id, std::int64_t n
 RunClock::Verdict RunClock::judge(std::int64_t utime, std::int64_t run_id, std::int64_t now_us) noexcept {
   if (!started_) {
     started_ = true;
-    track_ = Track{run_id, utime, now_us};
+    track_ = Track{run_id, utime, now_us, now_us};
     run_micros_ = 0;
     return Verdict::Restart;
   }
   if (run_id == track_.run) {
+    track_.heard = now_us;
     if (utime == track_.last) return Verdict::Repeat;
     if (continues(track_, utime, now_us)) {
       const std::int64_t advance = std::min(stepBetween(track_.last, utime), max_trajectory_step_);
       run_micros_ = run_micros_ > INT64_MAX - advance ? INT64_MAX : run_micros_ + advance;
       track_.last = utime;
       track_.last_now = now_us;
-      discardChallenger();
+      discard(resync_);
+      discard(restart_);
       return Verdict::Continue;
     }
   }
   const bool older = run_id == track_.run && utime < track_.last;
   const bool restart = run_id != track_.run;
-  if (challenge(utime, run_id, now_us, older) && (!restart || stepBetween(track_.last_now, now_us) >= silence_)) {
-    challenger_ = Track{};  // it is the track now: nothing of it was wrong
-    track_ = Track{run_id, utime, now_us};
+  Track& challenger = restart ? restart_ : resync_;
+  const bool confirmed = challenge(challenger, utime, run_id, now_us, older);
+  const bool may_restart = stepBetween(track_.heard, now_us) >= silence_ && stepBetween(challenger.first_now, now_us) >= silence_;
+  if (confirmed && (!restart || may_restart)) {
+    challenger = Track{};  // it is the track now: nothing of it was wrong
+    if (restart) discard(resync_);  // those were of the run that ended
+    track_ = Track{run_id, utime, now_us, now_us};
     if (restart) run_micros_ = 0;
     return restart ? Verdict::Restart : Verdict::Resync;
   }

@@ -6,13 +6,15 @@
 // `step_slack` + `rate_tolerance` x (controller time since the track last moved): a robot's clock
 // may run faster than the controller's (a lockstep simulation), but not without bound.
 //  * The same stamp again is a repeat (a lockstep robot asking again), answered as before.
-//  * Anything else — older, too far ahead, another run id — is a challenger. `confirm_states`
-//    challengers in a row that continue one another (each by the same rule; a copy counts only
-//    `takeover_silence` after the one before, as a lockstep robot repeats itself), with no state
-//    continuing the track in between, become the track: the same run id resynchronizes (a forged
+//  * Anything else — older, too far ahead, another run id — is a challenger (those of the track's
+//    run id and those of others are kept apart, so neither kind can interrupt the other).
+//    `confirm_states` challengers in a row that continue one another (each by the same rule; a
+//    copy counts only `takeover_silence` after the one before, as a lockstep robot repeats
+//    itself), with no state continuing the track in between, become the track: the same run id resynchronizes (a forged
 //    or replayed state cannot lock the robot out for more than that many states), another run id
-//    is a restart and needs the track to have been silent for `takeover_silence` too (a burst of
-//    forgeries cannot take over a robot that is still talking).
+//    is a restart and needs more: no state of the track's run id in any form (continuing, older,
+//    repeated) for `takeover_silence`, and challengers spanning that long themselves (a burst of
+//    forgeries cannot take over a robot that is still talking, nor beat a restarted one to it).
 //  * Challengers are not answered. Older states of the track's run are counted as time rejections
 //    at once; other challengers when they are discarded (interrupted by the track).
 // The first state starts the track at once. The trajectory clock advances only when the track
@@ -49,17 +51,19 @@ class RunClock {
  private:
   struct Track {
     std::int64_t run = 0, last = 0, last_now = 0;
+    std::int64_t heard = 0;        // the track: when a state of its run id last arrived, in any form
+    std::int64_t first_now = 0;    // challengers: when the first arrived
     int count = 0, uncounted = 0;  // challengers: states so far, and those not yet counted
   };
   bool continues(const Track& t, std::int64_t utime, std::int64_t now_us) const noexcept;
-  bool challenge(std::int64_t utime, std::int64_t run_id, std::int64_t now_us, bool counted) noexcept;
-  void discardChallenger() noexcept;
+  bool challenge(Track& c, std::int64_t utime, std::int64_t run_id, std::int64_t now_us, bool counted) noexcept;
+  void discard(Track& challenger) noexcept;
 
   int confirm_;
   std::int64_t slack_, silence_, max_trajectory_step_;
   double rate_;
   bool started_ = false;
-  Track track_, challenger_;
+  Track track_, resync_, restart_;  // the track, and challengers of its run id and of others
   std::int64_t run_micros_ = 0, discarded_ = 0;
 };
 
