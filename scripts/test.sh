@@ -21,7 +21,9 @@ if [ "$mode" != --sanitize ]; then
 fi
 if [ "$mode" != --plain ]; then
   # The benchmarks measure speed, which a sanitized build does not have: left out.
-  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAVCOMP_SANITIZE=ON -DGRAVCOMP_BUILD_BENCHMARKS=OFF
+  # -O1 -g1: the sanitizers want a little optimization and line numbers, not a long compile.
+  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1 -DNDEBUG" \
+    -DGRAVCOMP_SANITIZE=ON -DGRAVCOMP_BUILD_BENCHMARKS=OFF
   cmake --build build-sanitize --parallel 2
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-sanitize --output-on-failure --parallel 2
