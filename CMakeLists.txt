@@ -18,9 +18,11 @@ option(GRAVCOMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # AddressSanitizer and UndefinedBehaviorSanitizer on everything built here (scripts/test.sh runs
 # the whole suite this way too); any finding fails the test that hit it.
 option(GRAVCOMP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# UBSan's vptr check is left out: it misfires inside LCM 1.3.1's own C++ header (lcm-cpp-impl.hpp,
+# the untyped subscription's callback) in every test that subscribes through it.
 if(GRAVCOMP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all)
 endif()
 # libFuzzer programs of test/fuzz (clang only; scripts/fuzz.sh): coverage on everything built here.
 option(GRAVCOMP_FUZZ "Build test/fuzz as libFuzzer programs (clang)" OFF)

@@ -26,5 +26,6 @@ if [ "$mode" != --plain ]; then
     -DGRAVCOMP_SANITIZE=ON -DGRAVCOMP_BUILD_BENCHMARKS=OFF
   cmake --build build-sanitize --parallel 2
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    LSAN_OPTIONS=suppressions=$PWD/test/sanitizers/lsan.supp:print_suppressions=0 \
     ctest --test-dir build-sanitize --output-on-failure --parallel 2
 fi

@@ -33,8 +33,9 @@ foreach(component core urdf simbody)
   endforeach()
 endforeach()
 
+# A sanitized libgravcomp needs its consumers built with the same sanitizers.
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/consumer -B ${WORK_DIR}/build -G ${GENERATOR}
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 
 run(${WORK_DIR}/build/hold_raven)
@@ -69,6 +70,6 @@ if(WITH_SIMBODY)
   endif()
   # Asked for by name, the components must resolve their dependencies through the config.
   run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/consumer -B ${WORK_DIR}/build-components -G ${GENERATOR}
-      -DCMAKE_PREFIX_PATH=${prefix} -DGRAVCOMP_COMPONENTS=urdf\;simbody)
+      -DCMAKE_PREFIX_PATH=${prefix} -DGRAVCOMP_COMPONENTS=urdf\;simbody "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}")
 endif()
 message(STATUS "installed package works:\n${last_output}")
