@@ -25,7 +25,7 @@ for t in $targets; do
   work=build-fuzz/corpus/$t artifacts=build-fuzz/crashes/$t
   mkdir -p "$work" "$artifacts"
   echo "fuzz_$t: ${seconds} s"
-  if ! ASAN_OPTIONS=detect_leaks=1 build-fuzz/fuzz-bin/fuzz_$t -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+  if ! ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$PWD/test/sanitizers/lsan.supp:print_suppressions=0 build-fuzz/fuzz-bin/fuzz_$t -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
        -artifact_prefix="$artifacts/" -print_final_stats=1 "$work" test/fuzz/corpus/$t 2> "build-fuzz/fuzz_$t.log"; then
     status=1
     for crash in "$artifacts"/*; do

@@ -193,7 +193,8 @@ void SimbodyModel::build(const std::string& urdf_path, const BaseMotion& base_mo
   std::map<std::string, double> positions;
   for (const FoldedJointSpec& joint : spec.folded) positions[joint.name] = joint.value;
   for (const auto& [name, value] : choice.folded) {
-    const auto it = std::find_if(spec.folded.begin(), spec.folded.end(), [&](const FoldedJointSpec& f) { return f.name == name; });
+    const std::string& wanted = name;  // a structured binding cannot be captured before C++20
+    const auto it = std::find_if(spec.folded.begin(), spec.folded.end(), [&](const FoldedJointSpec& f) { return f.name == wanted; });
     if (it == spec.folded.end())
       fail("'" + name + "' is not a movable joint off the chain (folded joints: " + std::to_string(spec.folded.size()) + ")");
     if (it->mimic_of >= 0) fail("folded joint '" + name + "' is a mimic joint; set its master instead");
