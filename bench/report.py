@@ -259,7 +259,7 @@ def report(runs, context, repetitions_hint):
         for name in jitter:
             c = runs[name]["counters"]
             ticks = max(c.get("ticks", 0), 1)
-            add(f"| `{name}` | {c['p50_us']:.0f} us | {c['p99_us']:.0f} us | {c['p999_us']:.0f} us | {c['max_us']:.0f} us | "
+            add(f"| `{name.split('/iterations')[0]}` | {c['p50_us']:.0f} us | {c['p99_us']:.0f} us | {c['p999_us']:.0f} us | {c['max_us']:.0f} us | "
                 f"{c['missed']:.0f} of {ticks:.0f} ({100 * c['missed'] / ticks:.1f} %) | {c['late']:.0f} |")
         add("")
 
