@@ -10,7 +10,7 @@ struct Token {
   int klass = -1;  // for a byte class
 };
 
-constexpr int kMaxPatternBytes = 4096;
+constexpr int kMaxPatternBytes = 256;  // as a channel name (tcpq_protocol.hpp)
 
 int precedence(char op) {
   switch (op) {

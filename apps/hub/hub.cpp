@@ -6,6 +6,7 @@
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/uio.h>
+#include <limits.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -15,6 +16,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <new>
 #include <unordered_map>
 
 #include "channel_pattern.hpp"
@@ -26,7 +28,9 @@ namespace {
 using Frame = std::shared_ptr<const std::vector<std::uint8_t>>;
 using Clock = std::chrono::steady_clock;
 constexpr std::size_t kReadBudget = 256 * 1024;  // per client and turn
-constexpr std::size_t kMatchCacheEntries = 10000;
+constexpr int kRequestBudget = 64;                // per client and turn
+constexpr std::size_t kMatchCacheEntries = 1000;
+constexpr int kLinesPerSecond = 10;
 constexpr int kKernelSendBuffer = 64 * 1024;  // Linux doubles it
 
 void putWord(std::vector<std::uint8_t>& b, std::uint32_t v) {
@@ -64,6 +68,7 @@ struct Client {
   bool handshaken = false, dead = false;
   bool blocked = false;  // the socket would block: wait for POLLOUT
   std::vector<std::uint8_t> in;
+  bool backlog = false;  // complete requests left in `in` for the next turn
   std::deque<Frame> out;  // the first one is sent from out_offset on
   std::size_t out_offset = 0, out_bytes = 0;
   std::vector<Subscription> subs;
@@ -101,28 +106,74 @@ void Hub::run() {
   while (!stop_) {
     fds.clear();
     fds.push_back({wake_fd_, POLLIN, 0});
-    fds.push_back({listen_fd_, POLLIN, 0});
-    for (auto& c : clients_) fds.push_back({c->fd, static_cast<short>(POLLIN | (c->blocked ? POLLOUT : 0)), 0});
-    // With drops to report, wake up in time to report them.
-    if (poll(fds.data(), fds.size(), unreported_drops_ > 0 ? 1000 : -1) < 0) {
+    const bool accepting = Clock::now() >= accept_paused_until_;
+    fds.push_back({accepting ? listen_fd_ : -1, POLLIN, 0});
+    bool backlog = false;
+    for (auto& c : clients_) {
+      fds.push_back({c->fd, static_cast<short>((c->backlog ? 0 : POLLIN) | (c->blocked ? POLLOUT : 0)), 0});
+      backlog = backlog || c->backlog;
+    }
+    // With work left over, or drops or log lines to report, or accepting paused: wake in time.
+    const int timeout = backlog ? 0 : (unreported_drops_ > 0 || held_back_ > 0 || !accepting) ? 100 : -1;
+    if (poll(fds.data(), fds.size(), timeout) < 0) {
       if (errno == EINTR) continue;
-      std::perror("gravcomp-hub: poll");
+      say(std::string("gravcomp-hub: poll: ") + std::strerror(errno));
       return;
     }
     if (fds[0].revents || stop_) return;  // SIGINT or SIGTERM
     // Clients first (their pollfds follow the two fixed ones, in order), then new connections.
     const std::size_t n = clients_.size();
     for (std::size_t i = 0; i < n && !stop_; ++i) {
+      Client& c = *clients_[i];
       const short ev = fds[i + 2].revents;
-      if (ev & (POLLOUT | POLLERR | POLLHUP)) clients_[i]->blocked = false;
-      if (ev & (POLLIN | POLLHUP | POLLERR)) receive(*clients_[i]);
+      if (ev & (POLLOUT | POLLERR | POLLHUP)) c.blocked = false;
+      if (c.backlog || (ev & (POLLIN | POLLHUP | POLLERR))) handle(c);
     }
     for (auto& c : clients_)
       if (!c->dead && !c->blocked && !c->out.empty()) flush(*c);
     if (fds[1].revents & POLLIN) acceptAll();
     removeDead();
     reportDrops(false);
+    if (held_back_ > 0) say("");
   }
+}
+
+// A client's turn: read (unless requests are still waiting), then handle a bounded number.
+// Memory it cannot have ends its connection, not the hub.
+void Hub::handle(Client& c) {
+  try {
+    if (!c.backlog) receive(c);
+    parse(c);
+  } catch (const std::bad_alloc&) {
+    c.in.clear();
+    c.in.shrink_to_fit();
+    drop(c, "asked for more memory than there is: disconnected");
+  }
+}
+
+namespace {
+// Writes one line to stderr only if that cannot block (a pipe nobody drains would stop the hub):
+// poll says at least PIPE_BUF bytes fit, and a line shorter than that is written whole.
+bool writeLineIfPossible(std::string line) {
+  line += '\n';
+  if (line.size() > PIPE_BUF) line.resize(PIPE_BUF - 1), line += '\n';
+  pollfd p{STDERR_FILENO, POLLOUT, 0};
+  if (poll(&p, 1, 0) != 1 || !(p.revents & POLLOUT)) return false;
+  return write(STDERR_FILENO, line.data(), line.size()) == static_cast<ssize_t>(line.size());
+}
+}  // namespace
+
+// One line on stderr, at most kLinesPerSecond a second; the rest are counted and said as a number.
+void Hub::say(const std::string& line) {
+  const auto now = Clock::now();
+  if (now - second_start_ >= std::chrono::seconds(1)) {
+    if (held_back_ > 0) writeLineIfPossible("gravcomp-hub: " + std::to_string(held_back_) + " more log lines held back in the last second");
+    second_start_ = now;
+    said_this_second_ = 0;
+    held_back_ = 0;
+  }
+  if (line.empty()) return;
+  if (said_this_second_++ >= kLinesPerSecond || !writeLineIfPossible(line)) ++held_back_;
 }
 
 void Hub::acceptAll() {
@@ -132,8 +183,12 @@ void Hub::acceptAll() {
     const int fd = accept4(listen_fd_, reinterpret_cast<sockaddr*>(&peer), &len, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) {
       if (errno == EINTR || errno == ECONNABORTED) continue;
-      if (errno == EMFILE || errno == ENFILE) std::fprintf(stderr, "gravcomp-hub: out of file descriptors: a connection waits\n");
-      else if (errno != EAGAIN && errno != EWOULDBLOCK) std::perror("gravcomp-hub: accept");
+      if (errno == EMFILE || errno == ENFILE) {
+        say("gravcomp-hub: out of file descriptors: new connections wait");
+        accept_paused_until_ = Clock::now() + std::chrono::milliseconds(100);
+      } else if (errno != EAGAIN && errno != EWOULDBLOCK) {
+        say(std::string("gravcomp-hub: accept: ") + std::strerror(errno));
+      }
       return;
     }
     const int one = 1;
@@ -153,7 +208,7 @@ void Hub::acceptAll() {
     putWord(*hello, tcpq::VERSION);
     enqueue(*c, hello);
     flush(*c);
-    if (settings_.verbose) std::fprintf(stderr, "gravcomp-hub: client %s connected\n", c->name.c_str());
+    if (settings_.verbose) say("gravcomp-hub: client " + c->name + " connected");
     clients_.push_back(std::move(c));
   }
 }
@@ -161,16 +216,16 @@ void Hub::acceptAll() {
 void Hub::drop(Client& c, const char* why) {
   if (c.dead) return;
   c.dead = true;
-  if (settings_.verbose || std::strcmp(why, "disconnected") != 0) std::fprintf(stderr, "gravcomp-hub: client %s %s\n", c.name.c_str(), why);
+  if (settings_.verbose || std::strcmp(why, "disconnected") != 0) say("gravcomp-hub: client " + c.name + " " + why);
 }
 
 void Hub::reportDrops(bool final) {
   if (unreported_drops_ == 0) return;
   const auto now = Clock::now();
   if (!final && now - last_report_ < std::chrono::seconds(1)) return;
-  std::fprintf(stderr, "gravcomp-hub: %ld client%s not keeping up (%s%s): %ld of their oldest messages dropped since the last report, %ld in all\n",
-               dropping_clients_, dropping_clients_ == 1 ? "" : "s", dropping_example_.c_str(), dropping_clients_ > 1 ? " and others" : "",
-               unreported_drops_, total_drops_);
+  say("gravcomp-hub: " + std::to_string(dropping_clients_) + " client" + (dropping_clients_ == 1 ? "" : "s") + " not keeping up (" +
+      dropping_example_ + (dropping_clients_ > 1 ? " and others" : "") + "): " + std::to_string(unreported_drops_) +
+      " of their oldest messages dropped since the last report, " + std::to_string(total_drops_) + " in all");
   unreported_drops_ = dropping_clients_ = 0;
   for (auto& c : clients_) c->dropped_since_report = false;
   last_report_ = now;
@@ -180,7 +235,7 @@ void Hub::removeDead() {
   for (std::size_t i = 0; i < clients_.size();) {
     if (clients_[i]->dead) {
       if (settings_.verbose && clients_[i]->dropped > 0)
-        std::fprintf(stderr, "gravcomp-hub: client %s had %ld messages dropped\n", clients_[i]->name.c_str(), clients_[i]->dropped);
+        say("gravcomp-hub: client " + clients_[i]->name + " had " + std::to_string(clients_[i]->dropped) + " messages dropped");
       close(clients_[i]->fd);
       clients_.erase(clients_.begin() + static_cast<std::ptrdiff_t>(i));
     } else {
@@ -209,10 +264,15 @@ void Hub::receive(Client& c) {
   parse(c);
 }
 
-// Consumes every complete request in c.in.
+// Consumes up to kRequestBudget complete requests of c.in; `backlog` says whether more wait.
 void Hub::parse(Client& c) {
   std::size_t used = 0;
-  while (true) {
+  c.backlog = false;
+  for (int handled = 0; !c.dead; ++handled) {
+    if (handled == kRequestBudget) {
+      c.backlog = parseRequest(c.in.data() + used, c.in.size() - used, c.handshaken).status != ParseResult::Incomplete;
+      break;
+    }
     const ParseResult r = parseRequest(c.in.data() + used, c.in.size() - used, c.handshaken);
     if (r.status == ParseResult::Incomplete) break;
     if (r.status == ParseResult::Bad) {
@@ -228,18 +288,22 @@ void Hub::parse(Client& c) {
     used += r.request.size;
   }
   c.in.erase(c.in.begin(), c.in.begin() + static_cast<std::ptrdiff_t>(used));
+  if (c.in.capacity() > (std::size_t{1} << 20) && c.in.size() < c.in.capacity() / 4) c.in.shrink_to_fit();  // after a huge message
 }
 
 void Hub::subscribe(Client& c, std::string_view pattern) {
+  if (c.subs.size() >= tcpq::MAX_SUBSCRIPTIONS) {
+    drop(c, ("subscribed more than " + std::to_string(tcpq::MAX_SUBSCRIPTIONS) + " times: disconnected").c_str());
+    return;
+  }
   Subscription s;
   s.pattern = std::string(pattern);
   std::string why;
   s.compiled = ChannelPattern::compile(pattern, why);
   if (!s.compiled)
-    std::fprintf(stderr, "gravcomp-hub: client %s subscribed to \"%s\", which uses %s: it matches nothing\n", c.name.c_str(),
-                 printable(pattern).c_str(), why.c_str());
+    say("gravcomp-hub: client " + c.name + " subscribed to \"" + printable(pattern) + "\", which uses " + why + ": it matches nothing");
   else if (settings_.verbose)
-    std::fprintf(stderr, "gravcomp-hub: client %s subscribed to \"%s\"\n", c.name.c_str(), printable(pattern).c_str());
+    say("gravcomp-hub: client " + c.name + " subscribed to \"" + printable(pattern) + "\"");
   c.subs.push_back(std::move(s));
   c.matches.clear();
 }
@@ -251,7 +315,7 @@ void Hub::unsubscribe(Client& c, std::string_view pattern) {
       break;
     }
   }
-  if (settings_.verbose) std::fprintf(stderr, "gravcomp-hub: client %s unsubscribed from \"%s\"\n", c.name.c_str(), printable(pattern).c_str());
+  if (settings_.verbose) say("gravcomp-hub: client " + c.name + " unsubscribed from \"" + printable(pattern) + "\"");
   c.matches.clear();
 }
 

@@ -8,8 +8,13 @@
 //  * Each client's queue holds at most `client_queue_bytes`; past that its oldest messages are
 //    dropped (LCM is best-effort) and counted, and the hub says so on stderr in one line at most
 //    once a second for all clients (so that its own log cannot stall it).
-//  * Each client's input is read at most 256 KiB per turn, so a flooding client cannot starve
-//    the others; the stop flag is looked at between clients, so SIGTERM is honoured at once.
+//  * Each client gets at most 64 requests handled and 256 KiB read per turn (the rest waits for
+//    the next turn, and TCP pushes back on the sender), so a flooding client cannot starve the
+//    others, whatever the fan-out; the stop flag is looked at between clients.
+//  * A client may hold 64 subscriptions of at most 256 bytes; beyond, it is disconnected.
+//  * Its own log lines are rate-limited (at most 10 a second, then a count), so that a client
+//    provoking them, or a stderr nobody reads, cannot stall it; out of descriptors, it stops
+//    accepting for 100 ms instead of spinning; out of memory, it drops the client that asked.
 
 #include <chrono>
 #include <csignal>
@@ -50,6 +55,8 @@ class Hub {
   void flush(Client& c);
   void drop(Client& c, const char* why);
   void reportDrops(bool final);
+  void say(const std::string& line);
+  void handle(Client& c);
   void removeDead();
 
   int listen_fd_, wake_fd_;
@@ -60,6 +67,10 @@ class Hub {
   long unreported_drops_ = 0, dropping_clients_ = 0, total_drops_ = 0;
   std::string dropping_example_;
   std::chrono::steady_clock::time_point last_report_{};
+  // say(): lines this second, and those held back; accept() paused until (out of descriptors).
+  int said_this_second_ = 0;
+  long held_back_ = 0;
+  std::chrono::steady_clock::time_point second_start_{}, accept_paused_until_{};
 };
 
 }  // namespace gravcomp::hub

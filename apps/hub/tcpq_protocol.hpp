@@ -13,6 +13,7 @@
 // (the publisher included) that has at least one subscription matching the channel.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace gravcomp::tcpq {
@@ -25,7 +26,9 @@ inline constexpr std::uint32_t MESSAGE_TYPE_SUBSCRIBE = 2;
 inline constexpr std::uint32_t MESSAGE_TYPE_UNSUBSCRIBE = 3;
 
 // gravcomp-hub's own limits (LCM's protocol has none): a client breaking them is disconnected.
-inline constexpr std::uint32_t MAX_CHANNEL_BYTES = 4096;
+// LCM itself refuses channel names over 63 bytes (LCM_MAX_CHANNEL_NAME_LENGTH).
+inline constexpr std::uint32_t MAX_CHANNEL_BYTES = 256;      // a channel name or a subscription pattern
 inline constexpr std::uint32_t MAX_DATA_BYTES = 256u << 20;  // 256 MiB per message
+inline constexpr std::size_t MAX_SUBSCRIPTIONS = 64;         // per client
 
 }  // namespace gravcomp::tcpq

@@ -51,7 +51,7 @@ TEST(ChannelPattern, TheSubscriptionsLcmUsersWrite) {
 TEST(ChannelPattern, OutsideTheSyntaxIsRefusedWithAReason) {
   for (const char* p : {"a{2}", "(a)\\1", "(?=a)", "[[:alpha:]]", "(ab", "ab)", "*a", "a|*", "[z-a]", "[abc", "a\\", "a^b", "a$b"})
     EXPECT_TRUE(refused(p)) << p;
-  EXPECT_TRUE(refused(std::string(5000, 'a')));
+  EXPECT_TRUE(refused(std::string(257, 'a')));
 }
 
 TEST(ChannelPattern, BacktrackingKillersTakeLinearTime) {
@@ -63,9 +63,9 @@ TEST(ChannelPattern, BacktrackingKillersTakeLinearTime) {
   EXPECT_TRUE(matches("(a*)*", as));
   EXPECT_FALSE(matches("(.*)*(.*)*(.*)*x", as));
   std::string nested;
-  for (int i = 0; i < 1300; ++i) nested += "(";
+  for (int i = 0; i < 80; ++i) nested += "(";
   nested += "a";
-  for (int i = 0; i < 1300; ++i) nested += ")*";
+  for (int i = 0; i < 80; ++i) nested += ")*";
   EXPECT_TRUE(matches(nested, "aaaa")) << "deep nesting, no recursion";
 }
 

@@ -199,4 +199,50 @@ TEST(HubUnderAttack, AThousandClientsThatNeverReadCostALiveClientNothing) {
   EXPECT_TRUE(hub.child->waitForErr("not keeping up", 3000)) << "the hub says it dropped their messages";
   EXPECT_EQ(hub.child->signalAndWait(SIGTERM, 5000), 0);
 }
+TEST(HubUnderAttack, AFloodOfTinyPublishesFannedOutStallsNothing) {
+  auto hub = startHub({}, Child::Pipe);
+  ASSERT_GT(hub.port, 0);
+  std::vector<std::unique_ptr<RawClient>> sinks;
+  for (int k = 0; k < 30; ++k) {
+    sinks.push_back(std::make_unique<RawClient>(hub.port, 4096));
+    sinks.back()->subscribe(".*");  // every message, never read
+  }
+  std::atomic<bool> done{false};
+  std::thread flood([&] {
+    RawClient flooder(hub.port);
+    const std::vector<std::uint8_t> tiny(12, 1);
+    while (!done) flooder.publish("F", tiny);
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::unique_ptr<RawClient> live;
+  RawClient& pinger = livePinger(live, hub.port);
+  const std::vector<double> rtt = pingRoundTrips(pinger, 500);
+  done = true;
+  flood.join();
+  ASSERT_EQ(rtt.size(), 500u);
+  std::printf("live round trips through a fanned-out flood: median %.3f ms, worst %.3f ms\n", percentile(rtt, 0.5), percentile(rtt, 1.0));
+  EXPECT_LT(percentile(rtt, 0.5), 2.0);
+  EXPECT_LT(percentile(rtt, 1.0), 20.0);
+  const auto asked = Clock::now();
+  EXPECT_EQ(hub.child->signalAndWait(SIGTERM, 2000), 0);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - asked).count(), 1.0);
+}
+
+TEST(HubUnderAttack, ALogFloodIntoAStderrNobodyReadsStallsNothing) {
+  auto hub = startHub({}, Child::Pipe);  // its stderr: a pipe this test never reads
+  ASSERT_GT(hub.port, 0);
+  std::vector<std::unique_ptr<RawClient>> noisy;
+  for (int k = 0; k < 60; ++k) {
+    noisy.push_back(std::make_unique<RawClient>(hub.port));
+    for (int j = 0; j < 64; ++j) noisy.back()->subscribe("a{2}" + std::to_string(j));  // each refused, each a log line
+    noisy.back()->subscribe("over the limit");                                      // the 65th: disconnected, a line
+  }
+  std::unique_ptr<RawClient> live;
+  RawClient& pinger = livePinger(live, hub.port);
+  const std::vector<double> rtt = pingRoundTrips(pinger, 300);
+  ASSERT_EQ(rtt.size(), 300u) << "the hub stopped relaying";
+  EXPECT_LT(percentile(rtt, 0.5), 2.0);
+  EXPECT_LT(percentile(rtt, 1.0), 20.0);
+  EXPECT_EQ(hub.child->signalAndWait(SIGTERM, 2000), 0) << "SIGTERM stops it";
+}
 }  // namespace
