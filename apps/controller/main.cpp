@@ -173,8 +173,12 @@ int run(int argc, char** argv) {
                 options.config.target.amplitude * 1e3);
   lcm_t* raw = lcm->getUnderlyingLCM();
   loop.subscribe(raw);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  // Without SA_RESTART: a signal must end even a read blocked inside LCM.
+  struct sigaction stop_on {};
+  stop_on.sa_handler = onSignal;
+  sigemptyset(&stop_on.sa_mask);
+  sigaction(SIGINT, &stop_on, nullptr);
+  sigaction(SIGTERM, &stop_on, nullptr);
 
   const auto& chain = *options.chain;
   if (const std::string rt = gravcomp::cli::enableRealtime(options.rt); !rt.empty()) std::printf("gravcomp-controller: --rt: %s\n", rt.c_str());

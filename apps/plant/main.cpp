@@ -114,7 +114,10 @@ void handleFor(lcm_t* lcm, double seconds, Done done) {
     const double left = std::chrono::duration<double>(until - Clock::now()).count();
     timespec wait{static_cast<time_t>(std::max(0.0, left)), static_cast<long>(std::fmod(std::max(0.0, left), 1.0) * 1e9)};
     pollfd p{fd, POLLIN, 0};
-    if (ppoll(&p, 1, &wait, nullptr) > 0 && lcm_handle(lcm) < 0) throw std::runtime_error("lost the LCM hub");
+    if (ppoll(&p, 1, &wait, nullptr) > 0 && lcm_handle(lcm) < 0) {
+      if (g_stop) return;  // a signal interrupted the read
+      throw std::runtime_error("lost the LCM hub");
+    }
   } while (Clock::now() < until && !g_stop && !done());
 }
 
@@ -271,8 +274,12 @@ int run(int argc, char** argv) {
   inbox.joints = n;
   inbox.run_id = drawRunId();
   lcm_subscribe(lcm->getUnderlyingLCM(), channels::GRAVCOMP_COMMAND, onCommand, &inbox);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  // Without SA_RESTART: a signal must end even a read blocked inside LCM.
+  struct sigaction stop_on {};
+  stop_on.sa_handler = onSignal;
+  sigemptyset(&stop_on.sa_mask);
+  sigaction(SIGINT, &stop_on, nullptr);
+  sigaction(SIGTERM, &stop_on, nullptr);
 
   const double dt = 1.0 / o.rate;
   const long accel_every = std::max(1L, std::lround(o.rate / o.accel_rate));

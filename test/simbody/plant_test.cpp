@@ -1,6 +1,7 @@
 // SimbodyPlant on one joint in free motion, against closed forms: the rotor inertia reflected
 // through the transmission (I + T^T J T), viscous and Coulomb friction, torque saturation.
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -112,6 +113,21 @@ TEST(SimbodyPlant, BrakesHoldTheArmWhereItIsUntilReleased) {
   plant.setBrakes(false);
   for (int k = 0; k < 200; ++k) plant.step(Eigen::VectorXd::Zero(1), 1e-3);
   EXPECT_GT(std::abs(plant.positions()[0] - 0.2), 0.05) << "released, it falls";
+}
+
+TEST(SimbodyPlant, HardStopsHoldTheJointsNearTheirLimitsAtFullTorque) {
+  // Full torque against the upper limit (3 rad) for 3 s: the stop, 50 x 7 N m per rad, holds the
+  // joint a few tens of mrad past it (gravity pushes too), and the integrator never fails.
+  SimbodyPlant plant(pendulum(), gravcomp::simbody::BaseMotion{}, precise());
+  plant.reset(0.0, Eigen::VectorXd::Constant(1, 2.5), Eigen::VectorXd::Zero(1));
+  double furthest = 0;
+  for (int k = 0; k < 3000; ++k) {
+    plant.step(Eigen::VectorXd::Constant(1, 7.0), 1e-3);
+    furthest = std::max(furthest, plant.positions()[0]);
+  }
+  EXPECT_GT(furthest, 3.0);
+  EXPECT_LT(furthest, 3.0 + 0.1);
+  EXPECT_LT(std::abs(plant.velocities()[0]), 0.05) << "at rest against the stop";
 }
 
 TEST(SimbodyPlant, CommandsAreClippedToTheTorqueLimit) {

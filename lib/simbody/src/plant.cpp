@@ -11,19 +11,32 @@ namespace gravcomp::simbody {
 namespace {
 
 // Adds the commanded torques and the joint friction as mobility forces.
+// The joints' hard stops, as a real arm has: past a URDF limit, a stiff spring and damper push
+// back. The spring is 50 times the joint's effort limit per rad or m (full torque presses 2 cm or
+// 20 mrad into the stop), 10^4 where the URDF gives none; the damper is 10 % of it, per rad/s
+// (a time constant of 0.1 s), acting while the joint is past the limit.
+struct JointStops {
+  Eigen::VectorXd lower, upper, stiffness, damping;
+  double torque(Eigen::Index i, double q, double u) const {
+    if (q < lower[i]) return stiffness[i] * (lower[i] - q) - damping[i] * u;
+    if (q > upper[i]) return -stiffness[i] * (q - upper[i]) - damping[i] * u;
+    return 0.0;
+  }
+};
+
 class JointActuation : public SimTK::Force::Custom::Implementation {
  public:
   JointActuation(const std::vector<SimTK::MobilizedBody>& chain, const Eigen::VectorXd& command,
-                 const Eigen::VectorXd& viscous, const Eigen::VectorXd& coulomb)
-      : chain_(chain), command_(command), viscous_(viscous), coulomb_(coulomb) {}
+                 const Eigen::VectorXd& viscous, const Eigen::VectorXd& coulomb, const JointStops& stops)
+      : chain_(chain), command_(command), viscous_(viscous), coulomb_(coulomb), stops_(stops) {}
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobility_forces) const override {
     for (std::size_t i = 0; i < chain_.size(); ++i) {
-      const double u = chain_[i].getOneU(s, 0);
+      const double q = chain_[i].getOneQ(s, 0), u = chain_[i].getOneU(s, 0);
       const auto k = static_cast<Eigen::Index>(i);
       const double friction = viscous_[k] * u + coulomb_[k] * std::tanh(u / 1e-3);
-      chain_[i].applyOneMobilityForce(s, 0, command_[k] - friction, mobility_forces);
+      chain_[i].applyOneMobilityForce(s, 0, command_[k] - friction + stops_.torque(k, q, u), mobility_forces);
     }
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
@@ -33,6 +46,7 @@ class JointActuation : public SimTK::Force::Custom::Implementation {
   const Eigen::VectorXd& command_;  // owned by the plant, read at every force evaluation
   const Eigen::VectorXd& viscous_;
   const Eigen::VectorXd& coulomb_;
+  const JointStops& stops_;
 };
 
 Eigen::VectorXd orZeros(const Eigen::VectorXd& v, int n, const char* name) {
@@ -49,6 +63,7 @@ struct SimbodyPlant::Impl {
   std::vector<SimTK::MobilizedBody> rotors;
   Eigen::MatrixXd transmission;
   Eigen::VectorXd command, viscous, coulomb, max_torque;
+  JointStops stops;
   Eigen::VectorXd q, qdot;
   std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator;
   bool braked = false;
@@ -71,6 +86,14 @@ SimbodyPlant::SimbodyPlant(const std::string& urdf_path, const BaseMotion& motio
   p.coulomb = orZeros(options.coulomb, n, "Coulomb friction");
   p.max_torque = options.max_torque.size() ? orZeros(options.max_torque, n, "max torque")
                                            : Eigen::Map<const Eigen::VectorXd>(p.model.effort.data(), n);
+  p.stops.lower = Eigen::Map<const Eigen::VectorXd>(p.model.lower.data(), n);
+  p.stops.upper = Eigen::Map<const Eigen::VectorXd>(p.model.upper.data(), n);
+  p.stops.stiffness = Eigen::VectorXd(n);
+  for (int i = 0; i < n; ++i) {
+    const double effort = p.model.effort[static_cast<std::size_t>(i)];
+    p.stops.stiffness[i] = std::isfinite(effort) && effort > 0 ? 50.0 * effort : 1e4;
+  }
+  p.stops.damping = 0.1 * p.stops.stiffness;
   p.command = Eigen::VectorXd::Zero(n);
   p.q = Eigen::VectorXd::Zero(n);
   p.qdot = Eigen::VectorXd::Zero(n);
@@ -102,7 +125,7 @@ SimbodyPlant::SimbodyPlant(const std::string& urdf_path, const BaseMotion& motio
       SimTK::Constraint::CoordinateCoupler(p.model.matter, new SimTK::Function::Linear(c), bodies, coordinates);
     }
   }
-  SimTK::Force::Custom(p.model.forces, new JointActuation(p.model.chain, p.command, p.viscous, p.coulomb));
+  SimTK::Force::Custom(p.model.forces, new JointActuation(p.model.chain, p.command, p.viscous, p.coulomb, p.stops));
   try {
     SimTK::State s = p.model.system.realizeTopology();
     p.integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(p.model.system);

@@ -206,9 +206,13 @@ void SimbodyModel::build(const std::string& urdf_path, const BaseMotion& base_mo
       positions[joint.name] = joint.multiplier * positions.at(spec.folded[static_cast<std::size_t>(joint.mimic_of)].name) + joint.offset;
   names.clear();
   effort.clear();
+  lower.clear();
+  upper.clear();
   for (const JointSpec& joint : spec.joints) {
     names.push_back(joint.name);
     effort.push_back(joint.effort);
+    lower.push_back(joint.lower);
+    upper.push_back(joint.upper);
   }
   // The path from the base to the tip, by climbing urdfdom's parents from the tip (the loader
   // has refused loops, so this ends at the base).

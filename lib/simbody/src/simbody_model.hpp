@@ -39,6 +39,7 @@ struct SimbodyModel {
   std::vector<bool> slides;                 ///< per chain joint: prismatic
   std::vector<std::string> names;           ///< chain joint names
   std::vector<double> effort;               ///< chain joint effort limits (URDF; infinity where none)
+  std::vector<double> lower, upper;         ///< chain joint limits (URDF; infinite where none)
   double gravity_magnitude = kStandardGravity;
 
   /// Builds the base, the chain with what hangs from it, and gravity (not yet realized). The

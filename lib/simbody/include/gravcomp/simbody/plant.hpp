@@ -1,7 +1,8 @@
 #pragma once
 // SimbodyPlant: the harness's robot as a dynamic system to control — free joints driven by
 // commanded torques, each motor's rotor inertia reflected through its transmission, optional
-// joint friction and torque saturation, on the same prescribed moving base.
+// joint friction and torque saturation, hard stops at the URDF's joint limits (a stiff spring and
+// damper past each), on the same prescribed moving base.
 //
 // Rotor inertia: a rotor body per motor on a Pin on the base, tied to the joints by
 // Simbody's CoordinateCoupler as m = T q (the transmission, cable coupling included); without it
