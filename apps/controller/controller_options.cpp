@@ -42,7 +42,8 @@ const char* kUsage =
     "  clock:   a state is answered when it continues the run followed: its run id, a step forward of at\n"
     "           most [--step-slack S] (0.005) + [--rate-tolerance R] (20) x the time since the last one;\n"
     "           others take over after [--confirm-states N] (3) in a row that continue one another\n"
-    "           (a new run id: also [--takeover-silence S] (0.05) without a state of the current run)\n"
+    "           (a new run id: also [--takeover-silence S] (0.25) without a state of the current run,\n"
+    "           longer than the robot repeats an unanswered state)\n"
     "  other:   [--gap-limit S] [--duration S] [--settle S]\n"
     "           [--rt [--rt-priority P] [--rt-cpu N]] SCHED_FIFO (80), memory locked, pinned to a CPU\n"
     "  Every message is checked (size, finite, limits, stamps); a well-formed one is trusted: LCM has no\n"
@@ -217,7 +218,7 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   out.config.clock.step_slack = bounded(o, "step-slack", 0.005, 3600.0);
   out.config.clock.rate_tolerance = positive(o, "rate-tolerance", 20.0);
   if (out.config.clock.rate_tolerance < 1 || out.config.clock.rate_tolerance > 1e6) throw UsageError("--rate-tolerance must be from 1 to 1e6");
-  out.config.clock.takeover_silence = bounded(o, "takeover-silence", 0.05, 3600.0);
+  out.config.clock.takeover_silence = bounded(o, "takeover-silence", 0.25, 3600.0);
   const double confirm = positive(o, "confirm-states", 3.0);
   if (confirm != std::floor(confirm) || confirm > 1000) throw UsageError("--confirm-states must be a whole number from 1 to 1000");
   out.config.clock.confirm_states = static_cast<int>(confirm);

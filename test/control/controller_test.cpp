@@ -318,16 +318,16 @@ TEST(Controller, APlantRestartForgetsTheOldReadings) {
   accel(c, 5000000, kTilted);
   ASSERT_TRUE(answered(c, State(5000000, kQ)));
   EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
-  // A new run id 0.1 s after the old run fell silent: the plant started again. Its states are
-  // followed once they span the takeover silence (50 ms).
-  for (int k = 0; k < 50; ++k)
-    ASSERT_EQ(tick(c, State(1000 * k, kQ, Eigen::Vector3d::Zero(), 7).at(5100000 + 1000 * k)), TickVerdict::Unconfirmed) << k;
-  ASSERT_TRUE(answered(c, State(50000, kQ, Eigen::Vector3d::Zero(), 7).at(5150000)));
+  // A new run id 0.3 s after the old run fell silent: the plant started again. Its states are
+  // followed once they span the takeover silence (0.25 s).
+  for (int k = 0; k < 250; ++k)
+    ASSERT_EQ(tick(c, State(1000 * k, kQ, Eigen::Vector3d::Zero(), 7).at(5300000 + 1000 * k)), TickVerdict::Unconfirmed) << k;
+  ASSERT_TRUE(answered(c, State(250000, kQ, Eigen::Vector3d::Zero(), 7).at(5550000)));
   EXPECT_EQ(c.output().run_id, 7) << "commands carry the run id of the state they answer";
   EXPECT_TRUE(has(c, flag::kNoSensor));
   EXPECT_EQ(c.output().counters.rejected_time, 0) << "a confirmed restart rejects nothing";
-  accel(c, 50500, Eigen::Vector3d(0, 0, 9.81));
-  ASSERT_TRUE(answered(c, State(51000, kQ, Eigen::Vector3d::Zero(), 7).at(5151000)));
+  accel(c, 250500, Eigen::Vector3d(0, 0, 9.81));
+  ASSERT_TRUE(answered(c, State(251000, kQ, Eigen::Vector3d::Zero(), 7).at(5551000)));
   EXPECT_FALSE(has(c, flag::kNoSensor));
   EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity(), 1e-14));
 }

@@ -13,7 +13,7 @@ using V = RunClock::Verdict;
 RunClockSettings settings(int confirm = 3) {
   RunClockSettings s;
   s.confirm_states = confirm;
-  return s;  // 5 ms slack, 20x rate, 50 ms silence, 50 ms trajectory steps
+  return s;  // 5 ms slack, 20x rate, copies 50 ms apart, 250 ms silence, 50 ms trajectory steps
 }
 
 // A live robot at 1 kHz, its stamps equal to its arrival times, from `from` to `to` us.
@@ -61,11 +61,12 @@ TEST(RunClock, ANewRunIdNeedsConsecutiveStatesAndASilentCurrentRun) {
   EXPECT_EQ(clock.judge(0, 2, 1060000), V::Pending);
   EXPECT_EQ(clock.judge(0, 2, 1060001), V::Pending) << "a copy in a burst is no evidence";
   EXPECT_EQ(clock.judge(0, 2, 1160000), V::Pending);  // a lockstep robot saying its first state again
-  EXPECT_EQ(clock.judge(0, 2, 1260000), V::Restart);
+  EXPECT_EQ(clock.judge(0, 2, 1260000), V::Pending) << "three, but spanning only 0.2 s of the 0.25 s";
+  EXPECT_EQ(clock.judge(0, 2, 1360000), V::Restart);
   EXPECT_EQ(clock.runMicros(), 0);
-  EXPECT_EQ(clock.judge(1000, 2, 1261000), V::Continue);
-  EXPECT_EQ(clock.judge(1001000, 1, 1262000), V::Pending) << "the old run does not come back by itself";
-  EXPECT_EQ(clock.judge(2000, 2, 1263000), V::Continue);
+  EXPECT_EQ(clock.judge(1000, 2, 1361000), V::Continue);
+  EXPECT_EQ(clock.judge(1001000, 1, 1362000), V::Pending) << "the old run does not come back by itself";
+  EXPECT_EQ(clock.judge(2000, 2, 1363000), V::Continue);
   EXPECT_EQ(clock.takeDiscarded(), 1);
 }
 
@@ -73,16 +74,16 @@ TEST(RunClock, ARealTimeRestartIsFollowedOnceItHasTalkedForTheSilence) {
   RunClock clock(settings());
   ASSERT_EQ(live(clock, 0, 500000), 501);
   // The robot died at 0.5 s; its successor starts its clock at 0 at 0.8 s, and is followed once
-  // its own states span the 50 ms a burst of forgeries cannot.
-  for (int k = 0; k < 50; ++k) ASSERT_EQ(clock.judge(1000 * k, 2, 800000 + 1000 * k), V::Pending) << k;
-  EXPECT_EQ(clock.judge(50000, 2, 850000), V::Restart);
-  EXPECT_EQ(clock.judge(51000, 2, 851000), V::Continue);
+  // its own states span the 250 ms a burst of forgeries cannot.
+  for (int k = 0; k < 250; ++k) ASSERT_EQ(clock.judge(1000 * k, 2, 800000 + 1000 * k), V::Pending) << k;
+  EXPECT_EQ(clock.judge(250000, 2, 1050000), V::Restart);
+  EXPECT_EQ(clock.judge(251000, 2, 1051000), V::Continue);
   EXPECT_EQ(clock.takeDiscarded(), 0);
 }
 
 TEST(RunClock, ALockstepRobotWaitingForItsAnswerIsStillTalking) {
   // Lockstep: 1 ms of robot time every 0.2 ms. A forged step locks it out; it repeats its state
-  // every 0.1 s; a forged new run 50 ms later must not take over, because the robot is heard.
+  // every 0.1 s; a forged new run between its repeats must not take over, because it is heard.
   RunClock clock(settings());
   std::int64_t t = 0, now = 0;
   ASSERT_EQ(clock.judge(t, 1, now), V::Restart);
@@ -95,22 +96,38 @@ TEST(RunClock, ALockstepRobotWaitingForItsAnswerIsStillTalking) {
   EXPECT_EQ(clock.judge(t + 1000, 1, now + 200200), V::Resync) << "its repeats take the track back";
 }
 
+TEST(RunClock, ForgedRunStatesBetweenALockstepRobotsRepeatsNeverTakeOver) {
+  // The repeats come 0.1 s apart, longer than the takeover silence: forged states of another run
+  // that fit between two repeats must still not take over.
+  RunClock clock(settings());
+  std::int64_t t = 0, now = 0;
+  ASSERT_EQ(clock.judge(t, 1, now), V::Restart);
+  for (int k = 0; k < 199; ++k) ASSERT_EQ(clock.judge(t += 1000, 1, now += 200), V::Continue);
+  ASSERT_EQ(clock.judge(t + 5000, 1, now), V::Continue);  // forged: the robot's next state is older now
+  const std::int64_t next = t + 1000;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    const std::int64_t at = now + 100 + 100000 * repeat;
+    EXPECT_NE(clock.judge(next, 1, at), V::Restart);
+    for (int j = 0; j < 3; ++j) EXPECT_NE(clock.judge(42 + 3 * repeat + j, 7, at + 1000 + 25000 * j), V::Restart) << repeat << " " << j;
+  }
+}
+
 TEST(RunClock, AForgedRunCannotBeatARealRestartToTheTrack) {
   RunClock clock(settings());
   ASSERT_EQ(live(clock, 0, 1000000), 1001);
-  // Run 1 went silent at 1.000 s; run 2 talks from 1.005 s; a forger's burst of run 7 at 1.0601 s.
-  int restarts_of_7 = 0;
-  for (int k = 0; k < 120; ++k) {
+  // Run 1 went silent at 1.000 s; run 2 talks from 1.005 s; a forger's burst of run 7 at 1.0601 s
+  // never wins, and only delays run 2 (whose count starts over): stamps cannot tell which is real.
+  int restarts_of_7 = 0, followed_at = -1;
+  for (int k = 0; k < 400 && followed_at < 0; ++k) {
     const std::int64_t now = 1005000 + 1000 * k;
     const V v = clock.judge(1000 * k, 2, now);
     if (now == 1060000)
       for (int j = 0; j < 3; ++j) restarts_of_7 += clock.judge(5 + j, 7, now + 100 + j) == V::Restart;
-    if (v == V::Restart) {
-      EXPECT_EQ(k, 50) << "run 2, once its states span 50 ms";
-      break;
-    }
+    if (v == V::Restart) followed_at = k;
   }
   EXPECT_EQ(restarts_of_7, 0);
+  EXPECT_GT(followed_at, 250);
+  EXPECT_LE(followed_at, 250 + 56) << "run 2, 250 ms after the burst";
 }
 
 TEST(RunClock, BurstsOfForgeriesNeverTakeOverALiveRobot) {
@@ -163,7 +180,7 @@ TEST(RunClock, ConfirmingWithOneStateAcceptsEveryRestartOnceSilent) {
   RunClock clock(settings(1));
   ASSERT_EQ(clock.judge(0, 1, 0), V::Restart);
   EXPECT_EQ(clock.judge(0, 2, 10000), V::Pending) << "the current run spoke 10 ms ago";
-  EXPECT_EQ(clock.judge(0, 2, 60000), V::Restart);
+  EXPECT_EQ(clock.judge(0, 2, 260000), V::Restart);
 }
 
 TEST(RunClock, NoStampOverflows) {

@@ -61,7 +61,7 @@ TEST(ControlAllocation, EveryPathOfATickAllocatesNothing) {
           (void)controller.offerAccelerometer(utime, Eigen::Vector3d(std::nan(""), 0.5, 9.8));
           (void)controller.offerGyro(utime, Eigen::Vector3d(0.01 * k, 0, 0));
           const std::int64_t run = k < 50 ? 1 : 2;  // a restart at k = 50, after a silence, followed at k = 55
-          const std::int64_t arrival = k < 50 ? utime : 150000 + (k - 50) * 10000;
+          const std::int64_t arrival = k < 50 ? utime : 400000 + (k - 50) * 50000;
           const TickVerdict verdict = controller.tick(JointState{utime, run, positions[k], velocities[k]}, arrival);
           if (commands(verdict)) {
             ++commanded;

@@ -39,7 +39,7 @@ void resolveLimits(const Chain<double, Dynamic>& chain, ControllerConfig& c) {
   if (!(c.limit_margin_rad >= 0) || !(c.limit_margin_m >= 0) || !std::isfinite(c.limit_margin_rad) || !std::isfinite(c.limit_margin_m))
     throw ConfigError("the limit margins must be finite and non-negative");
   const RunClockSettings& k = c.clock;
-  for (double v : {k.step_slack, k.takeover_silence, k.max_trajectory_step})
+  for (double v : {k.step_slack, k.repeat_spacing, k.takeover_silence, k.max_trajectory_step})
     if (!(v > 0) || !(v <= 1e6)) throw ConfigError("the clock's slack, silence and trajectory step must be positive and at most 1e6 s");
   if (!(k.rate_tolerance >= 1) || !(k.rate_tolerance <= 1e6)) throw ConfigError("the clock's rate tolerance must be from 1 to 1e6");
   if (k.confirm_states < 1 || k.confirm_states > 1000000) throw ConfigError("confirming a new run takes 1 to 1e6 states");

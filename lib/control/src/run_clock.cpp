@@ -20,6 +20,7 @@ std::int64_t micros(double seconds) noexcept {
 RunClock::RunClock(const RunClockSettings& s) noexcept
     : confirm_(std::max(1, s.confirm_states)),
       slack_(micros(s.step_slack)),
+      spacing_(micros(s.repeat_spacing)),
       silence_(micros(s.takeover_silence)),
       max_trajectory_step_(micros(s.max_trajectory_step)),
       rate_(std::isfinite(s.rate_tolerance) && s.rate_tolerance > 0 ? std::min(s.rate_tolerance, 1e6) : 1.0) {}
@@ -48,7 +49,7 @@ bool RunClock::challenge(Track& c, std::int64_t utime, std::int64_t run_id, std:
   const bool same_stream = c.count > 0 && run_id == c.run;
   if (same_stream && utime == c.last) {
     // A copy: evidence only when it comes as a robot repeating itself would, not in a burst.
-    if (stepBetween(c.last_now, now_us) < silence_) {
+    if (stepBetween(c.last_now, now_us) < spacing_) {
       if (!counted) ++c.uncounted;
       return false;
     }
@@ -72,7 +73,10 @@ RunClock::Verdict RunClock::judge(std::int64_t utime, std::int64_t run_id, std::
     return Verdict::Restart;
   }
   if (run_id == track_.run) {
+    // Any state of the track's run, even one not followed (a lockstep robot repeating itself), is
+    // that run talking: no other run may take over across it.
     track_.heard = now_us;
+    discard(restart_);
     if (utime == track_.last) return Verdict::Repeat;
     if (continues(track_, utime, now_us)) {
       const std::int64_t advance = std::min(stepBetween(track_.last, utime), max_trajectory_step_);
@@ -88,7 +92,8 @@ RunClock::Verdict RunClock::judge(std::int64_t utime, std::int64_t run_id, std::
   const bool restart = run_id != track_.run;
   Track& challenger = restart ? restart_ : resync_;
   const bool confirmed = challenge(challenger, utime, run_id, now_us, older);
-  const bool may_restart = stepBetween(track_.heard, now_us) >= silence_ && stepBetween(challenger.first_now, now_us) >= silence_;
+  const bool may_restart = stepBetween(track_.heard, now_us) >= silence_ &&
+                           (confirm_ == 1 || stepBetween(challenger.first_now, now_us) >= silence_);
   if (confirmed && (!restart || may_restart)) {
     challenger = Track{};  // it is the track now: nothing of it was wrong
     if (restart) discard(resync_);  // those were of the run that ended

@@ -9,8 +9,8 @@
 //  * Anything else — older, too far ahead, another run id — is a challenger (those of the track's
 //    run id and those of others are kept apart, so neither kind can interrupt the other).
 //    `confirm_states` challengers in a row that continue one another (each by the same rule; a
-//    copy counts only `takeover_silence` after the one before, as a lockstep robot repeats
-//    itself), with no state continuing the track in between, become the track: the same run id resynchronizes (a forged
+//    copy counts only `repeat_spacing` after the one before, as a lockstep robot repeats itself),
+//    with no state continuing the track in between, become the track: the same run id resynchronizes (a forged
 //    or replayed state cannot lock the robot out for more than that many states), another run id
 //    is a restart and needs more: no state of the track's run id in any form (continuing, older,
 //    repeated) for `takeover_silence`, and challengers spanning that long themselves (a burst of
@@ -28,7 +28,10 @@ struct RunClockSettings {
   int confirm_states = 3;
   double step_slack = 0.005;          ///< s: a step this short always continues the track
   double rate_tolerance = 20.0;       ///< how much faster than the controller's the robot's clock may run
-  double takeover_silence = 0.05;     ///< s, controller clock
+  double repeat_spacing = 0.05;       ///< s: copies of one state closer than this are one piece of evidence
+  /// s, controller clock: longer than the interval at which a robot waiting for an answer repeats
+  /// its state (gravcomp-plant: 0.1 s), or forgeries could fit between two repeats.
+  double takeover_silence = 0.25;
   double max_trajectory_step = 0.05;  ///< s: the most the trajectory clock moves in one state
 };
 
@@ -60,7 +63,7 @@ class RunClock {
   void discard(Track& challenger) noexcept;
 
   int confirm_;
-  std::int64_t slack_, silence_, max_trajectory_step_;
+  std::int64_t slack_, spacing_, silence_, max_trajectory_step_;
   double rate_;
   bool started_ = false;
   Track track_, resync_, restart_;  // the track, and challengers of its run id and of others
