@@ -23,6 +23,7 @@
 #include "gravcomp_lcm/lcmt_gyro.hpp"
 #include "lcm_adapter.hpp"
 #include "lcm_common.hpp"
+#include "stop_signals.hpp"
 #include "run_summary.hpp"
 
 namespace {
@@ -173,12 +174,7 @@ int run(int argc, char** argv) {
                 options.config.target.amplitude * 1e3);
   lcm_t* raw = lcm->getUnderlyingLCM();
   loop.subscribe(raw);
-  // Without SA_RESTART: a signal must end even a read blocked inside LCM.
-  struct sigaction stop_on {};
-  stop_on.sa_handler = onSignal;
-  sigemptyset(&stop_on.sa_mask);
-  sigaction(SIGINT, &stop_on, nullptr);
-  sigaction(SIGTERM, &stop_on, nullptr);
+  gravcomp::cli::stopOnSignals(onSignal);
 
   const auto& chain = *options.chain;
   if (const std::string rt = gravcomp::cli::enableRealtime(options.rt); !rt.empty()) std::printf("gravcomp-controller: --rt: %s\n", rt.c_str());

@@ -76,10 +76,9 @@ struct Client {
   long dropped = 0;                // since it connected
   bool dropped_since_report = false;
 
-  bool wants(std::string_view channel) {
+  bool wants(const std::string& channel) {
     if (subs.empty()) return false;
-    const std::string key(channel);
-    if (const auto it = matches.find(key); it != matches.end()) return it->second;
+    if (const auto it = matches.find(channel); it != matches.end()) return it->second;
     bool any = false;
     for (const Subscription& s : subs)
       if (s.compiled && s.compiled->matches(channel)) {
@@ -87,7 +86,7 @@ struct Client {
         break;
       }
     if (matches.size() >= kMatchCacheEntries) matches.clear();
-    matches.emplace(key, any);
+    matches.emplace(channel, any);
     return any;
   }
 };
@@ -320,7 +319,8 @@ void Hub::unsubscribe(Client& c, std::string_view pattern) {
 }
 
 // `request` is the client's PUBLISH request; the hub forwards it byte for byte (same framing).
-void Hub::relay(std::string_view channel, const std::uint8_t* request, std::size_t size) {
+void Hub::relay(std::string_view channel_view, const std::uint8_t* request, std::size_t size) {
+  const std::string channel(channel_view);  // once, for every client's cache
   Frame frame;
   for (auto& target : clients_) {
     if (target->dead || !target->handshaken || !target->wants(channel)) continue;

@@ -34,6 +34,7 @@
 #include "gravcomp_lcm/lcmt_robot_description.hpp"
 #include "gravcomp_lcm/lcmt_torque_command.hpp"
 #include "lcm_common.hpp"
+#include "stop_signals.hpp"
 #include "plant_options.hpp"
 
 namespace {
@@ -274,12 +275,7 @@ int run(int argc, char** argv) {
   inbox.joints = n;
   inbox.run_id = drawRunId();
   lcm_subscribe(lcm->getUnderlyingLCM(), channels::GRAVCOMP_COMMAND, onCommand, &inbox);
-  // Without SA_RESTART: a signal must end even a read blocked inside LCM.
-  struct sigaction stop_on {};
-  stop_on.sa_handler = onSignal;
-  sigemptyset(&stop_on.sa_mask);
-  sigaction(SIGINT, &stop_on, nullptr);
-  sigaction(SIGTERM, &stop_on, nullptr);
+  cli::stopOnSignals(onSignal);
 
   const double dt = 1.0 / o.rate;
   const long accel_every = std::max(1L, std::lround(o.rate / o.accel_rate));

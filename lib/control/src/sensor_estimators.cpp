@@ -12,30 +12,27 @@ double secondsBetween(std::int64_t then, std::int64_t now) noexcept {
   return (static_cast<double>(now) - static_cast<double>(then)) * 1e-6;
 }
 
-void countIn(RejectionLog* log, Verdict why) noexcept {
-  if (!log) return;
+// Counts a refusal in `log` (if any) and returns it.
+Verdict counted(RejectionLog* log, Verdict why) noexcept {
+  if (!log) return why;
   switch (why) {
     case Verdict::NonFinite: log->count(Rejection::NonFinite); break;
     case Verdict::OutOfRange: log->count(Rejection::OutOfRange); break;
     case Verdict::BadTime: log->count(Rejection::Time); break;
     case Verdict::Accepted: break;
   }
+  return why;
 }
 }  // namespace
 
 
-Verdict GravityEstimator::reject(Verdict why) noexcept {
-  countIn(log_, why);
-  return why;
-}
-
 Verdict GravityEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading) noexcept {
-  if (!reading.allFinite()) return reject(Verdict::NonFinite);
-  if (!plausibleSpecificForce(reading, config_.range)) return reject(Verdict::OutOfRange);
+  if (!reading.allFinite()) return counted(log_, Verdict::NonFinite);
+  if (!plausibleSpecificForce(reading, config_.range)) return counted(log_, Verdict::OutOfRange);
   bool forgot = false;
   const bool in_time = handoff_.admit(utime, config_.max_lead, forgot);
   if (forgot) have_ = false;
-  if (!in_time) return reject(Verdict::BadTime);
+  if (!in_time) return counted(log_, Verdict::BadTime);
   const Eigen::Vector3d in_base = config_.rotation_base_sensor * reading;
   if (!have_ || config_.lowpass_hz <= 0.0) {
     last_.specific_force_base = in_base;
@@ -70,18 +67,13 @@ GravityEstimator::Estimate GravityEstimator::at(std::int64_t now_utime) noexcept
   return e;
 }
 
-Verdict GyroEstimator::reject(Verdict why) noexcept {
-  countIn(log_, why);
-  return why;
-}
-
 Verdict GyroEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading) noexcept {
-  if (!reading.allFinite()) return reject(Verdict::NonFinite);
-  if (!(reading.array().abs() < config_.range).all()) return reject(Verdict::OutOfRange);
+  if (!reading.allFinite()) return counted(log_, Verdict::NonFinite);
+  if (!(reading.array().abs() < config_.range).all()) return counted(log_, Verdict::OutOfRange);
   bool forgot = false;
   const bool in_time = handoff_.admit(utime, config_.max_lead, forgot);
   if (forgot) have_ = false;
-  if (!in_time) return reject(Verdict::BadTime);
+  if (!in_time) return counted(log_, Verdict::BadTime);
   const Eigen::Vector3d in_base = config_.rotation_base_sensor * reading;
   const double dt = have_ ? secondsBetween(last_.utime, utime) : 0.0;
   if (have_ && dt > 0 && dt <= config_.stale_after) last_.acceleration = (in_base - last_.rate) / dt;

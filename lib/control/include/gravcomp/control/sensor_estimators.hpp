@@ -137,7 +137,6 @@ class GravityEstimator {
     std::int64_t utime = 0;
     Eigen::Vector3d specific_force_base = Eigen::Vector3d::Zero();  // filtered
   };
-  Verdict reject(Verdict why) noexcept;
 
   AccelerometerConfig config_;
   RejectionLog* log_;
@@ -168,7 +167,6 @@ class GyroEstimator {
     std::int64_t utime = 0;
     Eigen::Vector3d rate = Eigen::Vector3d::Zero(), acceleration = Eigen::Vector3d::Zero();
   };
-  Verdict reject(Verdict why) noexcept;
 
   GyroConfig config_;
   RejectionLog* log_;
