@@ -6,6 +6,7 @@
 #include "gravcomp/dh.hpp"
 #include "gravcomp/kinematics.hpp"
 #include "gravcomp/raven.hpp"
+#include "gravcomp/regressor.hpp"
 #include "gravcomp/rotating_base.hpp"
 #include "gravcomp/sensor.hpp"
 #include "gravcomp/transmission.hpp"
