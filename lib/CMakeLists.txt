@@ -1,8 +1,9 @@
 # The library's layers, each a folder with its own include root, each depending only on those
-# before it: core (Eigen) <- control (the control law) <- urdf (urdfdom) <- simbody (Simbody). A
+# before it: core (Eigen) <- control (the control law), identification <- urdf (urdfdom) <- simbody (Simbody). A
 # layer whose dependency is missing is skipped with one message.
 add_subdirectory(core)
 add_subdirectory(control)
+add_subdirectory(identification)
 add_subdirectory(testing)  # shared by test/ and bench/, not part of the library
 if(urdfdom_FOUND)
   add_subdirectory(urdf)

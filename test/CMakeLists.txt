@@ -30,6 +30,7 @@ endfunction()
 # Each layer's tests, when the layer was built.
 add_subdirectory(core)
 add_subdirectory(control)
+add_subdirectory(identification)
 add_subdirectory(packaging)
 if(TARGET gravcomp_urdf)
   add_subdirectory(urdf)

@@ -52,6 +52,8 @@ class Chain {
   Status setPayload(int link, Scalar mass, const Vec3& com_in_link) noexcept;
   Status clearPayload(int link) noexcept { return setPayload(link, Scalar(0), Vec3::Zero()); }
   Scalar payloadMass(int link) const noexcept { return payload_mass_[link]; }
+  /// The payload's centre of mass in J_link (m); see linkRotation() for the user's link frame.
+  const Vec3& payloadCom(int link) const noexcept { return payload_com_[link]; }
 
   /// Folded joints: movable joints off the chain (ChainSpec::folded), e.g. the other arm of a
   /// torso. Each carries a rigid body that loads the chain link it hangs from; set the joint's

@@ -1,0 +1,152 @@
+#pragma once
+// MassIdentifier<N>: the masses and first moments of a chain's links (and optionally a torque
+// offset per joint) from static holds: poses the arm held still, the torque that held each one
+// and the apparent gravity in the base frame at the time (docs/design.md §8).
+//
+// addHold() folds a hold into fixed-size normal equations: noexcept, and allocation-free after
+// construction, so a controller can keep refining online (after a tool change, say). solve() may
+// allocate; call it off the control thread. The chain is held by reference: its folded joints
+// may move between holds (their bodies are known, and subtracted); its payloads belong to the
+// links being identified.
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "gravcomp/chain.hpp"
+#include "gravcomp/identification/normal_equations.hpp"
+#include "gravcomp/identification/result.hpp"
+#include "gravcomp/regressor.hpp"
+#include "gravcomp/workspace.hpp"
+
+namespace gravcomp::identification {
+
+/// m: the length that makes masses comparable with first moments, the chain's reach (joint to
+/// joint, plus the tool point), at least 0.1 m.
+template <int N>
+double lengthScale(const Chain<double, N>& chain) {
+  double reach = chain.toolPointJoint().norm();
+  for (int i = 1; i < chain.size(); ++i) reach += chain.fixedPosition(i).norm();
+  return std::isfinite(reach) ? std::max(reach, 0.1) : 1.0;
+}
+
+template <int N>
+class MassIdentifier {
+ public:
+  static constexpr int kParameters = N == Dynamic ? Dynamic : (kParametersPerLink + 1) * N;
+  using Matrix = Eigen::Matrix<double, kParameters, kParameters>;
+  using Vector = Eigen::Matrix<double, kParameters, 1>;
+  using ConstJointRef = typename Chain<double, N>::ConstJointRef;
+
+  /// The nominal model is the chain's links with their payloads, as they are now.
+  explicit MassIdentifier(const Chain<double, N>& chain, const Settings& settings = {})
+      : chain_(chain), settings_(settings), ws_(chain) {
+    const int n = chain.size(), p = (kParametersPerLink + 1) * n;
+    regressor_.resize(n, kParametersPerLink * n);
+    folded_.resize(kParametersPerLink * n);
+    tau_.resize(n);
+    for (Part* part : {&level_, &tilted_}) {
+      part->a.setZero(p, p);
+      part->b.setZero(p);
+    }
+    nominal_.setZero(p);
+    for (int j = 0; j < n; ++j) {
+      nominal_[kParametersPerLink * j] = chain.linkMass(j) + chain.payloadMass(j);
+      const Vector3<double> moment = chain.linkMass(j) * chain.linkCom(j) + chain.payloadMass(j) * chain.payloadCom(j);
+      nominal_.template segment<3>(kParametersPerLink * j + 1) = chain.linkRotation(j).transpose() * moment;
+    }
+  }
+
+  /// Adds one hold: joint positions, the apparent gravity in B (m/s^2) and the torques that held
+  /// the pose (the compensation's sign convention). SizeMismatch or NonFiniteInput: not added.
+  Status addHold(const ConstJointRef& q, const Vector3<double>& gravity_base, const ConstJointRef& tau) noexcept {
+    const int n = chain_.size();
+    if (q.size() != n || tau.size() != n) return Status::SizeMismatch;
+    if (!tau.allFinite()) return Status::NonFiniteInput;
+    const Status status = gravityRegressor(chain_, ws_, q, gravity_base, regressor_);
+    if (status != Status::Ok) return status;
+    // The folded bodies are known: their load comes off the measured torque.
+    for (int j = 0; j < n; ++j) {
+      folded_[kParametersPerLink * j] = chain_.mass(j) - nominal_[kParametersPerLink * j];
+      folded_.template segment<3>(kParametersPerLink * j + 1) =
+          chain_.linkRotation(j).transpose() * chain_.firstMoment(j) - nominal_.template segment<3>(kParametersPerLink * j + 1);
+    }
+    tau_.noalias() = tau - regressor_ * folded_;
+    const double tilt = std::atan2(std::hypot(gravity_base.x(), gravity_base.y()), -gravity_base.z());
+    Part& part = tilt > settings_.tilt_threshold ? tilted_ : level_;
+    const int per_link = kParametersPerLink * n;
+    // Row by row: A += y^T y with y = [Y, I] (the identity only with offsets), b += y^T tau.
+    for (int i = 0; i < n; ++i) {
+      for (int r = 0; r < per_link; ++r) {
+        const double yr = regressor_(i, r);
+        if (yr == 0.0) continue;
+        for (int s = 0; s < per_link; ++s) part.a(r, s) += yr * regressor_(i, s);
+        if (settings_.offsets) {
+          part.a(r, per_link + i) += yr;
+          part.a(per_link + i, r) += yr;
+        }
+        part.b[r] += yr * tau_[i];
+      }
+      if (settings_.offsets) {
+        part.a(per_link + i, per_link + i) += 1.0;
+        part.b[per_link + i] += tau_[i];
+      }
+      part.c += tau_[i] * tau_[i];
+    }
+    part.holds += 1;
+    return Status::Ok;
+  }
+
+  /// Forgets every hold (after a tool change, say); the nominal model stays.
+  void reset() noexcept {
+    for (Part* part : {&level_, &tilted_}) {
+      part->a.setZero();
+      part->b.setZero();
+      part->c = 0.0;
+      part->holds = 0;
+    }
+  }
+
+  int holdCount() const noexcept { return level_.holds + tilted_.holds; }
+  int tiltedHoldCount() const noexcept { return tilted_.holds; }
+  const Vector& nominal() const noexcept { return nominal_; }
+
+  /// The identification from the holds so far. May allocate.
+  Result solve() const {
+    ProblemDescription problem;
+    problem.links = chain_.size();
+    problem.link_names = chain_.linkNames();
+    problem.joint_names = chain_.jointNames();
+    problem.nominal = nominal_;
+    problem.length_scale = lengthScale(chain_);
+    return identification::solve(dynamic(level_), dynamic(tilted_), problem, settings_);
+  }
+
+ private:
+  struct Part {
+    Matrix a;
+    Vector b;
+    double c = 0.0;
+    int holds = 0;
+  };
+  NormalEquations dynamic(const Part& part) const {
+    NormalEquations out;
+    out.a = part.a;
+    out.b = part.b;
+    out.c = part.c;
+    out.holds = part.holds;
+    out.rows = part.holds * chain_.size();
+    return out;
+  }
+
+  const Chain<double, N>& chain_;
+  Settings settings_;
+  Workspace<double, N> ws_;
+  RegressorMatrix<double, N> regressor_;
+  ParameterVector<double, N> folded_;
+  JointVector<double, N> tau_;
+  Part level_, tilted_;
+  Vector nominal_;
+};
+
+}  // namespace gravcomp::identification

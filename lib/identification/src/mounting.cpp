@@ -1,0 +1,228 @@
+// Joint Gauss-Newton on masses, mounting rotation and bias (docs/design.md §8). The regressor is
+// linear in g, so each hold's three unit-gravity regressors are computed once; every iteration
+// after that is plain linear algebra.
+
+#include "gravcomp/identification/mounting.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include "gravcomp/identification/mass_identifier.hpp"
+#include "gravcomp/regressor.hpp"
+
+namespace gravcomp::identification {
+namespace {
+
+constexpr int kPerLink = kParametersPerLink;
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
+}
+
+struct PreparedHold {
+  Eigen::MatrixXd unit[3];  // Y(q, e_a)
+  Eigen::VectorXd folded;   // the folded bodies' known parameters (4n)
+  Eigen::VectorXd tau;
+  Eigen::Vector3d force;
+};
+
+struct Estimate {
+  Eigen::VectorXd theta;  // 5n
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d bias;
+};
+
+class Problem {
+ public:
+  Problem(Chain<double, Dynamic>& chain, const std::vector<Hold>& holds, const Settings& settings, const MountingSettings& mounting)
+      : n_(chain.size()), settings_(settings), mounting_(mounting) {
+    Workspace<double, Dynamic> ws(chain);
+    const MassIdentifier<Dynamic> nominal_model(chain, settings);
+    nominal_ = nominal_model.nominal();
+    length_scale_ = lengthScale(chain);
+    for (const Hold& hold : holds) {
+      if (hold.q.size() != n_ || hold.tau.size() != n_) throw std::invalid_argument("a hold has the wrong number of joints");
+      for (const auto& [index, value] : hold.folded)
+        if (chain.setFoldedJoint(index, value) != Status::Ok) throw std::invalid_argument("a hold sets a folded joint it cannot");
+      PreparedHold prepared;
+      for (int a = 0; a < 3; ++a) {
+        prepared.unit[a].resize(n_, kPerLink * n_);
+        if (gravityRegressor(chain, ws, hold.q, Eigen::Vector3d::Unit(a), prepared.unit[a]) != Status::Ok)
+          throw std::invalid_argument("a hold has a non-finite joint position");
+      }
+      prepared.folded = massParameters(chain) - nominal_.head(kPerLink * n_);
+      prepared.tau = hold.tau;
+      prepared.force = hold.specific_force;
+      if (!prepared.tau.allFinite() || !prepared.force.allFinite()) throw std::invalid_argument("a hold has a non-finite value");
+      holds_.push_back(std::move(prepared));
+    }
+  }
+
+  int parameters() const { return (kPerLink + 1) * n_ + 6; }
+  const Eigen::VectorXd& nominal() const { return nominal_; }
+
+  // Residuals (tau - model) of every hold, stacked; optionally the Jacobian of the model.
+  double residual(const Estimate& e, Eigen::VectorXd* r, Eigen::MatrixXd* jacobian) const {
+    const int p = parameters(), per_link = kPerLink * n_;
+    if (r) r->resize(static_cast<Eigen::Index>(holds_.size()) * n_);
+    if (jacobian) jacobian->setZero(static_cast<Eigen::Index>(holds_.size()) * n_, p);
+    double rss = 0.0;
+    for (std::size_t h = 0; h < holds_.size(); ++h) {
+      const PreparedHold& hold = holds_[h];
+      const Eigen::Vector3d v = hold.force - e.bias;
+      const Eigen::Vector3d g = -(e.rotation * v);
+      const Eigen::MatrixXd yg = g.x() * hold.unit[0] + g.y() * hold.unit[1] + g.z() * hold.unit[2];
+      const Eigen::VectorXd total = e.theta.head(per_link) + hold.folded;
+      Eigen::VectorXd model = yg * total;
+      if (settings_.offsets) model += e.theta.tail(n_);
+      const Eigen::VectorXd rh = hold.tau - model;
+      rss += rh.squaredNorm();
+      const Eigen::Index row = static_cast<Eigen::Index>(h) * n_;
+      if (r) r->segment(row, n_) = rh;
+      if (!jacobian) continue;
+      jacobian->block(row, 0, n_, per_link) = yg;
+      if (settings_.offsets) jacobian->block(row, per_link, n_, n_).setIdentity();
+      Eigen::MatrixXd per_gravity(n_, 3);  // d model / d g
+      for (int a = 0; a < 3; ++a) per_gravity.col(a) = hold.unit[a] * total;
+      if (mounting_.estimate_rotation) jacobian->block(row, per_link + n_, n_, 3) = per_gravity * e.rotation * skew(v);
+      if (mounting_.estimate_bias) jacobian->block(row, per_link + n_ + 3, n_, 3) = per_gravity * e.rotation;
+    }
+    return rss;
+  }
+
+  // One damped Gauss-Newton step (minimum-norm in scaled coordinates); returns the new RSS.
+  double step(Estimate& e, double rss, int* unobservable_rotation = nullptr, int* unobservable_bias = nullptr) const {
+    Eigen::VectorXd r;
+    Eigen::MatrixXd j;
+    residual(e, &r, &j);
+    const int p = parameters(), per_link = kPerLink * n_;
+    Eigen::VectorXd d = Eigen::VectorXd::Ones(p);
+    for (int k = 0; k < n_; ++k) d[kPerLink * k] = 1.0 / length_scale_;
+    d.segment(per_link, n_).setConstant(settings_.offsets ? kStandardGravity : 0.0);
+    for (int k = per_link + n_; k < p; ++k) {
+      const double norm = j.col(k).norm();
+      d[k] = norm > 0.0 ? 1.0 / norm : 0.0;
+    }
+    const Eigen::MatrixXd js = j * d.asDiagonal();
+    const Eigen::MatrixXd normal = js.transpose() * js;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(normal);
+    const double threshold = std::max(eigen.eigenvalues().maxCoeff() * settings_.rank_tolerance * settings_.rank_tolerance,
+                                      std::numeric_limits<double>::min());
+    const Eigen::VectorXd gradient = js.transpose() * r;
+    Eigen::VectorXd delta = Eigen::VectorXd::Zero(p);
+    if (unobservable_rotation) *unobservable_rotation = 0;
+    if (unobservable_bias) *unobservable_bias = 0;
+    for (int k = 0; k < p; ++k) {
+      const Eigen::VectorXd u = eigen.eigenvectors().col(k);
+      if (eigen.eigenvalues()[k] > threshold) {
+        delta += u * (u.dot(gradient) / eigen.eigenvalues()[k]);
+        continue;
+      }
+      if (unobservable_rotation && mounting_.estimate_rotation && u.segment(per_link + n_, 3).squaredNorm() > 0.5) ++*unobservable_rotation;
+      if (unobservable_bias && mounting_.estimate_bias && u.segment(per_link + n_ + 3, 3).squaredNorm() > 0.5) ++*unobservable_bias;
+    }
+    delta = d.cwiseProduct(delta);
+    for (double fraction = 1.0; fraction > 1e-3; fraction *= 0.5) {
+      Estimate trial = e;
+      trial.theta.head(per_link + n_) += fraction * delta.head(per_link + n_);
+      const Eigen::Vector3d turn = fraction * delta.segment(per_link + n_, 3);
+      if (turn.norm() > 0.0) trial.rotation = e.rotation * Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix();
+      trial.bias += fraction * delta.tail(3);
+      const double trial_rss = residual(trial, nullptr, nullptr);
+      if (trial_rss <= rss) {
+        e = trial;
+        return trial_rss;
+      }
+    }
+    return rss;  // no descent: converged as far as doubles go
+  }
+
+  double torqueEnergy() const {
+    double sum = 0.0;
+    for (const PreparedHold& hold : holds_) sum += hold.tau.squaredNorm();
+    return sum;
+  }
+  // kg of negative mass: a fit that needs it is the same fit as a physical one turned over.
+  double negativeMass(const Estimate& e) const {
+    double sum = 0.0;
+    for (int j = 0; j < n_; ++j) sum += std::max(0.0, -e.theta[kPerLink * j]);
+    return sum;
+  }
+
+ private:
+  int n_;
+  Settings settings_;
+  MountingSettings mounting_;
+  double length_scale_ = 1.0;
+  Eigen::VectorXd nominal_;
+  std::vector<PreparedHold> holds_;
+};
+
+// The 24 rotations that take the coordinate axes to coordinate axes.
+std::vector<Eigen::Matrix3d> quarterTurns() {
+  std::vector<Eigen::Matrix3d> out;
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (const auto& perm : perms)
+    for (int signs = 0; signs < 8; ++signs) {
+      Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+      for (int c = 0; c < 3; ++c) m(perm[c], c) = (signs >> c & 1) ? -1.0 : 1.0;
+      if (m.determinant() > 0) out.push_back(m);
+    }
+  return out;
+}
+
+}  // namespace
+
+MountingResult estimateMounting(Chain<double, Dynamic>& chain, const std::vector<Hold>& holds, const Settings& settings,
+                                const MountingSettings& mounting) {
+  if (holds.empty()) throw std::invalid_argument("no holds to estimate the mounting from");
+  const Problem problem(chain, holds, settings, mounting);
+  const double rows = static_cast<double>(holds.size()) * chain.size();
+  std::vector<Eigen::Matrix3d> starts{mounting.initial_rotation};
+  if (mounting.estimate_rotation)
+    for (const Eigen::Matrix3d& turn : quarterTurns())
+      if (!turn.isIdentity()) starts.push_back(mounting.initial_rotation * turn);
+
+  // A few steps from every start. Of the fits as good as the best, the one with physical masses
+  // goes on to convergence, and of those the earliest start (the initial rotation first): where the
+  // holds cannot tell mountings apart (level holds turned about gravity, or turned over with every
+  // mass negated), the answer stays nearest to what the user gave.
+  std::vector<std::pair<Estimate, double>> runs;
+  double least = std::numeric_limits<double>::infinity();
+  for (const Eigen::Matrix3d& start : starts) {
+    Estimate e{problem.nominal(), start, Eigen::Vector3d::Zero()};
+    double rss = problem.residual(e, nullptr, nullptr);
+    for (int k = 0; k < 8; ++k) rss = problem.step(e, rss);
+    least = std::min(least, rss);
+    runs.emplace_back(e, rss);
+  }
+  const double tie = least * (1.0 + 1e-6) + 1e-12 * problem.torqueEnergy();
+  const std::pair<Estimate, double>* chosen = nullptr;
+  for (const auto& run : runs) {
+    if (run.second > tie) continue;
+    if (!chosen || problem.negativeMass(run.first) < problem.negativeMass(chosen->first) - 1e-9) chosen = &run;
+  }
+  Estimate best = chosen->first;
+  double best_rss = chosen->second;
+  MountingResult result;
+  for (; result.iterations < mounting.max_iterations; ++result.iterations) {
+    const double before = best_rss;
+    best_rss = problem.step(best, best_rss, &result.unobservable_rotation, &result.unobservable_bias);
+    if (before - best_rss <= 1e-15 * before + 1e-300) {
+      result.converged = true;
+      break;
+    }
+  }
+  result.rotation = best.rotation;
+  result.bias = best.bias;
+  result.residual_rms = std::sqrt(best_rss / rows);
+  return result;
+}
+
+}  // namespace gravcomp::identification
