@@ -128,3 +128,13 @@ TEST(Sensor, PlausibleSpecificForce) {
 }
 
 }  // namespace
+
+TEST(Sensor, RpyFromRotationInvertsRotationFromRpy) {
+  gravcomp_test::RandomChainGenerator random(404);
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Matrix3d r = k < 4 ? gravcomp::rotationFromRpy(0.3 * k, (k % 2 ? 1 : -1) * M_PI / 2, 0.7) : random.rotation();
+    const Eigen::Vector3d rpy = gravcomp::rpyFromRotation(r);
+    EXPECT_TRUE(gravcomp_test::matricesAgree(gravcomp::rotationFromRpy(rpy[0], rpy[1], rpy[2]), r, 1e-9)) << k;
+    EXPECT_LE(std::abs(rpy[1]), M_PI / 2 + 1e-12);
+  }
+}

@@ -40,6 +40,18 @@ Matrix3<Scalar> rotationFromRpy(Scalar roll, Scalar pitch, Scalar yaw) noexcept 
       .toRotationMatrix();
 }
 
+/// The inverse of rotationFromRpy: (roll, pitch, yaw) with pitch in [-pi/2, pi/2]; at pitch +-pi/2
+/// (where only roll -+ yaw is defined) roll is 0.
+template <typename Scalar>
+Vector3<Scalar> rpyFromRotation(const Matrix3<Scalar>& r) noexcept {
+  using std::atan2;
+  using std::sqrt;
+  const Scalar cos_pitch = sqrt(r(0, 0) * r(0, 0) + r(1, 0) * r(1, 0));
+  const Scalar pitch = atan2(-r(2, 0), cos_pitch);
+  if (cos_pitch < Scalar(1e-12)) return Vector3<Scalar>(Scalar(0), pitch, atan2(-r(0, 1), r(1, 1)));
+  return Vector3<Scalar>(atan2(r(2, 1), r(2, 2)), pitch, atan2(r(1, 0), r(0, 0)));
+}
+
 /// True when a specific-force reading can be used: finite and, on every axis, inside the sensor's
 /// range (m/s^2, e.g. 2 g for a BMA180 at +-2 g). A reading at the range is saturated (the sensor
 /// clips there), so it is not usable either. A controller should reject anything else.

@@ -1,0 +1,132 @@
+#include "holds_csv.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "gravcomp/urdf.hpp"
+
+namespace gravcomp::identify {
+namespace {
+
+constexpr std::size_t kMaxFileBytes = std::size_t(1) << 30;
+
+std::string trim(const std::string& text) {
+  const std::size_t a = text.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return {};
+  return text.substr(a, text.find_last_not_of(" \t\r") - a + 1);
+}
+
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+bool finiteNumber(const std::string& text, double& value) {
+  if (text.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(value);
+}
+
+}  // namespace
+
+std::vector<identification::Hold> readHolds(const std::string& path, const Chain<double, Dynamic>& chain) {
+  const auto fail = [&](const std::string& why) -> void { throw HoldsError("holds file '" + printable(path) + "': " + why); };
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail("cannot be read");
+  std::string header;
+  if (!std::getline(in, header)) fail("is empty (it needs a header row and one row per hold)");
+  const std::vector<std::string> names = fields(header);
+
+  // Which column feeds what: q of chain joint i, tau of chain joint i, f axis a, folded joint k.
+  const int n = chain.size();
+  std::vector<int> q_column(static_cast<std::size_t>(n), -1), tau_column(static_cast<std::size_t>(n), -1);
+  int force_column[3] = {-1, -1, -1};
+  std::vector<std::pair<int, int>> folded_columns;  // (column, folded index)
+  std::map<std::string, int> used;
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    const std::string& name = names[c];
+    if (used.count(name) && !name.empty()) fail("column '" + printable(name) + "' appears twice");
+    used[name] = static_cast<int>(c);
+    const int column = static_cast<int>(c);
+    if (name == "f_x" || name == "f_y" || name == "f_z") {
+      force_column[name[2] - 'x'] = column;
+      continue;
+    }
+    const bool is_q = name.rfind("q_", 0) == 0, is_tau = name.rfind("tau_", 0) == 0;
+    if (!is_q && !is_tau) continue;  // other columns are ignored
+    const std::string joint = name.substr(is_q ? 2 : 4);
+    int index = -1;
+    for (int i = 0; i < n; ++i)
+      if (chain.jointNames()[static_cast<std::size_t>(i)] == joint) index = i;
+    if (index >= 0) {
+      (is_q ? q_column : tau_column)[static_cast<std::size_t>(index)] = column;
+      continue;
+    }
+    const int folded = chain.foldedIndex(joint);
+    if (is_q && folded >= 0 && !chain.foldedIsMimic(folded)) {
+      folded_columns.emplace_back(column, folded);
+      continue;
+    }
+    std::string known;
+    for (const std::string& j : chain.jointNames()) known += (known.empty() ? "" : ", ") + printable(j);
+    fail("column '" + printable(name) + "' names no " + std::string(is_q ? "joint of the chain or folded joint" : "joint of the chain") +
+         " (chain joints: " + known + ")");
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::string& joint = chain.jointNames()[static_cast<std::size_t>(i)];
+    if (q_column[static_cast<std::size_t>(i)] < 0) fail("no column q_" + printable(joint));
+    if (tau_column[static_cast<std::size_t>(i)] < 0) fail("no column tau_" + printable(joint));
+  }
+  for (int a = 0; a < 3; ++a)
+    if (force_column[a] < 0) fail(std::string("no column f_") + char('x' + a));
+
+  std::vector<identification::Hold> holds;
+  std::string line;
+  std::size_t bytes = header.size();
+  for (int number = 2; std::getline(in, line); ++number) {
+    bytes += line.size() + 1;
+    if (bytes > kMaxFileBytes) fail("is larger than 1 GiB");
+    if (trim(line).empty()) continue;
+    const std::vector<std::string> row = fields(line);
+    if (row.size() != names.size())
+      fail("line " + std::to_string(number) + " has " + std::to_string(row.size()) + " fields, the header " + std::to_string(names.size()));
+    const auto value = [&](int column) {
+      double v = 0.0;
+      if (!finiteNumber(row[static_cast<std::size_t>(column)], v))
+        fail("line " + std::to_string(number) + ", column '" + printable(names[static_cast<std::size_t>(column)]) + "': '" +
+             printable(row[static_cast<std::size_t>(column)].substr(0, 40)) + "' is not a finite number");
+      return v;
+    };
+    identification::Hold hold;
+    hold.q.resize(n);
+    hold.tau.resize(n);
+    for (int i = 0; i < n; ++i) {
+      hold.q[i] = value(q_column[static_cast<std::size_t>(i)]);
+      hold.tau[i] = value(tau_column[static_cast<std::size_t>(i)]);
+    }
+    for (int a = 0; a < 3; ++a) hold.specific_force[a] = value(force_column[a]);
+    // A static hold feels about 1 g, a vehicle's a little more or less; nothing holds still at 3 g.
+    const double magnitude = hold.specific_force.norm();
+    if (magnitude < 0.2 * kStandardGravity || magnitude > 3.0 * kStandardGravity)
+      fail("line " + std::to_string(number) + ": the accelerometer read |f| = " + std::to_string(magnitude) +
+           " m/s^2, which is no static hold (expected about 9.81)");
+    for (const auto& [column, folded] : folded_columns) hold.folded.emplace_back(folded, value(column));
+    holds.push_back(std::move(hold));
+  }
+  if (holds.empty()) fail("has no row of holds after its header");
+  return holds;
+}
+
+}  // namespace gravcomp::identify

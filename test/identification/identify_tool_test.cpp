@@ -1,0 +1,190 @@
+// gravcomp-identify as a user runs it: holds files written from truth models the nominal URDF does
+// not know (payloads on every link of a random 7-joint URDF with fixed side branches; the RAVEN
+// with a turned accelerometer), the identified URDF loaded back, level-only data reported
+// rank-deficient, and every bad input one line on stderr with exit 2.
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include "gravcomp/gravcomp.hpp"
+#include "gravcomp/urdf.hpp"
+#include "random_urdf.hpp"
+#include "truth_models.hpp"
+
+namespace {
+
+using gravcomp::Chain;
+using gravcomp::Dynamic;
+using gravcomp::identification::Hold;
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct ToolRun {
+  int code = -1;
+  std::string out, err;
+};
+
+ToolRun identify(const std::string& args) {
+  const std::string err_file = ::testing::TempDir() + "/identify_stderr.txt";
+  const std::string command = "timeout 60 " GRAVCOMP_IDENTIFY_EXE " " + args + " 2>" + err_file;
+  ToolRun r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.out += buffer.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return r;
+}
+
+std::string temp(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  std::ofstream(temp(name)) << text;
+  return temp(name);
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The holds file format, columns in a shuffled order with an ignored extra column.
+std::string holdsCsv(const Chain<double, Dynamic>& chain, const std::vector<Hold>& holds) {
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "f_z,comment";
+  for (const std::string& j : chain.jointNames()) csv << ",tau_" << j << ",q_" << j;
+  csv << ",f_x,f_y\n";
+  for (const Hold& h : holds) {
+    csv << h.specific_force.z() << ",x";
+    for (int i = 0; i < chain.size(); ++i) csv << "," << h.tau[i] << "," << h.q[i];
+    csv << "," << h.specific_force.x() << "," << h.specific_force.y() << "\n";
+  }
+  return csv.str();
+}
+
+double worstError(const Chain<double, Dynamic>& model, const Chain<double, Dynamic>& truth, const std::vector<Hold>& holds) {
+  double worst = 0.0;
+  for (const Hold& h : holds) {
+    const Eigen::Vector3d g = -h.specific_force;
+    worst = std::max(worst, (gravcomp::compensation(model, h.q, g) - gravcomp::compensation(truth, h.q, g)).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+TEST(IdentifyTool, RandomSevenJointUrdfWithSideBranches) {
+  gravcomp::testing::RandomUrdfGenerator generator(12);
+  const gravcomp::testing::RandomUrdf urdf = generator.make(7);
+  const std::string nominal_path = writeFile("nominal7.urdf", urdf.xml);
+  const Chain<double, Dynamic> nominal(gravcomp::specFromUrdfFile(nominal_path));
+  Chain<double, Dynamic> truth(gravcomp::specFromUrdfFile(nominal_path));
+  gravcomp_test::RandomChainGenerator random(12);
+  for (int j = 0; j < 7; ++j) ASSERT_EQ(truth.setPayload(j, random.uniform(0.05, 0.4), random.vector(0.05)), gravcomp::Status::Ok);
+  const auto holds = gravcomp_test::makeHolds(truth, random, 300, 25 * kDeg);
+  const std::string csv = writeFile("holds7.csv", holdsCsv(truth, holds));
+  const std::string out = temp("identified7.urdf"), report = temp("report7.md");
+  const ToolRun r = identify("--urdf " + nominal_path + " --holds " + csv + " --out-urdf " + out + " --report " + report);
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("wrote " + out), std::string::npos) << r.out;
+  const Chain<double, Dynamic> identified(gravcomp::specFromUrdfFile(out));
+  const auto held_out = gravcomp_test::makeHolds(truth, random, 100, 25 * kDeg);
+  EXPECT_LE(worstError(identified, truth, held_out), 1e-6 * gravcomp_test::largestTorque(holds));
+  EXPECT_GT(worstError(nominal, truth, held_out), 1e-2);
+  const std::string md = readFile(report);
+  for (const char* section : {"## Hold torques per joint", "## Parameters", "## Side branches", "Condition number", "Held out", "tilted holds"})
+    EXPECT_NE(md.find(section), std::string::npos) << section;
+  EXPECT_NE(readFile(temp("report7.json")).find("\"rank\""), std::string::npos);
+}
+
+TEST(IdentifyTool, RavenWithATurnedSensorAndBias) {
+  const std::string urdf = GRAVCOMP_SOURCE_DIR "/urdf/raven_left.urdf";
+  const Chain<double, Dynamic> nominal(gravcomp::specFromUrdfFile(urdf));
+  gravcomp_test::RandomChainGenerator random(3);
+  const Chain<double, Dynamic> truth(gravcomp_test::perturbedSpec(gravcomp::specFromUrdfFile(urdf), random));
+  const Eigen::Vector3d rpy(0.4, -1.1, 2.5), bias(0.05, -0.08, 0.03);
+  const Eigen::Matrix3d mounting = gravcomp::rotationFromRpy(rpy[0], rpy[1], rpy[2]);
+  const auto holds = gravcomp_test::makeHolds(truth, random, 200, 25 * kDeg, 0.0, mounting, bias);
+  const std::string csv = writeFile("holds_raven.csv", holdsCsv(truth, holds));
+  const ToolRun r = identify("--urdf " + urdf + " --holds " + csv + " --estimate-mounting --estimate-bias --out-urdf " + temp("raven_id.urdf"));
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const std::size_t at = r.out.find("\nsensor-rpy: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  double found[3] = {0, 0, 0}, found_bias[3] = {0, 0, 0};
+  ASSERT_EQ(std::sscanf(r.out.c_str() + at, "\nsensor-rpy: %lf,%lf,%lf", &found[0], &found[1], &found[2]), 3);
+  const std::size_t bias_at = r.out.find("\nsensor-bias: ");
+  ASSERT_NE(bias_at, std::string::npos) << r.out;
+  ASSERT_EQ(std::sscanf(r.out.c_str() + bias_at, "\nsensor-bias: %lf,%lf,%lf", &found_bias[0], &found_bias[1], &found_bias[2]), 3);
+  const Eigen::Matrix3d estimated = gravcomp::rotationFromRpy(found[0], found[1], found[2]);
+  EXPECT_LT(Eigen::AngleAxisd(estimated.transpose() * mounting).angle(), 1e-6);
+  EXPECT_LT((Eigen::Vector3d(found_bias[0], found_bias[1], found_bias[2]) - bias).norm(), 1e-5);
+}
+
+TEST(IdentifyTool, LevelOnlyHoldsAreRankDeficientNotAnError) {
+  const std::string urdf = GRAVCOMP_SOURCE_DIR "/urdf/six_axis_arm.urdf";
+  const Chain<double, Dynamic> nominal(gravcomp::specFromUrdfFile(urdf));
+  gravcomp_test::RandomChainGenerator random(4);
+  const Chain<double, Dynamic> truth(gravcomp_test::perturbedSpec(gravcomp::specFromUrdfFile(urdf), random));
+  const auto holds = gravcomp_test::makeHolds(truth, random, 80, 0.0);
+  const ToolRun r = identify("--urdf " + urdf + " --holds " + writeFile("level.csv", holdsCsv(truth, holds)) + " --out-urdf " +
+                             temp("level_id.urdf"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("rank-deficient"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("kept nominal"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(0 tilted)"), std::string::npos) << r.out;
+  // Level holds are predicted: the identified model reproduces them.
+  const Chain<double, Dynamic> identified(gravcomp::specFromUrdfFile(temp("level_id.urdf")));
+  EXPECT_LE(worstError(identified, truth, gravcomp_test::makeHolds(truth, random, 20, 0.0)), 1e-6 * gravcomp_test::largestTorque(holds));
+}
+
+TEST(IdentifyTool, BadInputIsOneLineAndExitTwo) {
+  const std::string urdf = GRAVCOMP_SOURCE_DIR "/urdf/raven_left.urdf";
+  const Chain<double, Dynamic> chain(gravcomp::specFromUrdfFile(urdf));
+  gravcomp_test::RandomChainGenerator random(5);
+  const std::string good = holdsCsv(chain, gravcomp_test::makeHolds(chain, random, 5, 20 * kDeg));
+  const std::string header = good.substr(0, good.find('\n'));
+  const std::string first_row = good.substr(good.find('\n') + 1, good.find('\n', good.find('\n') + 1) - good.find('\n') - 1);
+  std::string nan_row = first_row;
+  nan_row.replace(0, nan_row.find(','), "nan");
+  std::string no_f_x = header;
+  no_f_x.replace(no_f_x.find(",f_x"), 4, ",g_x");
+  const std::string unknown = header + ",q_elbow_typo\n" + first_row + ",0.1\n";
+  const std::string tau_folded = header + ",tau_nothing\n" + first_row + ",0.1\n";
+  const std::string out = " --out-urdf " + temp("never.urdf");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"no holds", "--urdf " + urdf + out},
+      {"no out-urdf", "--urdf " + urdf + " --holds " + writeFile("good.csv", good)},
+      {"missing file", "--urdf " + urdf + " --holds /nonexistent/holds.csv" + out},
+      {"empty file", "--urdf " + urdf + " --holds " + writeFile("empty.csv", "") + out},
+      {"header only", "--urdf " + urdf + " --holds " + writeFile("header.csv", header + "\n") + out},
+      {"NaN", "--urdf " + urdf + " --holds " + writeFile("nan.csv", header + "\n" + nan_row + "\n") + out},
+      {"missing f_x", "--urdf " + urdf + " --holds " + writeFile("nofx.csv", no_f_x + "\n" + first_row + "\n") + out},
+      {"unknown joint", "--urdf " + urdf + " --holds " + writeFile("unknown.csv", unknown) + out},
+      {"tau of no chain joint", "--urdf " + urdf + " --holds " + writeFile("taufolded.csv", tau_folded) + out},
+      {"short row", "--urdf " + urdf + " --holds " + writeFile("short.csv", header + "\n1,2,3\n") + out},
+      {"absurd accelerometer", "--urdf " + urdf + " --holds " + writeFile("absurd.csv", header + "\n1e4" + first_row.substr(first_row.find(',')) + "\n") + out},
+      {"bad sensor-rpy", "--urdf " + urdf + " --holds " + writeFile("good.csv", good) + " --sensor-rpy 1,2" + out},
+      {"bad URDF", "--urdf " + writeFile("broken.urdf", "<robot name='x'><link name='a'>") + " --holds " + writeFile("good.csv", good) + out},
+  };
+  for (const auto& [what, args] : cases) {
+    const ToolRun r = identify(args);
+    EXPECT_EQ(r.code, 2) << what << ": " << r.err << r.out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << what << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("gravcomp-identify: ", 0), 0u) << what << ": " << r.err;
+  }
+  std::ifstream never(temp("never.urdf"));
+  EXPECT_FALSE(never.good());
+}
+
+}  // namespace
