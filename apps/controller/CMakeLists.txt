@@ -6,7 +6,7 @@ target_link_libraries(gravcomp_controller_lcm PUBLIC gravcomp::control gravcomp:
 target_compile_options(gravcomp_controller_lcm PRIVATE -Wall -Wextra)
 
 add_executable(gravcomp-controller main.cpp controller_options.cpp)
-target_link_libraries(gravcomp-controller PRIVATE gravcomp_controller_lcm gravcomp::urdf gravcomp::lcm_common gravcomp_cli Threads::Threads)
+target_link_libraries(gravcomp-controller PRIVATE gravcomp_controller_lcm gravcomp::identification gravcomp::urdf gravcomp::lcm_common gravcomp_cli Threads::Threads)
 target_compile_definitions(gravcomp-controller PRIVATE GRAVCOMP_DEFAULT_URDF="${PROJECT_SOURCE_DIR}/urdf/raven_left.urdf")
 target_compile_options(gravcomp-controller PRIVATE -Wall -Wextra)
 install(TARGETS gravcomp-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,6 +7,7 @@
 #include "command_line.hpp"
 #include "realtime.hpp"
 #include "gravcomp/control/raven_gains.hpp"
+#include "gravcomp/identification/exciting_poses.hpp"
 #include "gravcomp/raven.hpp"
 #include "gravcomp/sensor.hpp"
 #include "gravcomp/urdf.hpp"
@@ -32,8 +33,10 @@ const char* kUsage =
     "           software's motor-space gains KP 0.3,0.3,0.15 KD 0.008,0.008,0.012 through the transmission\n"
     "           [--gains FILE]  lines 'kp v ...' and 'kd v ...'\n"
     "           --damping error (default): kd acts on qdot_desired - qdot; absolute: on -qdot\n"
-    "  target:  [--target hold|cartesian|joint-sine|waypoints] [--home q,...] [--period S] [--cycles N]\n"
+    "  target:  [--target hold|cartesian|joint-sine|waypoints|identify] [--home q,...] [--period S] [--cycles N]\n"
     "           [--amplitude M] (cartesian, default 0.078) [--sine-amp a,...] [--waypoints FILE] (lines t q1 ..)\n"
+    "           identify: [--poses N] (4) poses chosen for excitation, each held twice (approached from below,\n"
+    "           then from above), [--move-time S] (1.0) and [--hold-time S] (1.5) per hold, in turn, repeating\n"
     "  sensor:  [--sensor-pos x,y,z] [--sensor-rpy r,p,y] [--accel-range M/S2] [--stale-after S] [--ramp-time S]\n"
     "           [--lowpass-hz HZ] (latency 1/(2 pi HZ)) [--level-gravity G]\n"
     "  limits:  [--max-torque v,...] (default: the URDF's effort limits; a joint without one needs it)\n"
@@ -143,7 +146,8 @@ TargetConfig::Kind targetKind(const std::string& name) {
   if (name == "cartesian") return TargetConfig::Kind::Cartesian;
   if (name == "joint-sine") return TargetConfig::Kind::JointSine;
   if (name == "waypoints") return TargetConfig::Kind::JointWaypoints;
-  throw UsageError("unknown target '" + name + "' (hold, cartesian, joint-sine, waypoints)");
+  if (name == "identify") return TargetConfig::Kind::Holds;
+  throw UsageError("unknown target '" + name + "' (hold, cartesian, joint-sine, waypoints, identify)");
 }
 
 // The target: home (the RAVEN's, else zeros within the limits), kind, period, amplitudes, waypoints.
@@ -166,6 +170,13 @@ void readTarget(const Options& o, bool raven, const Chain<double, Dynamic>& chai
   if (t.kind == TargetConfig::Kind::JointSine) {
     const auto v = parseNumbers("sine-amp", o.count("sine-amp") ? o.at("sine-amp") : std::string(), static_cast<std::size_t>(n));
     t.sine_amplitude = Eigen::Map<const Eigen::VectorXd>(v.data(), n);
+  }
+  if (t.kind == TargetConfig::Kind::Holds) {
+    const double poses = positive(o, "poses", 4.0);
+    if (poses != std::floor(poses) || poses > 1000) throw UsageError("--poses must be a whole number from 1 to 1000");
+    t.hold_poses = identification::excitingPoses(chain, static_cast<int>(poses));
+    t.move_time = positive(o, "move-time", 1.0);
+    t.hold_time = positive(o, "hold-time", 1.5);
   }
   if (t.kind == TargetConfig::Kind::JointWaypoints) {
     if (!o.count("waypoints")) throw UsageError("--target waypoints needs --waypoints FILE");
@@ -195,7 +206,7 @@ void readSensors(const Options& o, ControllerConfig& c) {
 ControllerOptions parseControllerOptions(int argc, char** argv) {
   const Options o = cli::parseOptions(argc, argv,
       {"urdf", "tip", "base", "strict", "folded", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
-       "waypoints", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
+       "waypoints", "poses", "move-time", "hold-time", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
        "max-torque", "max-velocity", "limit-margin", "damping", "step-slack", "rate-tolerance", "confirm-states", "takeover-silence", "gap-limit", "duration",
        "settle", "rt", "rt-priority", "rt-cpu", "help"},
       {"strict", "rt"}, {"folded"});

@@ -25,6 +25,24 @@ TargetGenerator::TargetGenerator(const Chain<double, Dynamic>& chain, const Targ
       if (k > 0 && !(config_.waypoints[k][0] > config_.waypoints[k - 1][0])) throw ConfigError("waypoint times must increase");
     }
   }
+  if (config_.kind == TargetConfig::Kind::Holds) {
+    if (config_.hold_poses.empty()) throw ConfigError("the holds target needs at least one pose");
+    if (!(config_.move_time > 0) || !(config_.hold_time > 0) || !std::isfinite(config_.move_time + config_.hold_time))
+      throw ConfigError("the holds target needs positive move and hold times");
+    if (config_.approach.size() == 0) {
+      config_.approach.resize(n);
+      for (int i = 0; i < n; ++i) config_.approach[i] = chain.jointType(i) == JointType::Revolute ? 0.05 : 0.01;
+    }
+    if (config_.approach.size() != n || !config_.approach.allFinite() || (config_.approach.array() < 0).any())
+      throw ConfigError("the approach offsets need " + std::to_string(n) + " non-negative numbers");
+    for (const Eigen::VectorXd& pose : config_.hold_poses) {
+      if (pose.size() != n || !pose.allFinite()) throw ConfigError("each hold pose needs " + std::to_string(n) + " finite joint positions");
+      if ((pose.array() < chain.lowerLimits().array()).any() || (pose.array() > chain.upperLimits().array()).any())
+        throw ConfigError("a hold pose lies outside the joint limits");
+      for (double side : {-1.0, 1.0})
+        approach_points_.push_back((pose + side * config_.approach).cwiseMax(chain.lowerLimits()).cwiseMin(chain.upperLimits()));
+    }
+  }
   if (forwardKinematics(chain_, workspace_, config_.home) != Status::Ok)
     throw ConfigError("the home pose is not a finite pose of this chain");
   home_tool_ = toolPosition(chain_, workspace_);
@@ -101,6 +119,31 @@ bool TargetGenerator::pathFits(double amplitude) {
   return true;
 }
 
+// Visit v (pose v / 2, from below for even v): from the previous pose (home at first) to the
+// approach point and on to the pose, each half of move_time on a cosine profile, then still.
+void TargetGenerator::holdsAt(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
+  const auto& poses = config_.hold_poses;
+  const double visit_time = config_.move_time + config_.hold_time, half = 0.5 * config_.move_time;
+  const long visits = static_cast<long>(2 * poses.size());
+  const double clock = std::max(t, 0.0);
+  const long visit = static_cast<long>(std::min(clock / visit_time, 1e15));
+  const std::size_t index = static_cast<std::size_t>(visit % visits);
+  const Eigen::VectorXd& pose = poses[index / 2];
+  const Eigen::VectorXd& via = approach_points_[index];
+  const Eigen::VectorXd& previous = visit == 0 ? config_.home : poses[static_cast<std::size_t>((visit - 1) % visits) / 2];
+  const double local = clock - static_cast<double>(visit) * visit_time;
+  const auto blend = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double s) {
+    q = a + (b - a) * (0.5 - 0.5 * std::cos(M_PI * s));
+    qdot = (b - a) * (0.5 * M_PI * std::sin(M_PI * s) / half);
+  };
+  if (local < half) blend(previous, via, local / half);
+  else if (local < config_.move_time) blend(via, pose, (local - half) / half);
+  else {
+    q = pose;
+    qdot.setZero();
+  }
+}
+
 void TargetGenerator::at(double t, Eigen::Ref<Eigen::VectorXd> q_desired, Eigen::Ref<Eigen::VectorXd> qdot_desired) noexcept {
   ik_limited_ = false;
   qdot_desired.setZero();
@@ -135,6 +178,9 @@ void TargetGenerator::at(double t, Eigen::Ref<Eigen::VectorXd> q_desired, Eigen:
       q_desired = w.back().tail(n);
       return;
     }
+    case TargetConfig::Kind::Holds:
+      holdsAt(t, q_desired, qdot_desired);
+      return;
     case TargetConfig::Kind::Cartesian:
       tool_target_ = cartesianPoint(t, amplitude_);
       ik_limited_ = solveIk(tool_target_, ik_q_, 3) > 1e-4;

@@ -183,6 +183,32 @@ const std::map<std::string, Builder>& builders() {
          m.rotations.push_back(stage(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0.0, radius, 0.0), Signal::linear(rate)));
          return m;
        }},
+      {"tilt-steps",
+       [](Parameters& p) {
+         // Held tilts about x then y, each for `hold` s, with smooth moves of `move` s between them
+         // (half the move speeding up, half slowing down): a calibration's sequence of base poses.
+         const std::vector<double> roll = p.numbers("roll", {0, 15, -15, 0, 0, 10});
+         const std::vector<double> pitch = p.numbers("pitch", {0, 0, 0, 15, -15, -20});
+         if (roll.empty() || roll.size() != pitch.size())
+           p.fail("pitch", std::to_string(pitch.size()) + " angles for " + std::to_string(roll.size()) + " roll angles");
+         for (double a : roll)
+           if (std::abs(a) > 90) p.fail("roll", "beyond 90 degrees");
+         for (double a : pitch)
+           if (std::abs(a) > 90) p.fail("pitch", "beyond 90 degrees");
+         const double hold = p.positive("hold", 20.0), move = p.positive("move", 2.0);
+         const auto steps = [&](const std::vector<double>& angles) {
+           std::vector<std::pair<double, double>> segments;
+           for (std::size_t k = 0; k + 1 < angles.size(); ++k) {
+             const double a = 4.0 * radians(angles[k + 1] - angles[k]) / (move * move);
+             segments.insert(segments.end(), {{hold, 0.0}, {0.5 * move, a}, {0.5 * move, -a}});
+           }
+           return Signal::constant(radians(angles[0])) + Signal::accelerationSegments(segments);
+         };
+         BaseMotion m;
+         m.rotations.push_back(stage(Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero(), steps(roll)));
+         m.rotations.push_back(stage(Eigen::Vector3d::UnitY(), Eigen::Vector3d::Zero(), steps(pitch)));
+         return m;
+       }},
       {"ship",
        [](Parameters& p) {
          BaseMotion m;

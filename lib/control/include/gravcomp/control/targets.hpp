@@ -1,7 +1,9 @@
 #pragma once
-// Where the arm should be at each tick: hold a pose, follow a joint-space trajectory, or move the
+// Where the arm should be at each tick: hold a pose, follow a joint-space trajectory, move the
 // tool point along the thesis's Cartesian test (§4.4: sinusoids along each base axis in turn,
-// period 4 s, two cycles each, from home) through inverse kinematics on the library's Jacobian.
+// period 4 s, two cycles each, from home) through inverse kinematics on the library's Jacobian,
+// or visit a list of poses and hold each still (for identification), approaching every pose once
+// from below and once from above so that joint friction cancels to first order over the two holds.
 // Every target has a velocity too, for damping on the velocity error: analytic for the joint
 // paths, J+ times the tool's velocity for the Cartesian one.
 
@@ -17,13 +19,19 @@
 namespace gravcomp::control {
 
 struct TargetConfig {
-  enum class Kind { Hold, JointWaypoints, JointSine, Cartesian } kind = Kind::Hold;
+  enum class Kind { Hold, JointWaypoints, JointSine, Cartesian, Holds } kind = Kind::Hold;
   Eigen::VectorXd home;                  ///< rad / m: held pose, start of every trajectory
   std::vector<Eigen::VectorXd> waypoints;  ///< JointWaypoints: rows of (t, q...), linear in between
   Eigen::VectorXd sine_amplitude;        ///< JointSine: per joint
   double period = 4.0;                   ///< s (JointSine, Cartesian)
   int cycles = 2;                        ///< Cartesian: cycles along each axis
   double amplitude = 0.078;              ///< m, Cartesian: wanted; reduced to stay inside the limits
+  /// Holds: the poses, visited in turn and then again from the first, each twice (from below, then
+  /// from above, by `approach` per joint: default 0.05 rad or 0.01 m), each visit `move_time` s of
+  /// smooth motion (half to the approach point, half from it) and `hold_time` s still.
+  std::vector<Eigen::VectorXd> hold_poses;
+  Eigen::VectorXd approach;
+  double move_time = 1.0, hold_time = 1.5;
 };
 
 class TargetGenerator {
@@ -48,12 +56,14 @@ class TargetGenerator {
   /// Damped least-squares steps from `q` toward `point`; returns the remaining distance (m).
   double solveIk(const Eigen::Vector3d& point, Eigen::Ref<Eigen::VectorXd> q, int iterations) noexcept;
   bool pathFits(double amplitude);
+  void holdsAt(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept;
 
   const Chain<double, Dynamic>& chain_;
   TargetConfig config_;
   Workspace<double, Dynamic> workspace_;
   Chain<double, Dynamic>::Jacobian jacobian_;
   Eigen::VectorXd ik_q_, step_;
+  std::vector<Eigen::VectorXd> approach_points_;  // Holds: per visit (pose, side)
   Eigen::Vector3d home_tool_ = Eigen::Vector3d::Zero(), tool_target_ = Eigen::Vector3d::Zero();
   double amplitude_ = 0.0;
   bool ik_limited_ = false;

@@ -17,6 +17,9 @@
 //   rock       axis=x min=10 max=20 freq=1 pivot=[0,0,0]     angle = mid + half-range * sin(2 pi f t)
 //   turn       rate=0.3 radius=5                             yaw at a constant rate about a vertical
 //                                                            axis through [0, radius, 0]
+//   tilt-steps roll=[0,15,-15,0,0,10] pitch=[0,0,0,15,-15,-20] hold=20 move=2
+//                                                            held tilts about x, then y, in turn; smooth
+//                                                            moves of `move` s between them
 //   ship       roll=[5] roll_freq=[0.1] pitch=[2] pitch_freq=[0.15] heave=[1] heave_freq=[0.08]
 
 #include <array>

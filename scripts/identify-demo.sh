@@ -1,0 +1,125 @@
+#!/usr/bin/env bash
+# Calibration in simulation, end to end: the plant is the true RAVEN II left arm (with a 50 g tool
+# nobody modelled and Coulomb friction 0.3 N m, 0.3 N m, 1.5 N); the controller starts from a
+# deliberately wrong model (masses +-20 %, centres of mass moved 15 mm). For 2 minutes of robot time
+# the base steps through five tilts while the controller visits four poses chosen for excitation,
+# holding each twice (approached from below, then from above); gravcomp-log holds extracts the
+# holds, gravcomp-identify identifies the masses, and tilted holds at 0, 10, 20 and 25 degrees
+# about y are rerun with the wrong and the identified model: the PD term's share of the holding
+# torque, before and after.
+#
+#   bash scripts/identify-demo.sh             # results in build/identify-demo/
+#   PORT=7810 bash scripts/identify-demo.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+port=${PORT:-7710}
+out=build/identify-demo
+calibration_time=120
+check_time=${CHECK_TIME:-36}  # two visits of each pose, 1 s moving and 3.5 s still
+tilts="tilt-steps roll=[0,15,-15,0,0] pitch=[0,0,0,15,-20] hold=22 move=2"
+
+bash scripts/setup.sh >/dev/null
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build --parallel 2 --target gravcomp-hub gravcomp-plant gravcomp-controller gravcomp-log gravcomp-identify >/dev/null
+mkdir -p "$out"
+rm -f "$out"/*.lcmlog "$out"/*.txt
+
+# The truth has a 50 g tool at the tool tip; the wrong model has every link off (fixed factors and
+# shifts, so that the run is reproducible).
+/usr/bin/python3 - urdf/raven_left.urdf "$out/truth.urdf" "$out/wrong.urdf" <<'PY'
+import sys, xml.etree.ElementTree as ET
+source, truth_path, wrong_path = sys.argv[1:]
+truth = ET.parse(source)
+tip = truth.getroot().find("link[@name='tool_tip']")
+inertial = ET.SubElement(tip, "inertial")
+ET.SubElement(inertial, "origin", xyz="0 0 0", rpy="0 0 0")
+ET.SubElement(inertial, "mass", value="0.05")
+ET.SubElement(inertial, "inertia", ixx="1e-6", ixy="0", ixz="0", iyy="1e-6", iyz="0", izz="1e-6")
+truth.write(truth_path)
+wrong = ET.parse(source)
+factors = {"link1": 1.2, "link2": 0.8, "link3": 1.2}
+shifts = {"link1": (0.015, -0.015, 0.015), "link2": (-0.015, 0.015, 0.015), "link3": (0.015, 0.015, -0.015)}
+for name, factor in factors.items():
+    i = wrong.getroot().find(f"link[@name='{name}']/inertial")
+    mass = i.find("mass")
+    mass.set("value", repr(float(mass.get("value")) * factor))
+    origin = i.find("origin")
+    xyz = [float(v) + d for v, d in zip(origin.get("xyz").split(), shifts[name])]
+    origin.set("xyz", " ".join(repr(v) for v in xyz))
+wrong.write(wrong_path)
+PY
+
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
+trap cleanup EXIT
+hub=$(GRAVCOMP_HUB_LOG="$out/hub.log" bash scripts/start-hub.sh "$port")
+pids+=("$hub")
+url="tcpq://127.0.0.1:$port"
+plant_common=(--lcm-url "$url" --lockstep --urdf "$out/truth.urdf" --coulomb 0.3,0.3,1.5 --wait-limit 30)
+
+# One run: $1 tag, $2 controller URDF, $3 base motion, $4 seconds, $5 seconds still per hold.
+run() {
+  local tag=$1 model=$2 motion=$3 seconds=$4 hold=$5
+  lcm-logger --lcm-url="$url" -f "$out/$tag.lcmlog" >/dev/null 2>&1 &
+  local logger=$!
+  pids+=("$logger")
+  build/bin/gravcomp-controller --lcm-url "$url" --urdf "$model" --mode pd+dg --target identify --poses 4 --move-time 1 --hold-time "$hold" \
+    >"$out/controller_$tag.txt" 2>&1 &
+  local controller=$!
+  pids+=("$controller")
+  sleep 0.5
+  build/bin/gravcomp-plant "${plant_common[@]}" --motion "$motion" --duration "$seconds" >"$out/plant_$tag.txt" 2>&1
+  kill -INT "$controller"; wait "$controller" || true
+  sleep 0.3
+  kill -INT "$logger"; wait "$logger" || true
+}
+
+echo "identify-demo: calibration, $calibration_time s of robot time: base '$tilts', four poses held in turn"
+start=$(date +%s)
+run calibration "$out/wrong.urdf" "$tilts" "$calibration_time" 2
+build/bin/gravcomp-log holds "$out/calibration.lcmlog" >"$out/holds.csv" 2>"$out/holds.txt" || { cat "$out/holds.txt"; exit 1; }
+echo "  $(tail -n1 "$out/holds.txt" | sed 's/^gravcomp-log: //')"
+build/bin/gravcomp-identify --urdf "$out/wrong.urdf" --holds "$out/holds.csv" --out-urdf "$out/identified.urdf" \
+  --report "$out/report.md" >"$out/identify.txt"
+head -n 2 "$out/identify.txt" | sed 's/^/  /'
+
+echo
+echo "Tilted holds about y, PD+DG with the wrong and with the identified model: the PD term's share of the"
+echo "RMS holding torque at steady state (the same four poses, each approached from both sides, $check_time s per run)"
+for deg in 0 10 20 25; do
+  for model in wrong identified; do
+    run "check_${model}_$deg" "$out/$model.urdf" "tilt axis=y deg=$deg" "$check_time" 3.5
+  done
+done
+/usr/bin/python3 - "$out" <<'PY'
+import math, subprocess, sys, csv, os
+out = sys.argv[1]
+def share(tag):
+    d = f"{out}/csv_{tag}"
+    subprocess.run(["build/bin/gravcomp-log", "csv", f"{out}/{tag}.lcmlog", d], check=True, stdout=subprocess.DEVNULL)
+    rows = list(csv.DictReader(open(f"{d}/GRAVCOMP_STATUS.csv")))
+    n = int(rows[0]["num_joints"])
+    # Holding at steady state: the target has not moved for 2.5 s (the plant's Coulomb friction is
+    # smoothed near rest, so the arm creeps for a second or two before friction lets go).
+    pd = [0.0] * n; total = [0.0] * n; count = 0; still_since = None; last = None
+    for r in rows:
+        target = tuple(float(r[f"target_{i}"]) for i in range(n)); t = float(r["t"])
+        if target != last: still_since = t; last = target
+        if t - still_since < 2.5: continue
+        count += 1
+        for i in range(n):
+            pd[i] += float(r[f"pd_{i}"]) ** 2; total[i] += float(r[f"total_{i}"]) ** 2
+    return [math.sqrt(p / max(s, 1e-300)) for p, s in zip(pd, total)], count
+print(f"| tilt | model      | PD share J1 |     J2 |     J3 |   mean | samples |")
+print("|---|---|---|---|---|---|---|")
+worst_after = 0.0
+for deg in [0, 10, 20, 25]:
+    for model in ["wrong", "identified"]:
+        s, count = share(f"check_{model}_{deg}")
+        if model == "identified": worst_after = max(worst_after, max(s))
+        print(f"| {deg:3d}° | {model:10} | {100*s[0]:10.2f}% | {100*s[1]:5.2f}% | {100*s[2]:5.2f}% | {100*sum(s)/3:5.2f}% | {count:7d} |")
+print(f"\nlargest PD share after identification: {100*worst_after:.2f}% (goal: at most 2 %)")
+PY
+echo
+echo "holds: $out/holds.csv   identified model: $out/identified.urdf   report: $out/report.md"
+echo "wall time: $(( $(date +%s) - start )) s"
