@@ -203,12 +203,12 @@ int run(int argc, char** argv) {
     std::printf(" (N m or N per joint; add them to the compensation, a URDF cannot carry them)\n");
   }
   if (report.mounting_estimated) {
-    std::printf("sensor-rpy: %.9g,%.9g,%.9g\n", rpy[0], rpy[1], rpy[2]);
+    std::printf("sensor-rpy: %.12g,%.12g,%.12g\n", rpy[0], rpy[1], rpy[2]);
     if (report.mounting.unobservable_rotation > 0)
       std::printf("warning: %d axis of the mounting is not seen by these holds (tilt the base in more directions)\n",
                   report.mounting.unobservable_rotation);
   }
-  if (report.bias_estimated) std::printf("sensor-bias: %.9g,%.9g,%.9g\n", bias[0], bias[1], bias[2]);
+  if (report.bias_estimated) std::printf("sensor-bias: %.12g,%.12g,%.12g\n", bias[0], bias[1], bias[2]);
   if ((report.mounting_estimated || report.bias_estimated) && !report.mounting.converged)
     std::printf("warning: the mounting estimate did not converge in %d iterations\n", report.mounting.iterations);
   std::printf("wrote %s\n", printable(o.at("out-urdf")).c_str());

@@ -159,6 +159,55 @@ TEST(Controller, TargetVelocitiesAreTheDerivativesOfTheTargets) {
   }
 }
 
+TEST(Controller, HoldsTargetApproachesEachPoseFromBothSidesAndHolds) {
+  TargetConfig t;
+  t.home = gravcomp::raven::home();
+  t.kind = TargetConfig::Kind::Holds;
+  const Eigen::Vector3d home = gravcomp::raven::home();
+  t.hold_poses = {home, home + Eigen::Vector3d(0.3, -0.2, 0.05), home + Eigen::Vector3d(-0.4, 0.3, -0.1)};
+  t.move_time = 1.0;
+  t.hold_time = 2.0;
+  TargetGenerator g(raven(), t);
+  Eigen::VectorXd q(3), v(3), q0(3), q1(3), ignored(3);
+  for (int visit = 0; visit < 8; ++visit) {
+    SCOPED_TRACE(visit);
+    const Eigen::VectorXd& pose = t.hold_poses[static_cast<std::size_t>((visit / 2) % 3)];
+    const double start = 3.0 * visit;
+    // Half way: at the approach point, below the pose on even visits and above it on odd ones.
+    g.at(start + 0.5, q, v);
+    const Eigen::VectorXd side = q - pose;
+    const Eigen::Vector3d expected = (visit % 2 ? 1.0 : -1.0) * Eigen::Vector3d(0.05, 0.05, 0.01);
+    for (int i = 0; i < 3; ++i) {
+      if (pose[i] + expected[i] > raven().lowerLimits()[i] && pose[i] + expected[i] < raven().upperLimits()[i]) {
+        EXPECT_NEAR(side[i], expected[i], 1e-12) << i;
+      }
+    }
+    for (double s = start + 1.0; s < start + 3.0; s += 0.25) {
+      g.at(s, q, v);
+      EXPECT_TRUE(q.isApprox(pose)) << s;
+      EXPECT_EQ(v.norm(), 0.0);
+    }
+    // Smooth: the velocity is the derivative, and it is zero where the legs meet.
+    for (double s : {start + 0.2, start + 0.7}) {
+      g.at(s - 1e-5, q0, ignored);
+      g.at(s, q, v);
+      g.at(s + 1e-5, q1, ignored);
+      EXPECT_LT((v - (q1 - q0) / 2e-5).norm(), 1e-5);
+    }
+    g.at(start + 0.5, q, v);
+    EXPECT_LT(v.norm(), 1e-12);
+  }
+  for (double s = 0; s < 30; s += 0.01) {
+    g.at(s, q, v);
+    EXPECT_TRUE((q.array() >= raven().lowerLimits().array()).all() && (q.array() <= raven().upperLimits().array()).all()) << s;
+  }
+  TargetConfig bad = t;
+  bad.hold_poses = {Eigen::Vector3d(10, 0, 0)};
+  EXPECT_THROW(TargetGenerator(raven(), bad), gravcomp::control::ConfigError);
+  bad.hold_poses.clear();
+  EXPECT_THROW(TargetGenerator(raven(), bad), gravcomp::control::ConfigError);
+}
+
 TEST(Controller, StaleReadingHoldsThenRampsToLevel) {
   ControllerConfig cfg = config(Mode::PD_DG);
   cfg.accel.stale_after = 0.1;

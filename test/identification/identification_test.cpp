@@ -296,4 +296,31 @@ TEST(Identification, FixedSizeAndDynamicAgree) {
   EXPECT_TRUE(a.solve().theta.isApprox(b.solve().theta, 1e-12));
 }
 
+TEST(Identification, ExcitingPosesAreWithinTheLimitsAndExcite) {
+  const Chain<double, Dynamic> raven(gravcomp::raven::spec(gravcomp::raven::Arm::Left));
+  const auto poses = gravcomp::identification::excitingPoses(raven, 4);
+  ASSERT_EQ(poses.size(), 4u);
+  for (const auto& q : poses) {
+    EXPECT_TRUE((q.array() > raven.lowerLimits().array()).all() && (q.array() < raven.upperLimits().array()).all()) << q.transpose();
+  }
+  EXPECT_TRUE(poses[0].isApprox(gravcomp::identification::excitingPoses(raven, 4)[0]));  // deterministic
+  // Holds at the chosen poses identify as much as holds at many random ones.
+  RandomChainGenerator random(81);
+  const auto many = gravcomp_test::makeHolds(raven, random, 200, 20 * kDeg);
+  std::vector<Hold> chosen;
+  for (const auto& q : poses)
+    for (int k = 0; k < 5; ++k) {
+      Hold h;
+      h.q = q;
+      const Eigen::Vector3d g = gravcomp_test::drawGravity(random, 20 * kDeg);
+      h.tau = gravcomp::compensation(raven, q, g);
+      h.specific_force = -g;
+      chosen.push_back(h);
+    }
+  EXPECT_EQ(identify(raven, chosen).rank, identify(raven, many).rank);
+  // A 7-joint arm with no limits on some joints.
+  const Chain<double, Dynamic> seven(random.chain(7));
+  for (const auto& q : gravcomp::identification::excitingPoses(seven, 10)) EXPECT_TRUE(q.allFinite());
+}
+
 }  // namespace

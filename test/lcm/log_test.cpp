@@ -408,4 +408,107 @@ TEST(LcmLog, CheckFailsOnBrokenFraming) {
   EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "frobnicate"}).status, 2);
 }
 
+// ---- gravcomp-log holds -----------------------------------------------------------------------------
+
+// 10 s of a 3-joint arm at 1 kHz: moving, still (settling, holding, a move starting), moving, still
+// while the base turns, a still stretch too short, moving, then still across a restart.
+std::vector<Event> holdsLog(bool with_description) {
+  std::vector<Event> events;
+  if (with_description) {
+    lcmt_robot_description d = description();
+    d.num_joints = 3;
+    d.joint_names = {"a", "b", "c"};
+    events.emplace_back(ch::GRAVCOMP_DESCRIPTION, bytesOf(d));
+  }
+  for (int k = 0; k < 10000; ++k) {
+    const double t = k * 1e-3;
+    const bool still = (t >= 1 && t < 3) || (t >= 4 && t < 6) || (t >= 6.5 && t < 6.8) || t >= 7;
+    lcmt_joint_state m{};
+    m.utime = 1000 * k;
+    m.run_id = t < 8.5 ? 11 : 12;
+    m.num_joints = 3;
+    for (int i = 0; i < 3; ++i) {
+      m.position[i] = still ? (t < 7 ? 0.1 * (i + 1) : -0.2 * (i + 1)) : 0.5;
+      m.velocity[i] = still ? 0.001 * (i % 2 ? -1 : 1) : 0.1;
+      m.torque[i] = t < 7 ? i + 1.0 : 2.0 * (i + 1);
+      if (t >= 1 && t < 1.4) m.torque[i] = 5.0;    // settling
+      if (t >= 2.95 && t < 3) m.torque[i] = 9.0;   // a move starting
+    }
+    events.emplace_back(ch::GRAVCOMP_JOINT_STATE, bytesOf(m));
+    if (k % 10 == 0) {
+      lcmt_accelerometer a{};
+      a.utime = m.utime;
+      a.specific_force[0] = t < 7 ? 0.1 : 1.0;
+      a.specific_force[1] = 0.2;
+      a.specific_force[2] = t < 7 ? 9.8 : 9.7;
+      events.emplace_back(ch::GRAVCOMP_ACCEL, bytesOf(a));
+      lcmt_gyro g{};
+      g.utime = m.utime;
+      g.angular_velocity[1] = (t >= 4 && t < 6) ? 0.1 : 0.0;
+      events.emplace_back(ch::GRAVCOMP_GYRO, bytesOf(g));
+    }
+  }
+  return events;
+}
+
+std::vector<std::vector<double>> csvRows(const std::string& text, std::string& header) {
+  std::istringstream in(text);
+  std::getline(in, header);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(LcmLog, HoldsAreTheStillStretchesTrimmedAndAveraged) {
+  TempDir dir;
+  ASSERT_FALSE(dir.path.empty());
+  const std::string file = dir.path + "/holds.lcmlog";
+  writeLog(file, holdsLog(true));
+  const RunResult r = run({GRAVCOMP_LOG_EXE, "holds", file});
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::string header;
+  const auto rows = csvRows(r.out, header);
+  EXPECT_EQ(header, "q_a,q_b,q_c,tau_a,tau_b,tau_c,f_x,f_y,f_z,t_start,t_end,states,readings");
+  // [1, 3) less 0.5 s settling and 0.1 s at the end; [7, 8.5) and [8.5, 10) apart (a restart); the
+  // stretch while the base turns and the one too short are not holds.
+  ASSERT_EQ(rows.size(), 3u) << r.out;
+  const double q[3][3] = {{0.1, 0.2, 0.3}, {-0.2, -0.4, -0.6}, {-0.2, -0.4, -0.6}};
+  const double tau[3][3] = {{1, 2, 3}, {2, 4, 6}, {2, 4, 6}};
+  const double f[3][3] = {{0.1, 0.2, 9.8}, {1.0, 0.2, 9.7}, {1.0, 0.2, 9.7}};
+  const double start[3] = {1.5, 7.5, 9.0};
+  for (std::size_t k = 0; k < 3; ++k) {
+    ASSERT_EQ(rows[k].size(), 13u);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(rows[k][static_cast<std::size_t>(i)], q[k][i], 1e-12) << k;
+      EXPECT_NEAR(rows[k][static_cast<std::size_t>(3 + i)], tau[k][i], 1e-12) << k;
+      EXPECT_NEAR(rows[k][static_cast<std::size_t>(6 + i)], f[k][i], 1e-12) << k;
+    }
+    EXPECT_NEAR(rows[k][9], start[k], 1e-9) << k;
+  }
+  EXPECT_NEAR(rows[0][10], 2.899, 1e-9);
+  // Stricter options: a longer settling leaves the short stretches out.
+  const RunResult strict = run({GRAVCOMP_LOG_EXE, "holds", file, "--settle", "1.0", "--min-duration", "0.5"});
+  EXPECT_EQ(csvRows(strict.out, header).size(), 1u) << strict.out;
+}
+
+TEST(LcmLog, HoldsNeedJointNames) {
+  TempDir dir;
+  ASSERT_FALSE(dir.path.empty());
+  const std::string file = dir.path + "/nameless.lcmlog";
+  writeLog(file, holdsLog(false));
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds", file}).status, 2);
+  const RunResult named = run({GRAVCOMP_LOG_EXE, "holds", file, "--joint-names", "x,y,z"});
+  EXPECT_EQ(named.status, 0);
+  EXPECT_EQ(named.out.rfind("q_x,q_y,q_z,tau_x,tau_y,tau_z,f_x", 0), 0u) << named.out;
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds", file, "--joint-names", "x,y"}).status, 2);
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds", file, "--settle", "-1"}).status, 2);
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds", dir.path + "/missing.lcmlog"}).status, 2);
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds"}).status, 2);
+}
+
 }  // namespace

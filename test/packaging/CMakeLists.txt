@@ -27,3 +27,11 @@ add_test(NAME packaging.control_header_is_eigen_only
     -DINCLUDES=${PROJECT_SOURCE_DIR}/lib/core/include|${PROJECT_SOURCE_DIR}/lib/control/include|${EIGEN_INCLUDES}
     -DHEADER=gravcomp/control.hpp
     -P ${CMAKE_CURRENT_SOURCE_DIR}/header_dependencies.cmake)
+
+# And identification's: a robot calibrates itself with Eigen alone.
+add_test(NAME packaging.identification_header_is_eigen_only
+  COMMAND ${CMAKE_COMMAND}
+    -DCXX=${CMAKE_CXX_COMPILER}
+    -DINCLUDES=${PROJECT_SOURCE_DIR}/lib/core/include|${PROJECT_SOURCE_DIR}/lib/identification/include|${EIGEN_INCLUDES}
+    -DHEADER=gravcomp/identification.hpp
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/header_dependencies.cmake)

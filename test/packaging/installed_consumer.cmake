@@ -14,6 +14,7 @@ run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 # A component's headers and targets are installed with it, and only then.
 set(paths_core include/gravcomp/gravcomp.hpp lib/cmake/gravcomp/gravcompConfig.cmake lib/cmake/gravcomp/gravcompTargets.cmake
          include/gravcomp/control.hpp lib/cmake/gravcomp/gravcompControlTargets.cmake
+         include/gravcomp/identification.hpp lib/cmake/gravcomp/gravcompIdentificationTargets.cmake
          share/gravcomp/urdf/raven_left.urdf share/gravcomp/urdf/six_axis_arm.urdf)
 set(paths_urdf include/gravcomp/urdf.hpp lib/cmake/gravcomp/gravcompUrdfTargets.cmake)
 set(paths_simbody include/gravcomp/simbody/harness.hpp lib/cmake/gravcomp/gravcompSimbodyTargets.cmake)
@@ -45,6 +46,12 @@ endif()
 # The 4-link chain straight out: joint 0 carries 4 kg with first moment 0.15+0.45+0.75+1.05 = 2.4 kg m.
 if(NOT last_output MATCHES "straight out: (-?)23.5440 ")
   message(FATAL_ERROR "hold_raven's 4-link torques are off:\n${last_output}")
+endif()
+
+# Calibration from the installed package: the unseen hold predicted exactly.
+run(${WORK_DIR}/build/calibrate_online)
+if(NOT last_output MATCHES "60 holds \\([0-9]+ tilted\\), rank [0-9]+ of 12\nunseen hold: error [-0-9.e+]+ N m identified")
+  message(FATAL_ERROR "calibrate_online printed:\n${last_output}")
 endif()
 
 if(WITH_URDF)

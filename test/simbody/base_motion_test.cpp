@@ -52,6 +52,28 @@ TEST(BaseMotion, TiltIsStaticAndTranslationsDoNotRotate) {
   }
 }
 
+TEST(BaseMotion, TiltStepsHoldEachTiltThenMoveSmoothly) {
+  const BaseMotion m = parseMotion("tilt-steps roll=[0,10,-5] pitch=[5,5,20] hold=4 move=2");
+  ASSERT_EQ(m.rotations.size(), 2u);
+  EXPECT_TRUE(m.rotations[0].axis.isApprox(Eigen::Vector3d::UnitX()));
+  EXPECT_TRUE(m.rotations[1].axis.isApprox(Eigen::Vector3d::UnitY()));
+  const double roll[] = {0, 10, -5}, pitch[] = {5, 5, 20};
+  for (int k = 0; k < 3; ++k)
+    for (double into : {0.0, 2.0, 3.999}) {
+      const double t = 6.0 * k + into;  // each step: 4 s held, then 2 s moving
+      EXPECT_NEAR(m.rotations[0].angle.value(t), roll[k] * kDeg, 1e-12) << t;
+      EXPECT_NEAR(m.rotations[1].angle.value(t), pitch[k] * kDeg, 1e-12) << t;
+      EXPECT_NEAR(m.rotations[0].angle.rate(t), 0.0, 1e-12) << t;
+    }
+  EXPECT_NEAR(m.rotations[0].angle.value(5.0), 5 * kDeg, 1e-12);  // half way through the move
+  EXPECT_GT(m.rotations[0].angle.rate(5.0), 0.0);
+  EXPECT_NEAR(m.rotations[0].angle.value(100.0), -5 * kDeg, 1e-12);  // stays at the last
+  EXPECT_TRUE(m.turns());
+  EXPECT_NE(errorOf("tilt-steps roll=[0,10] pitch=[0]"), "");
+  EXPECT_NE(errorOf("tilt-steps roll=[95] pitch=[0]"), "");
+  EXPECT_NE(errorOf("tilt-steps hold=0"), "");
+}
+
 TEST(BaseMotion, VehicleComesToRest) {
   const BaseMotion m = parseMotion("vehicle axis=x accel=2 accel_time=3 cruise=1 brake=4");
   EXPECT_NEAR(m.translation[0].acceleration(1.0), 2.0, 0.0);

@@ -216,8 +216,8 @@ Result solve(const NormalEquations& level, const NormalEquations& tilted, const 
     e.nominal = problem.nominal[k];
     e.value = theta[k];
     e.sigma = d[k] * std::sqrt(std::max(0.0, covariance(k, k)));
-    if (!std::isfinite(variance)) e.sigma = kNaN;
     e.determined = spectrum.vectors.row(k).squaredNorm();
+    if (!std::isfinite(variance) || e.determined < 1e-9) e.sigma = kNaN;  // nothing measured it
     result.parameters.push_back(e);
   }
   const auto combination = [&](const Eigen::VectorXd& u) {

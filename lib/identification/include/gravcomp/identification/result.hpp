@@ -27,7 +27,7 @@ struct ParameterEstimate {
   std::string name;         ///< "LINK.m", "LINK.mcx", "LINK.mcy", "LINK.mcz", "JOINT.offset"
   double nominal = 0.0;
   double value = 0.0;
-  double sigma = 0.0;       ///< standard deviation from the residual; NaN when the data leave no degree of freedom
+  double sigma = 0.0;       ///< standard deviation from the residual; NaN when the data leave no degree of freedom or do not see it at all
   double determined = 0.0;  ///< 1: fixed by the data alone; 0: held at nominal; between: part of a combination
 };
 
