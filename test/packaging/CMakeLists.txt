@@ -11,27 +11,19 @@ add_test(NAME packaging.installed_consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_consumer.cmake)
 set_tests_properties(packaging.installed_consumer PROPERTIES TIMEOUT 300)
 
-# The core header pulls in only Eigen and the standard library.
+# Headers that pull in only Eigen and the standard library: another robot links the core, the
+# control law and identification without any messaging library. The core's include root and
+# Eigen's come with each.
 get_target_property(EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-add_test(NAME packaging.core_header_is_eigen_only
-  COMMAND ${CMAKE_COMMAND}
-    -DCXX=${CMAKE_CXX_COMPILER}
-    -DINCLUDES=${PROJECT_SOURCE_DIR}/lib/core/include|${EIGEN_INCLUDES}
-    -DHEADER=gravcomp/gravcomp.hpp
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/header_dependencies.cmake)
-
-# So does the control law's: another robot links it without any messaging library.
-add_test(NAME packaging.control_header_is_eigen_only
-  COMMAND ${CMAKE_COMMAND}
-    -DCXX=${CMAKE_CXX_COMPILER}
-    -DINCLUDES=${PROJECT_SOURCE_DIR}/lib/core/include|${PROJECT_SOURCE_DIR}/lib/control/include|${EIGEN_INCLUDES}
-    -DHEADER=gravcomp/control.hpp
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/header_dependencies.cmake)
-
-# And identification's: a robot calibrates itself with Eigen alone.
-add_test(NAME packaging.identification_header_is_eigen_only
-  COMMAND ${CMAKE_COMMAND}
-    -DCXX=${CMAKE_CXX_COMPILER}
-    -DINCLUDES=${PROJECT_SOURCE_DIR}/lib/core/include|${PROJECT_SOURCE_DIR}/lib/identification/include|${EIGEN_INCLUDES}
-    -DHEADER=gravcomp/identification.hpp
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/header_dependencies.cmake)
+function(gravcomp_eigen_only_header name header)
+  set(includes ${PROJECT_SOURCE_DIR}/lib/core/include)
+  foreach(layer ${ARGN})
+    string(APPEND includes "|${PROJECT_SOURCE_DIR}/lib/${layer}/include")
+  endforeach()
+  add_test(NAME packaging.${name}_header_is_eigen_only
+    COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} "-DINCLUDES=${includes}|${EIGEN_INCLUDES}" -DHEADER=${header}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/header_dependencies.cmake)
+endfunction()
+gravcomp_eigen_only_header(core gravcomp/gravcomp.hpp)
+gravcomp_eigen_only_header(control gravcomp/control.hpp control)
+gravcomp_eigen_only_header(identification gravcomp/identification.hpp identification)
