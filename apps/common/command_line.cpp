@@ -38,8 +38,10 @@ CommandLine parseOptions(int argc, char** argv, const std::vector<std::string>& 
     if (equals != std::string::npos) {
       value = word.substr(equals + 1);
       word = word.substr(0, equals);
+      if (!listed(known, word)) throw UsageError("unknown option --" + word);
       if (word == "help" || listed(flags, word)) throw UsageError("option --" + word + " takes no value");
     } else if (word != "help" && !listed(flags, word)) {
+      if (!listed(known, word)) throw UsageError("unknown option --" + word);
       if (i + 1 >= argc) throw UsageError("option --" + word + " needs a value");
       value = argv[++i];
     }

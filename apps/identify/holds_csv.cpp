@@ -2,7 +2,9 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -31,22 +33,56 @@ std::vector<std::string> fields(const std::string& line) {
   }
 }
 
+// A finite number; values too small for a double (1e-400) are the nearest one, as in the URDF reader.
 bool finiteNumber(const std::string& text, double& value) {
   if (text.empty()) return false;
   errno = 0;
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(value);
+  const bool overflow = errno == ERANGE && std::abs(value) > 1.0;
+  return end == text.c_str() + text.size() && !overflow && std::isfinite(value);
 }
+
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+constexpr std::size_t kMaxLineBytes = std::size_t(1) << 20;
+
+// One line (without its end), at most kMaxLineBytes; false at the end of the file.
+bool readLine(std::istream& in, std::string& line, bool& too_long) {
+  line.clear();
+  too_long = false;
+  for (int c; (c = in.get()) != EOF;) {
+    if (c == '\n') return true;
+    if (line.size() >= kMaxLineBytes) {
+      too_long = true;
+      return true;
+    }
+    line.push_back(static_cast<char>(c));
+  }
+  return !line.empty();
+}
+
+// What a hold can be: joints within their limits but for a margin (1 rad, 0.2 m; 1000 rad or
+// 100 m where there are none), torques below 1e7 N m or N.
+constexpr double kLargestTorque = 1e7;
 
 }  // namespace
 
 std::vector<identification::Hold> readHolds(const std::string& path, const Chain<double, Dynamic>& chain) {
   const auto fail = [&](const std::string& why) -> void { throw HoldsError("holds file '" + printable(path) + "': " + why); };
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) fail("is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail("cannot be read");
   std::string header;
-  if (!std::getline(in, header)) fail("is empty (it needs a header row and one row per hold)");
+  bool too_long = false;
+  if (!readLine(in, header, too_long)) fail("is empty (it needs a header row and one row per hold)");
+  if (too_long) fail("has a header longer than 1 MiB");
+  if (header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);  // a UTF-8 byte order mark
   const std::vector<std::string> names = fields(header);
 
   // Which column feeds what: q of chain joint i, tau of chain joint i, f axis a, folded joint k.
@@ -95,7 +131,8 @@ std::vector<identification::Hold> readHolds(const std::string& path, const Chain
   std::vector<identification::Hold> holds;
   std::string line;
   std::size_t bytes = header.size();
-  for (int number = 2; std::getline(in, line); ++number) {
+  for (int number = 2; readLine(in, line, too_long); ++number) {
+    if (too_long) fail("line " + std::to_string(number) + " is longer than 1 MiB");
     bytes += line.size() + 1;
     if (bytes > kMaxFileBytes) fail("is larger than 1 GiB");
     if (trim(line).empty()) continue;
@@ -115,12 +152,23 @@ std::vector<identification::Hold> readHolds(const std::string& path, const Chain
     for (int i = 0; i < n; ++i) {
       hold.q[i] = value(q_column[static_cast<std::size_t>(i)]);
       hold.tau[i] = value(tau_column[static_cast<std::size_t>(i)]);
+      const bool revolute = chain.jointType(i) == JointType::Revolute;
+      const double margin = revolute ? 1.0 : 0.2, unlimited = revolute ? 1000.0 : 100.0;
+      const double lo = std::isfinite(chain.lowerLimits()[i]) ? chain.lowerLimits()[i] - margin : -unlimited;
+      const double hi = std::isfinite(chain.upperLimits()[i]) ? chain.upperLimits()[i] + margin : unlimited;
+      const std::string& joint = chain.jointNames()[static_cast<std::size_t>(i)];
+      if (hold.q[i] < lo || hold.q[i] > hi)
+        fail("line " + std::to_string(number) + ": q_" + printable(joint) + " = " + shortNumber(hold.q[i]) +
+             " is far outside the joint's range (" + shortNumber(lo) + " to " + shortNumber(hi) + " with the margin)");
+      if (std::abs(hold.tau[i]) > kLargestTorque)
+        fail("line " + std::to_string(number) + ": tau_" + printable(joint) + " = " + shortNumber(hold.tau[i]) +
+             " is beyond any actuator (1e7 N m or N)");
     }
     for (int a = 0; a < 3; ++a) hold.specific_force[a] = value(force_column[a]);
     // A static hold feels about 1 g, a vehicle's a little more or less; nothing holds still at 3 g.
     const double magnitude = hold.specific_force.norm();
     if (magnitude < 0.2 * kStandardGravity || magnitude > 3.0 * kStandardGravity)
-      fail("line " + std::to_string(number) + ": the accelerometer read |f| = " + std::to_string(magnitude) +
+      fail("line " + std::to_string(number) + ": the accelerometer read |f| = " + shortNumber(magnitude) +
            " m/s^2, which is no static hold (expected about 9.81)");
     for (const auto& [column, folded] : folded_columns) hold.folded.emplace_back(folded, value(column));
     holds.push_back(std::move(hold));

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -64,18 +65,56 @@ identification::Result identifyHolds(Chain<double, Dynamic>& chain, const std::v
   return identifier.solve();
 }
 
-// G of parameters theta at a hold: the identified links plus the chain's folded bodies and offsets.
-Eigen::VectorXd predicted(Chain<double, Dynamic>& chain, const Eigen::VectorXd& theta, const identification::Hold& h,
-                          const Eigen::Matrix3d& rotation, const Eigen::Vector3d& bias) {
-  for (const auto& [index, value] : h.folded) (void)chain.setFoldedJoint(index, value);
-  const int n = chain.size();
-  identification::MassIdentifier<Dynamic> own(chain);  // its nominal: the links without folded bodies
-  Eigen::VectorXd total = massParameters(chain);
-  total += theta.head(4 * n) - own.nominal().head(4 * n);
-  Workspace<double, Dynamic> ws(chain);
-  Eigen::MatrixXd y(n, 4 * n);
-  if (gravityRegressor(chain, ws, h.q, gravityOf(h, rotation, bias), y) != Status::Ok) return Eigen::VectorXd::Zero(n);
-  return y * total + theta.tail(n);
+// G of parameters theta at a hold: the identified links plus the chain's folded bodies (as they
+// are at that hold) and the offsets.
+class Predictor {
+ public:
+  Predictor(Chain<double, Dynamic>& chain, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& bias)
+      : chain_(chain), rotation_(rotation), bias_(bias), own_(identification::MassIdentifier<Dynamic>(chain).nominal()), ws_(chain),
+        y_(chain.size(), 4 * chain.size()) {}
+
+  Eigen::VectorXd operator()(const Eigen::VectorXd& theta, const identification::Hold& h) {
+    for (const auto& [index, value] : h.folded) (void)chain_.setFoldedJoint(index, value);
+    const int n = chain_.size();
+    const Eigen::VectorXd total = massParameters(chain_) + theta.head(4 * n) - own_.head(4 * n);
+    if (gravityRegressor(chain_, ws_, h.q, gravityOf(h, rotation_, bias_), y_) != Status::Ok) return Eigen::VectorXd::Zero(n);
+    return y_ * total + theta.tail(n);
+  }
+
+ private:
+  Chain<double, Dynamic>& chain_;
+  Eigen::Matrix3d rotation_;
+  Eigen::Vector3d bias_;
+  Eigen::VectorXd own_;  // the links' own parameters, without folded bodies
+  Workspace<double, Dynamic> ws_;
+  Eigen::MatrixXd y_;
+};
+
+// Every file this run writes, checked before anything is: a directory that exists, not a
+// directory itself, and no two the same (nor the nominal URDF, for the report's files).
+void checkOutputs(const std::string& urdf, const std::string& out_urdf, const std::string& report) {
+  namespace fs = std::filesystem;
+  const auto canonical = [](const std::string& path) {
+    std::error_code ignored;
+    return fs::weakly_canonical(fs::absolute(path, ignored), ignored);
+  };
+  const auto writable = [](const std::string& option, const std::string& path) {
+    std::error_code ignored;
+    if (fs::is_directory(path, ignored)) throw UsageError(option + " '" + printable(path) + "' is a directory");
+    const fs::path parent = fs::absolute(path, ignored).parent_path();
+    if (!fs::is_directory(parent, ignored)) throw UsageError(option + " '" + printable(path) + "': no directory " + printable(parent.string()));
+  };
+  writable("--out-urdf", out_urdf);
+  if (report.empty()) return;
+  writable("--report", report);
+  const std::string stem = fs::path(report).replace_extension().string();
+  const std::string ext = fs::path(report).extension().string();
+  if (ext == ".json" || ext == ".png")
+    throw UsageError("--report names the markdown file (REPORT.md); its .json and .png are written beside it");
+  for (const std::string& written : {report, stem + ".json", stem + ".png"})
+    for (const std::string& other : {out_urdf, urdf})
+      if (canonical(written) == canonical(other))
+        throw UsageError("--report would overwrite '" + printable(other) + "' (it writes " + printable(stem) + ".md, .json and .png)");
 }
 
 int run(int argc, char** argv) {
@@ -90,6 +129,7 @@ int run(int argc, char** argv) {
   if (!o.count("holds")) throw UsageError("--holds FILE.csv is required (one or more)");
   if (!o.count("out-urdf")) throw UsageError("--out-urdf IDENTIFIED.urdf is required");
   const std::string urdf_path = o.at("urdf");
+  checkOutputs(urdf_path, o.at("out-urdf"), o.count("report") ? o.at("report") : std::string());
   const UrdfOptions urdf_options = cli::urdfOptions(o);
   std::ifstream urdf_file(urdf_path, std::ios::binary);
   if (!urdf_file) throw UrdfError("URDF '" + printable(urdf_path) + "' cannot be read");
@@ -135,9 +175,10 @@ int run(int argc, char** argv) {
   // Residuals per joint, before and after, straight from the holds.
   const identification::MassIdentifier<Dynamic> nominal_model(chain, settings);
   Fit fit{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+  Predictor predicted(chain, rotation, bias);
   for (const auto& h : holds) {
-    fit.rms_before += (h.tau - predicted(chain, nominal_model.nominal(), h, rotation, bias)).cwiseAbs2();
-    fit.rms_after += (h.tau - predicted(chain, result.theta, h, rotation, bias)).cwiseAbs2();
+    fit.rms_before += (h.tau - predicted(nominal_model.nominal(), h)).cwiseAbs2();
+    fit.rms_after += (h.tau - predicted(result.theta, h)).cwiseAbs2();
     fit.largest = fit.largest.cwiseMax(h.tau.cwiseAbs());
   }
   fit.rms_before = (fit.rms_before / static_cast<double>(holds.size())).cwiseSqrt();
@@ -153,7 +194,7 @@ int run(int argc, char** argv) {
         if (static_cast<int>(k % report.folds) != fold) training.push_back(k);
       const identification::Result part = identifyHolds(chain, holds, training, settings, rotation, bias);
       for (std::size_t k = static_cast<std::size_t>(fold); k < holds.size(); k += static_cast<std::size_t>(report.folds)) {
-        const Eigen::VectorXd e = holds[k].tau - predicted(chain, part.theta, holds[k], rotation, bias);
+        const Eigen::VectorXd e = holds[k].tau - predicted(part.theta, holds[k]);
         report.held_out_rms += e.cwiseAbs2();
         report.held_out_worst = std::max(report.held_out_worst, e.cwiseAbs().maxCoeff());
       }
@@ -202,6 +243,8 @@ int run(int argc, char** argv) {
     for (int i = 0; i < n; ++i) std::printf("%s%.9g", i ? "," : " ", result.theta[4 * n + i]);
     std::printf(" (N m or N per joint; add them to the compensation, a URDF cannot carry them)\n");
   }
+  if ((report.mounting_estimated || report.bias_estimated) && report.mounting.holds_used < result.holds)
+    std::printf("the mounting was estimated from %d evenly spaced holds of %d\n", report.mounting.holds_used, result.holds);
   if (report.mounting_estimated) {
     std::printf("sensor-rpy: %.12g,%.12g,%.12g\n", rpy[0], rpy[1], rpy[2]);
     if (report.mounting.unobservable_rotation > 0)

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -31,10 +32,7 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
-std::string withoutExtension(const std::string& path) {
-  const std::size_t slash = path.rfind('/'), dot = path.rfind('.');
-  return dot != std::string::npos && (slash == std::string::npos || dot > slash) ? path.substr(0, dot) : path;
-}
+std::string withoutExtension(const std::string& path) { return std::filesystem::path(path).replace_extension().string(); }
 
 std::string baseName(const std::string& path) {
   const std::size_t slash = path.rfind('/');
@@ -167,6 +165,9 @@ std::string writeReport(const std::string& path, const ReportData& d) {
     md << "| " << printable(p.name) << " | " << fmt(p.nominal) << " | " << fmt(p.value) << " | " << fmt(p.sigma) << " | "
        << fmt(p.determined, "%.2f") << " |\n";
 
+  md << "\n## Identified combinations\n\nEach a unit direction in the length-scaled parameters (masses as m·"
+     << fmt(r.length_scale, "%.3g") << " m), its value and standard deviation in kg m, best determined first.\n\n";
+  for (const auto& c : r.identified) md << "- " << c.text << " = " << fmt(c.value) << " ± " << fmt(c.sigma) << "\n";
   md << "\n## Combinations identified only thanks to the tilted holds\n\n";
   if (r.tilt_only.empty()) md << (r.tilted_holds ? "None: the level holds already fix every combination the tilted ones do.\n" : "No tilted holds.\n");
   for (const auto& c : r.tilt_only) md << "- " << c.text << " = " << fmt(c.value) << " ± " << fmt(c.sigma) << " kg m\n";

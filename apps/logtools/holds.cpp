@@ -22,12 +22,36 @@ namespace {
 
 namespace ch = gravcomp::channels;
 
+// Control characters as \xNN, so that every message stays on one line.
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (unsigned char c : text.substr(0, 200)) {
+    if (c >= 0x20 && c != 0x7f) {
+      out += static_cast<char>(c);
+      continue;
+    }
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "\\x%02x", c);
+    out += hex;
+  }
+  return out;
+}
+
+// Seconds and speeds: non-negative, and at most a million (a stretch of eleven days).
 double positiveNumber(const std::string& option, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || v < 0)
-    throw std::invalid_argument("holds: --" + option + " takes a non-negative number, got '" + text + "'");
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || v < 0 || v > 1e6)
+    throw std::invalid_argument("holds: --" + option + " takes a number from 0 to 1e6, got '" + escaped(text) + "'");
   return v;
+}
+
+// A joint name that can head a CSV column: not empty, no comma, quote or control character.
+bool usableName(const std::string& name) {
+  if (name.empty()) return false;
+  for (unsigned char c : name)
+    if (c < 0x20 || c == 0x7f || c == ',' || c == '"') return false;
+  return true;
 }
 
 // A still stretch being collected: its joint states, kept until it ends.
@@ -45,11 +69,11 @@ HoldOptions parseHoldOptions(const std::vector<std::string>& args, std::string& 
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a.rfind("--", 0) != 0) {
-      if (!log_path.empty()) throw std::invalid_argument("holds: one LOGFILE, got '" + log_path + "' and '" + a + "'");
+      if (!log_path.empty()) throw std::invalid_argument("holds: one LOGFILE, got '" + escaped(log_path) + "' and '" + escaped(a) + "'");
       log_path = a;
       continue;
     }
-    if (i + 1 >= args.size()) throw std::invalid_argument("holds: " + a + " needs a value");
+    if (i + 1 >= args.size()) throw std::invalid_argument("holds: " + escaped(a) + " needs a value");
     const std::string value = args[++i];
     if (a == "--max-velocity") o.max_velocity = positiveNumber("max-velocity", value);
     else if (a == "--max-rate") o.max_rate = positiveNumber("max-rate", value);
@@ -65,7 +89,7 @@ HoldOptions parseHoldOptions(const std::vector<std::string>& args, std::string& 
         start = comma + 1;
       }
     } else {
-      throw std::invalid_argument("holds: unknown option " + a);
+      throw std::invalid_argument("holds: unknown option " + escaped(a));
     }
   }
   if (log_path.empty()) throw std::invalid_argument("holds: give the LOGFILE");
@@ -75,7 +99,7 @@ HoldOptions parseHoldOptions(const std::vector<std::string>& args, std::string& 
 int extractHolds(const std::string& log_path, const HoldOptions& options, std::FILE* out, std::FILE* err) {
   LogReader reader(log_path);
   if (!reader.ok()) {
-    std::fprintf(err, "gravcomp-log: cannot open the log %s\n", log_path.c_str());
+    std::fprintf(err, "gravcomp-log: cannot open the log %s\n", escaped(log_path).c_str());
     return 2;
   }
   std::vector<std::string> names = options.joint_names, problems;
@@ -195,8 +219,20 @@ int extractHolds(const std::string& log_path, const HoldOptions& options, std::F
   close();
   malformed += static_cast<long>(problems.size());
   if (joints < 0) {
-    std::fprintf(err, "gravcomp-log: %s has no joint state on %s\n", log_path.c_str(), ch::GRAVCOMP_JOINT_STATE);
+    std::fprintf(err, "gravcomp-log: %s has no joint state on %s\n", escaped(log_path).c_str(), ch::GRAVCOMP_JOINT_STATE);
     return 2;
+  }
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (!usableName(names[k])) {
+      std::fprintf(err, "gravcomp-log: joint name '%s' cannot head a CSV column (empty, or a comma, quote or control character); give --joint-names\n",
+                   escaped(names[k]).c_str());
+      return 2;
+    }
+    for (std::size_t j = 0; j < k; ++j)
+      if (names[j] == names[k]) {
+        std::fprintf(err, "gravcomp-log: joint name '%s' appears twice; give --joint-names\n", escaped(names[k]).c_str());
+        return 2;
+      }
   }
   if (static_cast<int>(names.size()) != joints) {
     std::fprintf(err, "gravcomp-log: %s", names.empty() ? "the log has no robot description (GRAVCOMP_DESCRIPTION); give --joint-names a,b,...\n"

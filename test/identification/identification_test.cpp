@@ -167,6 +167,8 @@ TEST(Identification, LevelOnlyDataIsReportedRankDeficientAndTiltsAddCombinations
   EXPECT_GT(with_tilts.rank, with_tilts.rank_level);
   EXPECT_EQ(with_tilts.rank_level, level_only.rank);
   EXPECT_EQ(static_cast<int>(with_tilts.tilt_only.size()), with_tilts.rank - with_tilts.rank_level);
+  ASSERT_EQ(static_cast<int>(with_tilts.identified.size()), with_tilts.rank);
+  for (const auto& c : with_tilts.identified) EXPECT_GT(c.sigma, -1.0);  // noise-free: zero, but a number
   EXPECT_GT(with_tilts.condition, 0.0);
   EXPECT_LE(predictionError(nominal, with_tilts, tilted_check, torques(tilted_check)).worst, 1e-9);
   for (const auto& c : with_tilts.tilt_only) EXPECT_NE(c.text, "(none)");
@@ -264,6 +266,20 @@ TEST(Identification, LevelOnlyDataCannotTellTheMountingAboutGravity) {
   // The holds fix where gravity points in the sensor frame, not the turn about it.
   EXPECT_LT((found.rotation * holds[0].specific_force.normalized() - Eigen::Vector3d::UnitZ()).norm(), 1e-3);
   EXPECT_GE(found.unobservable_rotation, 1);
+  // What they cannot see stays as given, with the bias estimated too.
+  gravcomp::identification::MountingSettings given;
+  given.estimate_bias = true;
+  given.initial_rotation = mounting * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const auto kept = gravcomp::identification::estimateMounting(nominal, holds, Settings{}, given);
+  EXPECT_EQ(kept.unobservable_rotation, 1);
+  EXPECT_LE(kept.unobservable_bias, 3);
+  // Gravity's direction is right, and the turn left from the given rotation has no part about it.
+  const Eigen::Vector3d down = holds[0].specific_force.normalized();
+  EXPECT_LT((kept.rotation * down - Eigen::Vector3d::UnitZ()).norm(), 1e-6);
+  const Eigen::AngleAxisd left(kept.rotation.transpose() * given.initial_rotation);
+  EXPECT_GT(left.angle(), 0.05);
+  EXPECT_LT(std::abs(left.angle() * left.axis().dot(down)), 1e-6);
+  EXPECT_LT(kept.bias.norm(), 1e-9);
 }
 
 TEST(Identification, BadHoldsAreRefusedAndNotCounted) {

@@ -75,6 +75,19 @@ std::string holdsCsv(const Chain<double, Dynamic>& chain, const std::vector<Hold
   return csv.str();
 }
 
+// The row with one column's value replaced.
+std::string replaceColumn(const std::string& header, const std::string& row, const std::string& column, const std::string& value) {
+  std::vector<std::string> names, values;
+  std::stringstream h(header), r(row);
+  for (std::string f; std::getline(h, f, ',');) names.push_back(f);
+  for (std::string f; std::getline(r, f, ',');) values.push_back(f);
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == column) values[k] = value;
+  std::string out = header + "\n";
+  for (std::size_t k = 0; k < values.size(); ++k) out += (k ? "," : "") + values[k];
+  return out + "\n";
+}
+
 double worstError(const Chain<double, Dynamic>& model, const Chain<double, Dynamic>& truth, const std::vector<Hold>& holds) {
   double worst = 0.0;
   for (const Hold& h : holds) {
@@ -103,7 +116,7 @@ TEST(IdentifyTool, RandomSevenJointUrdfWithSideBranches) {
   EXPECT_LE(worstError(identified, truth, held_out), 1e-6 * gravcomp_test::largestTorque(holds));
   EXPECT_GT(worstError(nominal, truth, held_out), 1e-2);
   const std::string md = readFile(report);
-  for (const char* section : {"## Hold torques per joint", "## Parameters", "## Side branches", "Condition number", "Held out", "tilted holds"})
+  for (const char* section : {"## Hold torques per joint", "## Parameters", "## Side branches", "Condition number", "Held out", "tilted holds", "## Identified combinations"})
     EXPECT_NE(md.find(section), std::string::npos) << section;
   EXPECT_NE(readFile(temp("report7.json")).find("\"rank\""), std::string::npos);
 }
@@ -148,6 +161,44 @@ TEST(IdentifyTool, LevelOnlyHoldsAreRankDeficientNotAnError) {
   EXPECT_LE(worstError(identified, truth, gravcomp_test::makeHolds(truth, random, 20, 0.0)), 1e-6 * gravcomp_test::largestTorque(holds));
 }
 
+TEST(IdentifyTool, MasslessTruthAndZeroTorquesWriteAPhysicalUrdf) {
+  // The truth's last link has no mass; then nothing at all (a log without torques).
+  const std::string urdf = GRAVCOMP_SOURCE_DIR "/urdf/raven_left.urdf";
+  gravcomp::ChainSpec light = gravcomp::specFromUrdfFile(urdf);
+  light.joints.back().link.mass = 0.0;
+  const Chain<double, Dynamic> truth(light);
+  gravcomp_test::RandomChainGenerator random(8);
+  auto holds = gravcomp_test::makeHolds(truth, random, 60, 25 * kDeg);
+  for (int round = 0; round < 2; ++round) {
+    const std::string out = temp("massless.urdf");
+    const ToolRun r = identify("--urdf " + urdf + " --holds " + writeFile("massless.csv", holdsCsv(truth, holds)) + " --out-urdf " + out +
+                               (round ? " --offsets" : ""));
+    ASSERT_EQ(r.code, 0) << r.err << r.out;
+    const Chain<double, Dynamic> identified(gravcomp::specFromUrdfFile(out));
+    for (int j = 0; j < 3; ++j) EXPECT_GE(identified.linkMass(j), 0.0);
+    if (round == 0) EXPECT_LE(worstError(identified, truth, gravcomp_test::makeHolds(truth, random, 20, 25 * kDeg)), 1e-6);
+    for (Hold& h : holds) h.tau.setZero();
+  }
+}
+
+TEST(IdentifyTool, LevelHoldsLeaveTheUnseenMountingAxisAsGiven) {
+  const std::string urdf = GRAVCOMP_SOURCE_DIR "/urdf/six_axis_arm.urdf";
+  const Chain<double, Dynamic> chain(gravcomp::specFromUrdfFile(urdf));
+  gravcomp_test::RandomChainGenerator random(9);
+  const auto holds = gravcomp_test::makeHolds(chain, random, 60, 0.0);
+  const ToolRun r = identify("--urdf " + urdf + " --holds " + writeFile("level6.csv", holdsCsv(chain, holds)) +
+                             " --estimate-mounting --estimate-bias --sensor-rpy 0,0,0.3 --out-urdf " + temp("level6.urdf"));
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const std::size_t at = r.out.find("\nsensor-rpy: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  double rpy[3];
+  ASSERT_EQ(std::sscanf(r.out.c_str() + at, "\nsensor-rpy: %lf,%lf,%lf", &rpy[0], &rpy[1], &rpy[2]), 3);
+  // Level holds fix gravity's direction (level here) but not the turn about it: the yaw stays as given.
+  EXPECT_LT(Eigen::AngleAxisd(gravcomp::rotationFromRpy(rpy[0], rpy[1], rpy[2]).transpose() * gravcomp::rotationFromRpy(0.0, 0.0, 0.3)).angle(), 1e-6)
+      << r.out << r.err;
+  EXPECT_NE(r.out.find("axis of the mounting is not seen"), std::string::npos) << r.out;
+}
+
 TEST(IdentifyTool, BadInputIsOneLineAndExitTwo) {
   const std::string urdf = GRAVCOMP_SOURCE_DIR "/urdf/raven_left.urdf";
   const Chain<double, Dynamic> chain(gravcomp::specFromUrdfFile(urdf));
@@ -176,6 +227,13 @@ TEST(IdentifyTool, BadInputIsOneLineAndExitTwo) {
       {"absurd accelerometer", "--urdf " + urdf + " --holds " + writeFile("absurd.csv", header + "\n1e4" + first_row.substr(first_row.find(',')) + "\n") + out},
       {"bad sensor-rpy", "--urdf " + urdf + " --holds " + writeFile("good.csv", good) + " --sensor-rpy 1,2" + out},
       {"bad URDF", "--urdf " + writeFile("broken.urdf", "<robot name='x'><link name='a'>") + " --holds " + writeFile("good.csv", good) + out},
+      {"huge torque", "--urdf " + urdf + " --holds " + writeFile("hugetau.csv", replaceColumn(header, first_row, "tau_shoulder", "1e160")) + out},
+      {"absurd joint position", "--urdf " + urdf + " --holds " + writeFile("hugeq.csv", replaceColumn(header, first_row, "q_insertion", "1e20")) + out},
+      {"a directory", "--urdf " + urdf + " --holds " + ::testing::TempDir() + out},
+      {"report over the URDF", "--urdf " + urdf + " --holds " + writeFile("good.csv", good) + " --out-urdf " + temp("same.md") + " --report " + temp("same.md")},
+      {"report as json", "--urdf " + urdf + " --holds " + writeFile("good.csv", good) + out + " --report " + temp("r.json")},
+      {"report into nowhere", "--urdf " + urdf + " --holds " + writeFile("good.csv", good) + out + " --report /nonexistent/dir/r.md"},
+      {"unknown last option", "--urdf " + urdf + " --holds " + writeFile("good.csv", good) + out + " --bogus"},
   };
   for (const auto& [what, args] : cases) {
     const ToolRun r = identify(args);
@@ -183,6 +241,11 @@ TEST(IdentifyTool, BadInputIsOneLineAndExitTwo) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << what << ": " << r.err;
     EXPECT_EQ(r.err.rfind("gravcomp-identify: ", 0), 0u) << what << ": " << r.err;
   }
+  // What a file may hold: a byte order mark, values too small for a double.
+  std::string bom = "\xEF\xBB\xBF" + good;
+  EXPECT_EQ(identify("--urdf " + urdf + " --holds " + writeFile("bom.csv", bom) + " --out-urdf " + temp("bom.urdf")).code, 0);
+  EXPECT_EQ(identify("--urdf " + urdf + " --holds " + writeFile("tiny.csv", replaceColumn(header, first_row, "f_x", "1e-400")) +
+                     " --out-urdf " + temp("tiny.urdf")).code, 0);
   std::ifstream never(temp("never.urdf"));
   EXPECT_FALSE(never.good());
 }

@@ -506,6 +506,9 @@ TEST(LcmLog, HoldsNeedJointNames) {
   EXPECT_EQ(named.status, 0);
   EXPECT_EQ(named.out.rfind("q_x,q_y,q_z,tau_x,tau_y,tau_z,f_x", 0), 0u) << named.out;
   EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds", file, "--joint-names", "x,y"}).status, 2);
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds", file, "--joint-names", "x,x,z"}).status, 2);     // no two alike
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds", file, "--joint-names", "x,\"y\",z"}).status, 2);  // no quotes in a column
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds", file, "--settle", "1e300"}).status, 2);
   EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds", file, "--settle", "-1"}).status, 2);
   EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds", dir.path + "/missing.lcmlog"}).status, 2);
   EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds"}).status, 2);

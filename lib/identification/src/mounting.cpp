@@ -10,6 +10,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <Eigen/SVD>
 
 #include "gravcomp/identification/mass_identifier.hpp"
 #include "gravcomp/regressor.hpp"
@@ -46,6 +48,10 @@ class Problem {
     const MassIdentifier<Dynamic> nominal_model(chain, settings);
     nominal_ = nominal_model.nominal();
     length_scale_ = lengthScale(chain);
+    moment_scale_ = 0.0;
+    for (int j = 0; j < n_; ++j)
+      moment_scale_ += std::abs(nominal_[kPerLink * j]) * length_scale_ + nominal_.segment<3>(kPerLink * j + 1).norm();
+    if (!(moment_scale_ > 1e-9)) moment_scale_ = 1.0;
     for (const Hold& hold : holds) {
       if (hold.q.size() != n_ || hold.tau.size() != n_) throw std::invalid_argument("a hold has the wrong number of joints");
       for (const auto& [index, value] : hold.folded)
@@ -96,44 +102,55 @@ class Problem {
     return rss;
   }
 
-  // One damped Gauss-Newton step (minimum-norm in scaled coordinates); returns the new RSS.
-  double step(Estimate& e, double rss, int* unobservable_rotation = nullptr, int* unobservable_bias = nullptr) const {
-    Eigen::VectorXd r;
+  // The linearized problem at e in scaled coordinates: the Jacobian times diag(d), its normal
+  // matrix's eigendecomposition, and the threshold below which a direction is blind.
+  struct Linearized {
+    Eigen::VectorXd r, d, gradient;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen;
+    double threshold = 0.0;
+  };
+  Linearized linearize(const Estimate& e) const {
+    Linearized l;
     Eigen::MatrixXd j;
-    residual(e, &r, &j);
+    residual(e, &l.r, &j);
     const int p = parameters(), per_link = kPerLink * n_;
-    Eigen::VectorXd d = Eigen::VectorXd::Ones(p);
-    for (int k = 0; k < n_; ++k) d[kPerLink * k] = 1.0 / length_scale_;
-    d.segment(per_link, n_).setConstant(settings_.offsets ? kStandardGravity : 0.0);
-    for (int k = per_link + n_; k < p; ++k) {
-      const double norm = j.col(k).norm();
-      d[k] = norm > 0.0 ? 1.0 / norm : 0.0;
+    l.d = Eigen::VectorXd::Ones(p);
+    for (int k = 0; k < n_; ++k) l.d[kPerLink * k] = 1.0 / length_scale_;
+    l.d.segment(per_link, n_).setConstant(settings_.offsets ? kStandardGravity : 0.0);
+    // The sensor's parameters in the same kg m as the masses: a turn of 1 rad, or a bias of g,
+    // moves the torques about as much as the arm's whole first moment does.
+    l.d.segment(per_link + n_, 3).setConstant(mounting_.estimate_rotation ? 1.0 / moment_scale_ : 0.0);
+    l.d.tail(3).setConstant(mounting_.estimate_bias ? kStandardGravity / moment_scale_ : 0.0);
+    const Eigen::MatrixXd js = j * l.d.asDiagonal();
+    l.eigen.compute(js.transpose() * js);
+    l.threshold = std::max(l.eigen.eigenvalues().maxCoeff() * settings_.rank_tolerance * settings_.rank_tolerance,
+                           std::numeric_limits<double>::min());
+    l.gradient = js.transpose() * l.r;
+    return l;
+  }
+
+  // e moved by `delta` (unscaled: parameters, rotation vector, bias), times `fraction`.
+  Estimate moved(const Estimate& e, const Eigen::VectorXd& delta, double fraction) const {
+    const int per_link = kPerLink * n_;
+    Estimate out = e;
+    out.theta.head(per_link + n_) += fraction * delta.head(per_link + n_);
+    const Eigen::Vector3d turn = fraction * delta.segment(per_link + n_, 3);
+    if (turn.norm() > 0.0) out.rotation = e.rotation * Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix();
+    out.bias += fraction * delta.tail(3);
+    return out;
+  }
+
+  // One damped Gauss-Newton step (minimum-norm in scaled coordinates); returns the new RSS.
+  double step(Estimate& e, double rss) const {
+    const Linearized l = linearize(e);
+    Eigen::VectorXd delta = Eigen::VectorXd::Zero(parameters());
+    for (int k = 0; k < parameters(); ++k) {
+      const double value = l.eigen.eigenvalues()[k];
+      if (value > l.threshold) delta += l.eigen.eigenvectors().col(k) * (l.eigen.eigenvectors().col(k).dot(l.gradient) / value);
     }
-    const Eigen::MatrixXd js = j * d.asDiagonal();
-    const Eigen::MatrixXd normal = js.transpose() * js;
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(normal);
-    const double threshold = std::max(eigen.eigenvalues().maxCoeff() * settings_.rank_tolerance * settings_.rank_tolerance,
-                                      std::numeric_limits<double>::min());
-    const Eigen::VectorXd gradient = js.transpose() * r;
-    Eigen::VectorXd delta = Eigen::VectorXd::Zero(p);
-    if (unobservable_rotation) *unobservable_rotation = 0;
-    if (unobservable_bias) *unobservable_bias = 0;
-    for (int k = 0; k < p; ++k) {
-      const Eigen::VectorXd u = eigen.eigenvectors().col(k);
-      if (eigen.eigenvalues()[k] > threshold) {
-        delta += u * (u.dot(gradient) / eigen.eigenvalues()[k]);
-        continue;
-      }
-      if (unobservable_rotation && mounting_.estimate_rotation && u.segment(per_link + n_, 3).squaredNorm() > 0.5) ++*unobservable_rotation;
-      if (unobservable_bias && mounting_.estimate_bias && u.segment(per_link + n_ + 3, 3).squaredNorm() > 0.5) ++*unobservable_bias;
-    }
-    delta = d.cwiseProduct(delta);
+    delta = l.d.cwiseProduct(delta);
     for (double fraction = 1.0; fraction > 1e-3; fraction *= 0.5) {
-      Estimate trial = e;
-      trial.theta.head(per_link + n_) += fraction * delta.head(per_link + n_);
-      const Eigen::Vector3d turn = fraction * delta.segment(per_link + n_, 3);
-      if (turn.norm() > 0.0) trial.rotation = e.rotation * Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix();
-      trial.bias += fraction * delta.tail(3);
+      const Estimate trial = moved(e, delta, fraction);
       const double trial_rss = residual(trial, nullptr, nullptr);
       if (trial_rss <= rss) {
         e = trial;
@@ -141,6 +158,41 @@ class Problem {
       }
     }
     return rss;  // no descent: converged as far as doubles go
+  }
+
+  // Where the holds are blind, e moved toward `toward`'s sensor (the initial rotation, no bias):
+  // the fit does not change, and what the data cannot tell stays as the user gave it. (The
+  // masses' blind directions go back to nominal in MassIdentifier afterwards.)
+  // Counts the blind rotation axes and bias components.
+  Estimate pulled(const Estimate& e, const Estimate& toward, int& blind_rotation, int& blind_bias) const {
+    const Linearized l = linearize(e);
+    const int p = parameters(), per_link = kPerLink * n_;
+    Eigen::MatrixXd blind(p, 0);
+    for (int k = 0; k < p; ++k)
+      if (l.eigen.eigenvalues()[k] <= l.threshold) {
+        blind.conservativeResize(p, blind.cols() + 1);
+        blind.col(blind.cols() - 1) = l.eigen.eigenvectors().col(k);
+      }
+    const auto count = [&](int row, bool estimated) {
+      if (!estimated || blind.cols() == 0) return 0;
+      const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(blind.middleRows(row, 3)).singularValues();
+      return static_cast<int>((s.array() > 0.5).count());
+    };
+    blind_rotation = count(per_link + n_, mounting_.estimate_rotation);
+    blind_bias = count(per_link + n_ + 3, mounting_.estimate_bias);
+    // The sensor's share of the way to `toward`, reached along blind directions only (the
+    // masses move as those directions need).
+    Eigen::VectorXd want(6);
+    const Eigen::AngleAxisd turn(e.rotation.transpose() * toward.rotation);
+    want.head(3) = turn.angle() * turn.axis();
+    want.tail(3) = toward.bias - e.bias;
+    Eigen::VectorXd scaled = Eigen::VectorXd::Zero(6);
+    for (int k = 0; k < 6; ++k)
+      if (l.d[per_link + n_ + k] > 0.0) scaled[k] = want[k] / l.d[per_link + n_ + k];
+    const Eigen::MatrixXd sensor_rows = blind.bottomRows(6);
+    const Eigen::VectorXd z = sensor_rows.completeOrthogonalDecomposition().solve(scaled);
+    const Eigen::VectorXd step = l.d.cwiseProduct(blind * z);
+    return moved(e, step, 1.0);
   }
 
   double torqueEnergy() const {
@@ -159,7 +211,7 @@ class Problem {
   int n_;
   Settings settings_;
   MountingSettings mounting_;
-  double length_scale_ = 1.0;
+  double length_scale_ = 1.0, moment_scale_ = 1.0;  // m; kg m
   Eigen::VectorXd nominal_;
   std::vector<PreparedHold> holds_;
 };
@@ -182,8 +234,13 @@ std::vector<Eigen::Matrix3d> quarterTurns() {
 MountingResult estimateMounting(Chain<double, Dynamic>& chain, const std::vector<Hold>& holds, const Settings& settings,
                                 const MountingSettings& mounting) {
   if (holds.empty()) throw std::invalid_argument("no holds to estimate the mounting from");
-  const Problem problem(chain, holds, settings, mounting);
-  const double rows = static_cast<double>(holds.size()) * chain.size();
+  std::vector<Hold> subset;
+  const std::size_t most = static_cast<std::size_t>(std::max(mounting.max_holds, 1));
+  if (holds.size() > most)
+    for (std::size_t k = 0; k < most; ++k) subset.push_back(holds[k * holds.size() / most]);
+  const std::vector<Hold>& used = subset.empty() ? holds : subset;
+  const Problem problem(chain, used, settings, mounting);
+  const double rows = static_cast<double>(used.size()) * chain.size();
   std::vector<Eigen::Matrix3d> starts{mounting.initial_rotation};
   if (mounting.estimate_rotation)
     for (const Eigen::Matrix3d& turn : quarterTurns())
@@ -211,13 +268,30 @@ MountingResult estimateMounting(Chain<double, Dynamic>& chain, const std::vector
   Estimate best = chosen->first;
   double best_rss = chosen->second;
   MountingResult result;
-  for (; result.iterations < mounting.max_iterations; ++result.iterations) {
-    const double before = best_rss;
-    best_rss = problem.step(best, best_rss, &result.unobservable_rotation, &result.unobservable_bias);
-    if (before - best_rss <= 1e-15 * before + 1e-300) {
-      result.converged = true;
-      break;
+  result.holds_used = static_cast<int>(used.size());
+  const auto converge = [&]() {
+    for (; result.iterations < mounting.max_iterations; ++result.iterations) {
+      const double before = best_rss;
+      best_rss = problem.step(best, best_rss);
+      if (before - best_rss <= 1e-15 * before + 1e-300) return true;
     }
+    return false;
+  };
+  result.converged = converge();
+  // What the holds cannot see goes back to where the user put it (a few rounds: the blind
+  // directions turn with the estimate), each round converged again.
+  const Estimate start{problem.nominal(), mounting.initial_rotation, Eigen::Vector3d::Zero()};
+  for (int round = 0; round < 10; ++round) {
+    const Estimate pulled = problem.pulled(best, start, result.unobservable_rotation, result.unobservable_bias);
+    const double pulled_rss = problem.residual(pulled, nullptr, nullptr);
+    if (!(pulled_rss <= best_rss * (1.0 + 1e-6) + 1e-12 * problem.torqueEnergy())) {
+      break;  // not blind after all
+    }
+    const double moved = Eigen::AngleAxisd(best.rotation.transpose() * pulled.rotation).angle() + (best.bias - pulled.bias).norm();
+    best = pulled;
+    best_rss = pulled_rss;
+    result.converged = converge();
+    if (moved < 1e-12) break;
   }
   result.rotation = best.rotation;
   result.bias = best.bias;

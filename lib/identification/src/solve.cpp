@@ -113,9 +113,10 @@ Result solve(const NormalEquations& level, const NormalEquations& tilted, const 
   const double largest = all_values.size() > 0 ? std::max(all_values.maxCoeff(), 0.0) : 0.0;
   const double threshold = std::max(largest * settings.rank_tolerance * settings.rank_tolerance, std::numeric_limits<double>::min());
 
-  // Masses stay physical in two steps. A link whose mass comes out negative is first moved, with
-  // the data's blind directions only (no change in fit), to no mass and no first moment; where the
-  // data themselves ask for a negative mass, the link is pinned there and the rest refitted.
+  // Masses stay physical in two steps. A link whose mass comes out negative (or zero with a first
+  // moment) is first moved, along the data's blind directions only (no change in fit), to no mass
+  // and no first moment; where the data themselves ask for it, the link is pinned there and the
+  // rest refitted.
   std::vector<bool> free = enabled;
   Eigen::VectorXd start = problem.nominal;
   Result result;
@@ -123,11 +124,15 @@ Result solve(const NormalEquations& level, const NormalEquations& tilted, const 
   Eigen::VectorXd theta;
   double nominal_mass = 0.0;
   for (int j = 0; j < n; ++j) nominal_mass += std::abs(problem.nominal[kPerLink * j]);
-  const double negligible = 1e-12 * std::max(nominal_mass, 1.0);
-  const auto negativeLinks = [&](const Eigen::VectorXd& t) {
+  const double negligible = 1e-12 * std::max(nominal_mass, 1.0), negligible_moment = negligible * problem.length_scale;
+  // Not a body: a negative mass, or (next to) no mass with a first moment (a URDF cannot say it).
+  const auto unphysicalLinks = [&](const Eigen::VectorXd& t) {
     std::vector<int> out;
-    for (int j = 0; j < n; ++j)
-      if (free[static_cast<std::size_t>(kPerLink * j)] && t[kPerLink * j] < -negligible) out.push_back(j);
+    for (int j = 0; j < n; ++j) {
+      if (!free[static_cast<std::size_t>(kPerLink * j)]) continue;
+      const double mass = t[kPerLink * j];
+      if (!(mass >= -negligible) || (mass <= negligible && !(t.segment<3>(kPerLink * j + 1).norm() <= negligible_moment))) out.push_back(j);
+    }
     return out;
   };
   for (int round = 0; round <= n; ++round) {
@@ -140,50 +145,64 @@ Result solve(const NormalEquations& level, const NormalEquations& tilted, const 
     const Eigen::VectorXd delta = spectrum.vectors * coords.cwiseQuotient(spectrum.values);
     theta = start + d.cwiseProduct(delta);
 
-    // Along the blind directions of free parameters only.
+    // Along the blind directions of free parameters only: each unphysical link to no mass and no
+    // first moment, adding links as the move makes others unphysical.
     Eigen::MatrixXd blind = d.asDiagonal() * spectrum.null_vectors;
     for (int k = 0; k < p; ++k)
       if (!free[static_cast<std::size_t>(k)]) blind.row(k).setZero();
     std::vector<int> zeroed;
     Eigen::VectorXd moved = theta;
-    for (std::vector<int> negative = negativeLinks(theta); !negative.empty(); negative = negativeLinks(moved)) {
-      for (int j : negative) zeroed.push_back(j);
+    bool fits = true;
+    for (int pass = 0; pass < n; ++pass) {
+      bool added = false;
+      for (int j : unphysicalLinks(moved))
+        if (std::find(zeroed.begin(), zeroed.end(), j) == zeroed.end()) {
+          zeroed.push_back(j);
+          added = true;
+        }
+      if (!added) break;
       Eigen::MatrixXd select = Eigen::MatrixXd::Zero(kPerLink * static_cast<Eigen::Index>(zeroed.size()), p);
       for (std::size_t z = 0; z < zeroed.size(); ++z)
         for (int k = 0; k < kPerLink; ++k) select(kPerLink * static_cast<Eigen::Index>(z) + k, kPerLink * zeroed[z] + k) = 1.0;
       const Eigen::MatrixXd reach = select * blind;
       const Eigen::VectorXd shift = reach.completeOrthogonalDecomposition().solve(-(select * theta));
       moved = theta + blind * shift;
-      if ((select * moved).norm() > 1e-9 * (1.0 + (select * theta).norm())) break;  // the data ask for it
+      const double missed = (select * moved).norm(), wanted = (select * theta).norm();
+      if (!std::isfinite(missed) || !(missed <= 1e-9 * (1.0 + wanted))) {  // the data ask for it
+        fits = false;
+        break;
+      }
     }
-    bool physical = true;
-    for (int j : zeroed) physical = physical && std::abs(moved[kPerLink * j]) <= 1e-9 * (1.0 + nominal_mass);
-    if (physical) {
+    if (fits) {
       for (int j : zeroed) {
         PhysicalFix fix;
         fix.link = j;
         fix.unconstrained_mass = theta[kPerLink * j];
         fix.changes_fit = false;
         fix.reason = "link '" + problem.link_names[static_cast<std::size_t>(j)] +
-                     "': the smallest change from nominal gave it a negative mass; moved to 0 kg with no first moment "
-                     "along combinations the holds cannot see (the fit is unchanged)";
+                     "': the smallest change from nominal gave it " +
+                     (theta[kPerLink * j] < 0 ? "a negative mass" : "a first moment without mass") +
+                     "; moved to 0 kg with no first moment along combinations the holds cannot see (the fit is unchanged)";
         result.fixes.push_back(fix);
         moved.segment(kPerLink * j, kPerLink).setZero();
       }
       theta = moved;
       break;
     }
-    int worst = -1;
-    for (int j : negativeLinks(theta))
-      if (worst < 0 || theta[kPerLink * j] < theta[kPerLink * worst]) worst = j;
+    std::vector<int> candidates = unphysicalLinks(theta);
+    if (candidates.empty()) candidates = zeroed;
+    int worst = candidates.front();
+    for (int j : candidates)
+      if (theta[kPerLink * j] < theta[kPerLink * worst]) worst = j;
     PhysicalFix fix;
     fix.link = worst;
     fix.unconstrained_mass = theta[kPerLink * worst];
-    char text[240];
+    char text[260];
     std::snprintf(text, sizeof text,
-                  "link '%s': the holds themselves give it a mass of %.4g kg, which no body has; held at 0 kg with no "
-                  "first moment and the rest refitted (the torques ask for less mass there than the model carries)",
-                  problem.link_names[static_cast<std::size_t>(worst)].c_str(), fix.unconstrained_mass);
+                  "link '%s': the holds themselves give it a mass of %.4g kg%s, which no body has; held at 0 kg with no "
+                  "first moment and the rest refitted",
+                  problem.link_names[static_cast<std::size_t>(worst)].c_str(), fix.unconstrained_mass,
+                  fix.unconstrained_mass >= 0 ? " with a first moment" : "");
     fix.reason = text;
     result.fixes.push_back(fix);
     for (int k = 0; k < kPerLink; ++k) {
@@ -228,6 +247,7 @@ Result solve(const NormalEquations& level, const NormalEquations& tilted, const 
     c.text = describe(u, names, enabled);
     return c;
   };
+  for (Eigen::Index k = 0; k < spectrum.vectors.cols(); ++k) result.identified.push_back(combination(spectrum.vectors.col(k)));
   for (Eigen::Index k = 0; k < spectrum.null_vectors.cols(); ++k) {
     const Eigen::VectorXd u = spectrum.null_vectors.col(k);
     double weight = 0.0;  // directions of disabled or pinned parameters are not news

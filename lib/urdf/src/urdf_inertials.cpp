@@ -5,12 +5,55 @@
 
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "gravcomp/urdf.hpp"
 
 namespace gravcomp {
 namespace {
+
+// An attribute value as an XML parser gives it: the five named entities and character references
+// decoded (UTF-8), anything else left as written.
+std::string decodeEntities(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const std::size_t semicolon = text[i] == '&' ? text.find(';', i) : std::string::npos;
+    if (semicolon == std::string::npos || semicolon - i > 12) {
+      out += text[i];
+      continue;
+    }
+    const std::string name = text.substr(i + 1, semicolon - i - 1);
+    static const std::pair<const char*, char> named[] = {{"amp", '&'}, {"lt", '<'}, {"gt", '>'}, {"quot", '"'}, {"apos", '\''}};
+    bool done = false;
+    for (const auto& [entity, c] : named)
+      if (name == entity) {
+        out += c;
+        done = true;
+      }
+    if (!done && name.size() > 1 && name[0] == '#') {
+      const bool hex = name[1] == 'x' || name[1] == 'X';
+      char* end = nullptr;
+      const unsigned long code = std::strtoul(name.c_str() + (hex ? 2 : 1), &end, hex ? 16 : 10);
+      if (end && *end == 0 && code > 0 && code < 0x110000) {
+        if (code < 0x80) out += static_cast<char>(code);
+        else if (code < 0x800) out += {static_cast<char>(0xC0 | (code >> 6)), static_cast<char>(0x80 | (code & 0x3F))};
+        else if (code < 0x10000)
+          out += {static_cast<char>(0xE0 | (code >> 12)), static_cast<char>(0x80 | ((code >> 6) & 0x3F)), static_cast<char>(0x80 | (code & 0x3F))};
+        else
+          out += {static_cast<char>(0xF0 | (code >> 18)), static_cast<char>(0x80 | ((code >> 12) & 0x3F)),
+                  static_cast<char>(0x80 | ((code >> 6) & 0x3F)), static_cast<char>(0x80 | (code & 0x3F))};
+        done = true;
+      }
+    }
+    if (!done) {
+      out += text[i];
+      continue;
+    }
+    i = semicolon;
+  }
+  return out;
+}
 
 struct Span {
   std::size_t begin = std::string::npos, end = std::string::npos;  // [begin, end)
@@ -59,7 +102,7 @@ class Scanner {
       if (j >= text.size() || (text[j] != '"' && text[j] != '\'')) continue;
       const std::size_t close = text.find(text[j], j + 1);
       if (close == std::string::npos) fail("an unclosed attribute value");
-      return text.substr(j + 1, close - j - 1);
+      return decodeEntities(text.substr(j + 1, close - j - 1));
     }
     return {};
   }

@@ -57,14 +57,20 @@ class MassIdentifier {
     }
   }
 
+  /// The largest torque and regressor entry a hold may have: their squares summed over many holds
+  /// must not overflow.
+  static constexpr double kLargestValue = 1e100;
+
   /// Adds one hold: joint positions, the apparent gravity in B (m/s^2) and the torques that held
-  /// the pose (the compensation's sign convention). SizeMismatch or NonFiniteInput: not added.
+  /// the pose (the compensation's sign convention). SizeMismatch, NonFiniteInput, or BadValue (a
+  /// torque or a regressor entry beyond kLargestValue): not added.
   Status addHold(const ConstJointRef& q, const Vector3<double>& gravity_base, const ConstJointRef& tau) noexcept {
     const int n = chain_.size();
     if (q.size() != n || tau.size() != n) return Status::SizeMismatch;
     if (!tau.allFinite()) return Status::NonFiniteInput;
     const Status status = gravityRegressor(chain_, ws_, q, gravity_base, regressor_);
     if (status != Status::Ok) return status;
+    if (!(tau.cwiseAbs().maxCoeff() <= kLargestValue) || !(regressor_.cwiseAbs().maxCoeff() <= kLargestValue)) return Status::BadValue;
     // The folded bodies are known: their load comes off the measured torque.
     for (int j = 0; j < n; ++j) {
       folded_[kParametersPerLink * j] = chain_.mass(j) - nominal_[kParametersPerLink * j];

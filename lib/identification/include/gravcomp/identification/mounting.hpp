@@ -26,15 +26,20 @@ struct MountingSettings {
   bool estimate_bias = false;
   Eigen::Matrix3d initial_rotation = Eigen::Matrix3d::Identity();  ///< R_BS to start from (and prefer)
   int max_iterations = 100;
+  /// Beyond this many holds an evenly spaced subset estimates the mounting (each hold kept costs
+  /// three n x 4n regressors); MassIdentifier then takes them all.
+  int max_holds = 2000;
 };
 
 struct MountingResult {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< R_BS: sensor axes in B
   Eigen::Vector3d bias = Eigen::Vector3d::Zero();          ///< m/s^2, sensor frame: reading = true + bias
   int iterations = 0;
+  int holds_used = 0;
   bool converged = false;
   double residual_rms = 0.0;   ///< N m or N, the joint fit with these sensor parameters
-  /// Rotation axes and bias components the holds could not fix (left at their start), 0..3 each.
+  /// Rotation axes and bias components the holds could not fix, 0..3 each: left as given (the
+  /// initial rotation, no bias).
   int unobservable_rotation = 0, unobservable_bias = 0;
 };
 

@@ -62,6 +62,7 @@ struct Result {
   double residual_rms_nominal = 0.0;  ///< N m or N over all joint rows, nominal model
   double residual_rms = 0.0;          ///< the same, identified model
   double sigma_residual = 0.0;        ///< the residual's standard deviation (N m or N); NaN without dof
+  std::vector<Combination> identified;      ///< every identified direction, best determined first
   std::vector<Combination> tilt_only;       ///< identified only thanks to the tilted holds
   std::vector<Combination> kept_nominal;    ///< not identified: held at nominal
   std::vector<PhysicalFix> fixes;
