@@ -54,7 +54,8 @@ ax[0].bar([i for i in x], d["rms_after"], w, label="identified")
 if d["held_out_rms"]:
     ax[0].bar([i + w for i in x], d["held_out_rms"], w, label="identified, held-out holds")
 ax[0].set_xticks(list(x)); ax[0].set_xticklabels(j, rotation=20)
-ax[0].set_ylabel("residual RMS (N m or N)"); ax[0].set_yscale("symlog", linthresh=1e-6); ax[0].legend()
+ax[0].set_ylabel("residual RMS (N m or N)"); ax[0].set_yscale("symlog", linthresh=1e-6)
+ax[0].set_ylim(0, 3 * max([1e-6] + d["rms_before"] + d["rms_after"] + d["held_out_rms"])); ax[0].legend()
 ax[0].set_title("hold torque residuals per joint")
 p = d["parameters"]; xs = range(len(p))
 ax[1].errorbar(list(xs), [q["value"] - q["nominal"] for q in p],

@@ -80,6 +80,10 @@ HoldOptions parseHoldOptions(const std::vector<std::string>& args, std::string& 
     else if (a == "--min-duration") o.min_duration = positiveNumber("min-duration", value);
     else if (a == "--settle") o.settle = positiveNumber("settle", value);
     else if (a == "--trim-end") o.trim_end = positiveNumber("trim-end", value);
+    else if (a == "--torque") {
+      if (value != "state" && value != "command") throw std::invalid_argument("holds: --torque takes state or command, got '" + escaped(value) + "'");
+      o.command_torque = value == "command";
+    }
     else if (a == "--joint-names") {
       std::size_t start = 0;
       while (start <= value.size()) {
@@ -111,8 +115,10 @@ int extractHolds(const std::string& log_path, const HoldOptions& options, std::F
   double gyro_rate = 0.0;
   std::int64_t last_gyro_utime = 0;
   Stretch stretch;
-  // Accelerometer readings wait here until the stretch they fall in is known.
+  // Accelerometer readings (and commands, by the stamp of the state they answer) wait here until
+  // the stretch they fall in is known.
   std::vector<std::pair<std::int64_t, Eigen::Vector3d>> readings;
+  std::vector<std::pair<std::int64_t, Eigen::VectorXd>> commands;
 
   const auto close = [&]() {
     if (!stretch.open) return;
@@ -143,6 +149,20 @@ int extractHolds(const std::string& log_path, const HoldOptions& options, std::F
     }
     q /= samples;
     tau /= samples;
+    if (options.command_torque) {  // the commands that answered the states of the stretch instead
+      Eigen::VectorXd sum = Eigen::VectorXd::Zero(joints);
+      int answered = 0;
+      for (const auto& [state_utime, command] : commands)
+        if (state_utime >= from && state_utime <= to && command.size() == joints) {
+          sum += command;
+          ++answered;
+        }
+      if (answered == 0) {
+        std::fprintf(err, "gravcomp-log: a still stretch at %.3f s has no command on %s; left out\n", from * 1e-6, ch::GRAVCOMP_COMMAND);
+        return;
+      }
+      tau = sum / answered;
+    }
     f /= count;
     std::string row;
     char number[40];
@@ -178,6 +198,12 @@ int extractHolds(const std::string& log_path, const HoldOptions& options, std::F
       have_gyro = true;
       gyro_rate = w.norm();
       last_gyro_utime = m.utime;
+    } else if (channel == ch::GRAVCOMP_COMMAND && options.command_torque) {
+      gravcomp_lcm::lcmt_torque_command m;
+      if (!decodeExactly(m, ev.e->data, ev.e->datalen).empty() || m.num_joints < 1 || m.num_joints > MAX_JOINTS) { ++malformed; continue; }
+      const Eigen::Map<const Eigen::VectorXd> torque(m.torque, m.num_joints);
+      if (!torque.allFinite()) { ++malformed; continue; }
+      commands.emplace_back(m.state_utime, torque);
     } else if (channel == ch::GRAVCOMP_ACCEL) {
       gravcomp_lcm::lcmt_accelerometer m;
       if (!decodeExactly(m, ev.e->data, ev.e->datalen).empty()) { ++malformed; continue; }
@@ -213,6 +239,12 @@ int extractHolds(const std::string& log_path, const HoldOptions& options, std::F
         for (const auto& r : readings)
           if (r.first >= stretch.first_utime - 1000000) recent.push_back(r);
         readings.swap(recent);
+      }
+      if (commands.size() > 65536 && commands.front().first < stretch.first_utime - 1000000) {
+        std::vector<std::pair<std::int64_t, Eigen::VectorXd>> recent;
+        for (const auto& c : commands)
+          if (c.first >= stretch.first_utime - 1000000) recent.push_back(c);
+        commands.swap(recent);
       }
     }
   }

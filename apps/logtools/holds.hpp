@@ -14,6 +14,9 @@ struct HoldOptions {
   double settle = 0.5;          ///< s dropped at the start of every stretch: the arm settling
   double trim_end = 0.1;        ///< s dropped at its end: a move starts before the joints are fast
   std::vector<std::string> joint_names;  ///< empty: from GRAVCOMP_DESCRIPTION
+  /// --torque command: the controller's commands (GRAVCOMP_COMMAND) answering the stretch's states,
+  /// instead of the joint state's torque (what the actuators applied, the default).
+  bool command_torque = false;
 };
 
 /// Parses "holds LOGFILE [options]"; throws std::invalid_argument with a one-line message.

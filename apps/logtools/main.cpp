@@ -5,7 +5,7 @@
 //   gravcomp-log csv LOGFILE OUTDIR   OUTDIR/<CHANNEL>.csv for each known channel (header row;
 //                                     t = seconds since the log's first event)
 //   gravcomp-log holds LOGFILE [--max-velocity V] [--max-rate W] [--min-duration S] [--settle S]
-//                     [--trim-end S] [--joint-names a,b,...]   the static holds, as gravcomp-identify's holds file, on stdout
+//                     [--trim-end S] [--joint-names a,b,...] [--torque state|command]   the static holds, as gravcomp-identify's holds file, on stdout
 //
 // Exit status: 0 fine, 1 malformed events (csv: skipped ones; the files are still written),
 // 2 bad arguments or an unreadable file.
@@ -332,14 +332,15 @@ int usage(std::FILE* out, int status) {
                "usage: gravcomp-log check LOGFILE\n"
                "       gravcomp-log csv LOGFILE OUTDIR\n"
                "       gravcomp-log holds LOGFILE [--max-velocity V] [--max-rate W] [--min-duration S] [--settle S]\n"
-               "                         [--trim-end S] [--joint-names a,b,...] > holds.csv\n"
+               "                         [--trim-end S] [--joint-names a,b,...] [--torque state|command] > holds.csv\n"
                "check: decode every event of an LCM log with its channel's gravcomp_lcm type; exit 1 if\n"
                "       any is malformed. csv: one OUTDIR/<CHANNEL>.csv per known channel.\n"
                "holds: the static holds (every joint slower than --max-velocity, default 0.01 rad/s or m/s, and\n"
                "       the gyro, when logged, below --max-rate, default 0.005 rad/s; of each still stretch the first\n"
                "       --settle, default 0.5 s, and the last --trim-end, default 0.1 s, dropped, and at least\n"
                "       --min-duration, default 0.5 s, left): mean joint positions, actuator torques (the joint\n"
-               "       state's torque) and accelerometer reading of each, as gravcomp-identify reads them.\n");
+               "       state's torque, or with --torque command the commands that answered those states) and\n"
+               "       accelerometer reading of each, as gravcomp-identify reads them.\n");
   return status;
 }
 

@@ -435,6 +435,13 @@ std::vector<Event> holdsLog(bool with_description) {
       if (t >= 2.95 && t < 3) m.torque[i] = 9.0;   // a move starting
     }
     events.emplace_back(ch::GRAVCOMP_JOINT_STATE, bytesOf(m));
+    lcmt_torque_command c{};  // what a controller asked for: ten times the applied torque
+    c.utime = m.utime + 100;
+    c.state_utime = m.utime;
+    c.run_id = m.run_id;
+    c.num_joints = 3;
+    for (int i = 0; i < 3; ++i) c.torque[i] = 10.0 * m.torque[i];
+    events.emplace_back(ch::GRAVCOMP_COMMAND, bytesOf(c));
     if (k % 10 == 0) {
       lcmt_accelerometer a{};
       a.utime = m.utime;
@@ -491,6 +498,13 @@ TEST(LcmLog, HoldsAreTheStillStretchesTrimmedAndAveraged) {
     EXPECT_NEAR(rows[k][9], start[k], 1e-9) << k;
   }
   EXPECT_NEAR(rows[0][10], 2.899, 1e-9);
+  // The commands instead of the applied torques.
+  const RunResult commanded = run({GRAVCOMP_LOG_EXE, "holds", file, "--torque", "command"});
+  ASSERT_EQ(commanded.status, 0);
+  const auto command_rows = csvRows(commanded.out, header);
+  ASSERT_EQ(command_rows.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(command_rows[0][static_cast<std::size_t>(3 + i)], 10.0 * tau[0][i], 1e-9);
+  EXPECT_EQ(run({GRAVCOMP_LOG_EXE, "holds", file, "--torque", "wished"}).status, 2);
   // Stricter options: a longer settling leaves the short stretches out.
   const RunResult strict = run({GRAVCOMP_LOG_EXE, "holds", file, "--settle", "1.0", "--min-duration", "0.5"});
   EXPECT_EQ(csvRows(strict.out, header).size(), 1u) << strict.out;
