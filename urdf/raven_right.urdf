@@ -38,7 +38,8 @@
   </joint>
   <link name="link2">
     <inertial>
-      <origin xyz="0.002 -0.183 0.231" rpy="0 0 0"/>
+      <!-- Table 2.3 prints x = +0.002; -0.002 mirrors the left arm's (and is the RAVEN software's) -->
+      <origin xyz="-0.002 -0.183 0.231" rpy="0 0 0"/>
       <mass value="0.75"/>
       <inertia ixx="0.004" ixy="0" ixz="0" iyy="0.003" iyz="0" izz="0.002"/>
     </inertial>

@@ -98,6 +98,7 @@ void visit(const gravcomp_lcm::lcmt_plant_truth& m, V& v) {
   v.vec("base_angular_velocity", m.base_angular_velocity, 3, XYZ);
   v.count("num_joints", m.num_joints);
   v.joints("hold_torque", m.hold_torque, m.num_joints);
+  v.joints("external_torque", m.external_torque, m.num_joints);  // last: the columns before it keep their places
 }
 
 template <class V>

@@ -160,6 +160,7 @@ void publishTruth(lcm::LCM& lcm, const simbody::SimbodyPlant& robot, simbody::Si
   message.num_joints = robot.jointCount();
   const Eigen::VectorXd hold = truth.holdTorque(robot.time(), robot.positions());
   for (int i = 0; i < robot.jointCount(); ++i) message.hold_torque[i] = hold[i];
+  for (int i = 0; i < robot.jointCount(); ++i) message.external_torque[i] = robot.externalTorque()[i];
   send(lcm, channels::GRAVCOMP_TRUTH, message);
 }
 
@@ -293,6 +294,9 @@ int run(int argc, char** argv) {
   std::printf("gravcomp-plant: %s, %d joints, %s, motion '%s', lcm %s, without a command: %s\n", o.urdf.c_str(), n,
               o.lockstep ? "lockstep" : "real time", o.motion.description.c_str(), o.lcm_url.c_str(),
               o.brake_on_timeout ? "brake" : "zero torque");
+  for (const plant::Push& p : o.pushes)
+    std::printf("gravcomp-plant: push on joint %d (%s): %g N m or N from %g s for %g s\n", p.joint + 1,
+                robot.jointNames()[static_cast<std::size_t>(p.joint)].c_str(), p.value, p.start, p.duration);
   std::fflush(stdout);
   if (const std::string rt = cli::enableRealtime(o.rt); !rt.empty()) std::printf("gravcomp-plant: --rt: %s\n", rt.c_str());
   std::fflush(stdout);
@@ -303,6 +307,7 @@ int run(int argc, char** argv) {
   while (!g_stop && (o.duration <= 0 || robot.time() < o.duration - 0.5 * dt)) {
     tick_times.mark(Clock::now());
     const auto utime = static_cast<std::int64_t>(std::llround(robot.time() * 1e6));
+    if (!o.pushes.empty()) robot.setExternalTorque(plant::pushTorque(o.pushes, n, robot.time()));
     if (counts.ticks % description_every == 0) {
       description.utime = utime;
       send(*lcm, channels::GRAVCOMP_DESCRIPTION, description);

@@ -23,6 +23,9 @@ const char* kUsage =
     "       [--rotor-inertia v,...] (RAVEN default 1.3e-5 kg m^2 per motor through its transmission)\n"
     "       [--no-rotors] [--viscous v,...] [--coulomb v,...] [--q0 q,...]\n"
     "       [--max-torque v,...] (commands are clipped to it; default the URDF's effort limits)\n"
+    "       [--push T,JOINT,VALUE,DURATION] (repeatable) an external force on a joint (number from 1 or name;\n"
+    "                                  N m or N) from T s for DURATION s, on top of the actuators; in the truth\n"
+    "                                  channel, never in the joint state's torque\n"
     "       [--accuracy A] [--wait-limit S] (lockstep, default 10; 0 = forever)\n"
     "       [--command-timeout S] (simulated time a command stays valid, default 0.02)\n"
     "       [--on-timeout brake|zero] (without a valid command: lock the joints, as a real arm's brakes, until\n"
@@ -53,7 +56,45 @@ std::vector<std::string> splitSpecs(const std::string& text) {
   }
   return specs;
 }
+// "T,JOINT,VALUE,DURATION", JOINT by number from 1 or by name.
+Push parsePush(const std::string& text, const std::vector<std::string>& joints) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    parts.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  if (parts.size() != 4) throw UsageError("--push takes T,JOINT,VALUE,DURATION (s, joint number from 1 or name, N m or N, s), got '" + printable(text) + "'");
+  Push push;
+  push.start = parseNumbers("push", parts[0], 1)[0];
+  push.value = parseNumbers("push", parts[2], 1)[0];
+  push.duration = parseNumbers("push", parts[3], 1)[0];
+  if (push.start < 0 || !(push.duration > 0)) throw UsageError("--push: T must not be negative and DURATION must be positive, got '" + printable(text) + "'");
+  push.joint = -1;
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    if (joints[j] == parts[1]) push.joint = static_cast<int>(j);
+  if (push.joint < 0) {
+    const std::string& w = parts[1];
+    const bool digits = !w.empty() && w.size() < 4 && w.find_first_not_of("0123456789") == std::string::npos;
+    const int number = digits ? std::stoi(w) : 0;
+    if (number < 1 || number > static_cast<int>(joints.size())) {
+      std::string names;
+      for (const std::string& j : joints) names += (names.empty() ? "" : ", ") + printable(j);
+      throw UsageError("--push: no joint '" + printable(w) + "' (a number from 1 to " + std::to_string(joints.size()) + ", or one of " + names + ")");
+    }
+    push.joint = number - 1;
+  }
+  return push;
+}
 }  // namespace
+
+Eigen::VectorXd pushTorque(const std::vector<Push>& pushes, int joints, double t) {
+  Eigen::VectorXd torque = Eigen::VectorXd::Zero(joints);
+  for (const Push& p : pushes)
+    if (t >= p.start && t < p.start + p.duration && p.joint < joints) torque[p.joint] += p.value;
+  return torque;
+}
 
 const char* plantUsage() { return kUsage; }
 
@@ -61,8 +102,8 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   const Options o = cli::parseOptions(argc, argv,
       {"urdf", "tip", "base", "strict", "folded", "lcm-url", "realtime", "lockstep", "motion", "scenario", "duration", "rate", "accel-rate",
        "accel-noise", "accel-range", "gyro-noise", "truth-rate", "sensor-pos", "sensor-rpy", "seed", "rotor-inertia",
-       "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "on-timeout", "rt", "rt-priority", "rt-cpu", "help"},
-      {"realtime", "lockstep", "no-rotors", "strict", "rt"}, {"folded"});
+       "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "on-timeout", "rt", "rt-priority", "rt-cpu", "push", "help"},
+      {"realtime", "lockstep", "no-rotors", "strict", "rt"}, {"folded", "push"});
   PlantAppOptions out;
   if (o.count("help")) {
     out.help = true;
@@ -111,6 +152,7 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   Chain<double, Dynamic> chain(spec);
   cli::applyFoldedPositions(chain, out.plant.folded);  // refuses names that are not folded joints here
   out.raven = raven::isRavenArm(chain);
+  for (const std::string& text : o.all("push")) out.pushes.push_back(parsePush(text, chain.jointNames()));
   out.zero_pose = Eigen::VectorXd::Zero(chain.size()).cwiseMax(chain.lowerLimits()).cwiseMin(chain.upperLimits());
   // Rotor inertia: RAVEN arms by default through their coupled transmission; another robot
   // through an identity transmission when --rotor-inertia is given.

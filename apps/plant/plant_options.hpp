@@ -2,6 +2,7 @@
 // gravcomp-plant's command line.
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -11,6 +12,13 @@
 #include "gravcomp/simbody/plant.hpp"
 
 namespace gravcomp::plant {
+
+/// --push T,JOINT,VALUE,DURATION: a rectangular external generalized force on one joint.
+struct Push {
+  double start = 0.0, duration = 0.0;  ///< s of simulated time
+  int joint = 0;                       ///< index, from 0
+  double value = 0.0;                  ///< N m or N, joint space
+};
 
 struct PlantAppOptions {
   bool help = false;
@@ -34,7 +42,11 @@ struct PlantAppOptions {
   unsigned seed = 1;
   simbody::SensorMount sensor;
   Eigen::VectorXd q0;         ///< empty: the RAVEN home, or zeros within the limits
+  std::vector<Push> pushes;   ///< --push, in the order given
 };
+
+/// The external torque of the pushes active at t (start <= t < start + duration), summed.
+Eigen::VectorXd pushTorque(const std::vector<Push>& pushes, int joints, double t);
 
 PlantAppOptions parsePlantOptions(int argc, char** argv);
 const char* plantUsage();

@@ -1,5 +1,6 @@
 // Hub, plant and controller as separate processes over tcpq on loopback.
 #include <cmath>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "gravcomp_lcm/lcmt_accelerometer.hpp"
 #include "gravcomp_lcm/lcmt_controller_status.hpp"
 #include "gravcomp_lcm/lcmt_joint_state.hpp"
+#include "gravcomp_lcm/lcmt_plant_truth.hpp"
 #include "gravcomp_lcm/lcmt_torque_command.hpp"
 #include "lcm_common.hpp"
 #include "lcm_test_util.hpp"
@@ -490,5 +492,69 @@ TEST(AppsEndToEnd, AKilledControllerLeavesTheArmBraked) {
   EXPECT_LT(watch.movement(killed_at + 0.1, 2.0), 1e-9) << "braked once the commands stopped";
   const std::string out = plant.readAll(1000);
   EXPECT_NE(out.find("braked without a valid command"), std::string::npos) << out;
+}
+}  // namespace
+
+namespace {
+// --push: an external torque on the shoulder for 0.3 s. The truth channel carries it; the joint
+// state's torque stays what the actuators applied (the command answering the previous state).
+TEST(AppsEndToEnd, APushShowsInTheTruthAndNeverInTheJointStateTorque) {
+  auto hub = startHub();
+  ASSERT_GT(hub.port, 0);
+  auto connection = gravcomp::apps::openLcm(hub.url());
+  gravcomp::testing::Recorder recorder;
+  for (const char* channel : {"GRAVCOMP_JOINT_STATE", "GRAVCOMP_TRUTH", "GRAVCOMP_COMMAND"})
+    connection->subscribe(channel, &gravcomp::testing::Recorder::onMessage, &recorder);
+  ASSERT_TRUE(gravcomp::testing::syncWithHub(*connection));
+  auto controller = startController(hub.url(), {"--mode", "pd+dg"});
+  Child plant({GRAVCOMP_PLANT_EXE, "--lcm-url", hub.url(), "--lockstep", "--duration", "1.2", "--truth-rate", "1000",
+               "--push", "0.5,shoulder,3.0,0.3", "--push", "0.6,2,-1.0,0.1"},
+              Child::Pipe, Child::Inherit);
+  while (plant.running()) gravcomp::testing::pumpFor(*connection, 20);
+  ASSERT_EQ(plant.wait(1000), 0);
+  const std::string out = plant.readAll(1000);
+  EXPECT_NE(out.find("push on joint 1 (shoulder): 3 N m or N from 0.5 s for 0.3 s"), std::string::npos) << out;
+  controller->signalAndWait(SIGINT, 10000);
+  std::map<std::int64_t, double> commanded;  // state stamp -> shoulder command
+  std::vector<gravcomp_lcm::lcmt_joint_state> states;
+  int truths = 0;
+  double moved = 0.0, before = 0.0;
+  for (const auto& r : recorder.got) {
+    if (r.channel == "GRAVCOMP_TRUTH") {
+      gravcomp_lcm::lcmt_plant_truth t{};
+      ASSERT_GT(t.decode(r.data.data(), 0, static_cast<int>(r.data.size())), 0);
+      const double time = t.utime * 1e-6;
+      bool near_an_edge = false;  // the tick at an edge may fall either side of it
+      for (double edge : {0.5, 0.6, 0.7, 0.8}) near_an_edge = near_an_edge || std::abs(time - edge) < 1.5e-3;
+      if (near_an_edge) continue;
+      const double shoulder = time > 0.5 && time < 0.8 ? 3.0 : 0.0;
+      const double elbow = time > 0.6 && time < 0.7 ? -1.0 : 0.0;
+      EXPECT_EQ(t.external_torque[0], shoulder) << time;
+      EXPECT_EQ(t.external_torque[1], elbow) << time;
+      EXPECT_EQ(t.external_torque[2], 0.0) << time;
+      ++truths;
+    } else if (r.channel == "GRAVCOMP_COMMAND") {
+      gravcomp_lcm::lcmt_torque_command c{};
+      ASSERT_GT(c.decode(r.data.data(), 0, static_cast<int>(r.data.size())), 0);
+      commanded[c.state_utime] = c.torque[0];
+    } else {
+      gravcomp_lcm::lcmt_joint_state st{};
+      ASSERT_GT(st.decode(r.data.data(), 0, static_cast<int>(r.data.size())), 0);
+      states.push_back(st);
+    }
+  }
+  EXPECT_GT(truths, 1000);
+  int compared = 0;
+  for (std::size_t k = 1; k < states.size(); ++k) {
+    const auto answer = commanded.find(states[k - 1].utime);
+    if (answer == commanded.end() || states[k].utime != states[k - 1].utime + 1000) continue;
+    EXPECT_EQ(states[k].torque[0], answer->second) << states[k].utime;  // the actuators' torque, no push in it
+    ++compared;
+    const double time = states[k].utime * 1e-6;
+    const double step = std::abs(states[k].position[0] - states[k - 1].position[0]);
+    (time > 0.5 && time < 0.8 ? moved : before) += time < 0.8 ? step : 0.0;
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_GT(moved, 10 * before) << "the push moved the shoulder";
 }
 }  // namespace

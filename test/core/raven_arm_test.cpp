@@ -52,7 +52,7 @@ struct HandModel {
   Eigen::Matrix3d r_0b;
 };
 
-enum class Coms { Thesis, Software };
+enum class Coms { Thesis, Software, ThesisLiteral };
 
 // Tables 2.1 / 2.2 with docs/design.md §3's joint offsets; Table 2.3 (or the software's) COMs.
 HandModel handModel(Arm arm, const Eigen::Vector3d& j, Coms coms = Coms::Thesis) {
@@ -77,7 +77,11 @@ HandModel handModel(Arm arm, const Eigen::Vector3d& j, Coms coms = Coms::Thesis)
     m.t12 = dh(la12, 0, j[1], 0);
     m.t23 = dh(la23, 0, -kPi / 2, j[2]);
     m.com[0] = Eigen::Vector3d(-0.007, -0.097, 0.138);
-    m.com[1] = Eigen::Vector3d(coms == Coms::Software ? -0.002 : 0.002, -0.183, 0.231);
+    m.com[1] = Eigen::Vector3d(coms == Coms::ThesisLiteral ? 0.002 : -0.002, -0.183, 0.231);  // printed +0.002; mirrored -0.002
+    if (coms == Coms::Software) {
+      m.com[0] = Eigen::Vector3d(-0.0065, -0.09775, 0.13771);
+      m.com[1] = Eigen::Vector3d(-0.002, -0.18274, 0.23053);
+    }
     r << 0, 0, -1, -1, 0, 0, 0, 1, 0;
   }
   m.com[2] = Eigen::Vector3d::Zero();
@@ -147,6 +151,7 @@ TEST(RavenArm, LeftGravityMatchesHandTranscription) { gridAgainstHand(Arm::Left,
 TEST(RavenArm, RightGravityMatchesHandTranscription) { gridAgainstHand(Arm::Right, raven::ComSource::Thesis, Coms::Thesis); }
 TEST(RavenArm, SoftwareComsLeft) { gridAgainstHand(Arm::Left, raven::ComSource::Software, Coms::Software); }
 TEST(RavenArm, SoftwareComsRight) { gridAgainstHand(Arm::Right, raven::ComSource::Software, Coms::Software); }
+TEST(RavenArm, ThesisLiteralComsRight) { gridAgainstHand(Arm::Right, raven::ComSource::ThesisLiteral, Coms::ThesisLiteral); }
 
 TEST(RavenArm, HomeUnderLevelGravity) {
   EXPECT_TRUE(gravcomp_test::matricesAgree(raven::home(), Eigen::Vector3d(deg(30), deg(90), 0.40), 1e-15));

@@ -176,7 +176,9 @@ TEST(IdentifyTool, MasslessTruthAndZeroTorquesWriteAPhysicalUrdf) {
     ASSERT_EQ(r.code, 0) << r.err << r.out;
     const Chain<double, Dynamic> identified(gravcomp::specFromUrdfFile(out));
     for (int j = 0; j < 3; ++j) EXPECT_GE(identified.linkMass(j), 0.0);
-    if (round == 0) EXPECT_LE(worstError(identified, truth, gravcomp_test::makeHolds(truth, random, 20, 25 * kDeg)), 1e-6);
+    if (round == 0) {
+      EXPECT_LE(worstError(identified, truth, gravcomp_test::makeHolds(truth, random, 20, 25 * kDeg)), 1e-6);
+    }
     for (Hold& h : holds) h.tau.setZero();
   }
 }

@@ -143,4 +143,19 @@ TEST(SimbodyPlant, CommandsAreClippedToTheTorqueLimit) {
   EXPECT_EQ(plant.appliedTorque()[0], 0.0) << "a NaN command applies nothing";
 }
 
+TEST(SimbodyPlant, AnExternalTorqueAddsToTheSaturatedCommandAndIsNotReportedAsApplied) {
+  gravcomp::simbody::PlantOptions options = precise();
+  options.max_torque = Eigen::VectorXd::Constant(1, 0.25);
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+  plant.reset(0.0, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1));
+  plant.setExternalTorque(Eigen::VectorXd::Constant(1, 0.15));  // beyond the limit together, not clipped
+  for (int k = 0; k < 500; ++k) plant.step(Eigen::VectorXd::Constant(1, 3.0), 1e-3);
+  EXPECT_EQ(plant.appliedTorque()[0], 0.25);
+  EXPECT_EQ(plant.externalTorque()[0], 0.15);
+  EXPECT_NEAR(plant.velocities()[0], 0.4 / kLinkInertia * 0.5, 1e-8);
+  plant.setExternalTorque(Eigen::VectorXd::Zero(1));
+  EXPECT_THROW(plant.setExternalTorque(Eigen::VectorXd::Zero(2)), gravcomp::simbody::HarnessError);
+  EXPECT_THROW(plant.setExternalTorque(Eigen::VectorXd::Constant(1, INFINITY)), gravcomp::simbody::HarnessError);
+}
+
 }  // namespace

@@ -32,11 +32,15 @@ constexpr double kVelocity[3] = {6.0, 6.9, 0.38};
 Eigen::Vector3d com(Arm arm, ComSource source, int link) {
   // The thesis's Table 2.3 is the default; the software's values differ slightly (docs/design.md §3).
   static const Eigen::Vector3d thesis_left[3] = {{0.007, 0.097, -0.138}, {-0.002, -0.183, -0.231}, {0, 0, 0}};
-  static const Eigen::Vector3d thesis_right[3] = {{-0.007, -0.097, 0.138}, {0.002, -0.183, 0.231}, {0, 0, 0}};
+  // The table prints +0.002 for the right arm's link-2 x; its mirror of the left arm's, and the
+  // software's, is -0.002 (ComSource::ThesisLiteral keeps the printed value).
+  static const Eigen::Vector3d thesis_right[3] = {{-0.007, -0.097, 0.138}, {-0.002, -0.183, 0.231}, {0, 0, 0}};
+  static const Eigen::Vector3d literal_right[3] = {{-0.007, -0.097, 0.138}, {0.002, -0.183, 0.231}, {0, 0, 0}};
   static const Eigen::Vector3d software_left[3] = {{0.0065, 0.09775, -0.13771}, {-0.002, -0.18274, -0.23053}, {0, 0, 0}};
-  static const Eigen::Vector3d software_right[3] = {{-0.007, -0.097, 0.138}, {-0.002, -0.183, 0.231}, {0, 0, 0}};
-  if (arm == Arm::Left) return source == ComSource::Thesis ? thesis_left[link] : software_left[link];
-  return source == ComSource::Thesis ? thesis_right[link] : software_right[link];
+  static const Eigen::Vector3d software_right[3] = {{-0.0065, -0.09775, 0.13771}, {-0.002, -0.18274, 0.23053}, {0, 0, 0}};
+  if (source == ComSource::Software) return arm == Arm::Left ? software_left[link] : software_right[link];
+  if (arm == Arm::Left) return thesis_left[link];
+  return source == ComSource::ThesisLiteral ? literal_right[link] : thesis_right[link];
 }
 }  // namespace
 

@@ -26,9 +26,9 @@ struct JointStops {
 
 class JointActuation : public SimTK::Force::Custom::Implementation {
  public:
-  JointActuation(const std::vector<SimTK::MobilizedBody>& chain, const Eigen::VectorXd& command,
+  JointActuation(const std::vector<SimTK::MobilizedBody>& chain, const Eigen::VectorXd& command, const Eigen::VectorXd& external,
                  const Eigen::VectorXd& viscous, const Eigen::VectorXd& coulomb, const JointStops& stops)
-      : chain_(chain), command_(command), viscous_(viscous), coulomb_(coulomb), stops_(stops) {}
+      : chain_(chain), command_(command), external_(external), viscous_(viscous), coulomb_(coulomb), stops_(stops) {}
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobility_forces) const override {
@@ -36,7 +36,7 @@ class JointActuation : public SimTK::Force::Custom::Implementation {
       const double q = chain_[i].getOneQ(s, 0), u = chain_[i].getOneU(s, 0);
       const auto k = static_cast<Eigen::Index>(i);
       const double friction = viscous_[k] * u + coulomb_[k] * std::tanh(u / 1e-3);
-      chain_[i].applyOneMobilityForce(s, 0, command_[k] - friction + stops_.torque(k, q, u), mobility_forces);
+      chain_[i].applyOneMobilityForce(s, 0, command_[k] + external_[k] - friction + stops_.torque(k, q, u), mobility_forces);
     }
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
@@ -44,6 +44,7 @@ class JointActuation : public SimTK::Force::Custom::Implementation {
  private:
   const std::vector<SimTK::MobilizedBody>& chain_;
   const Eigen::VectorXd& command_;  // owned by the plant, read at every force evaluation
+  const Eigen::VectorXd& external_;
   const Eigen::VectorXd& viscous_;
   const Eigen::VectorXd& coulomb_;
   const JointStops& stops_;
@@ -62,7 +63,7 @@ struct SimbodyPlant::Impl {
   detail::SimbodyModel model;
   std::vector<SimTK::MobilizedBody> rotors;
   Eigen::MatrixXd transmission;
-  Eigen::VectorXd command, viscous, coulomb, max_torque;
+  Eigen::VectorXd command, external, viscous, coulomb, max_torque;
   JointStops stops;
   Eigen::VectorXd q, qdot;
   std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator;
@@ -95,6 +96,7 @@ SimbodyPlant::SimbodyPlant(const std::string& urdf_path, const BaseMotion& motio
   }
   p.stops.damping = 0.1 * p.stops.stiffness;
   p.command = Eigen::VectorXd::Zero(n);
+  p.external = Eigen::VectorXd::Zero(n);
   p.q = Eigen::VectorXd::Zero(n);
   p.qdot = Eigen::VectorXd::Zero(n);
   p.transmission = options.transmission;
@@ -125,7 +127,7 @@ SimbodyPlant::SimbodyPlant(const std::string& urdf_path, const BaseMotion& motio
       SimTK::Constraint::CoordinateCoupler(p.model.matter, new SimTK::Function::Linear(c), bodies, coordinates);
     }
   }
-  SimTK::Force::Custom(p.model.forces, new JointActuation(p.model.chain, p.command, p.viscous, p.coulomb, p.stops));
+  SimTK::Force::Custom(p.model.forces, new JointActuation(p.model.chain, p.command, p.external, p.viscous, p.coulomb, p.stops));
   try {
     SimTK::State s = p.model.system.realizeTopology();
     p.integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(p.model.system);
@@ -216,6 +218,14 @@ double SimbodyPlant::time() const { return impl_->integrator->getState().getTime
 const Eigen::VectorXd& SimbodyPlant::positions() const { return impl_->q; }
 const Eigen::VectorXd& SimbodyPlant::velocities() const { return impl_->qdot; }
 const Eigen::VectorXd& SimbodyPlant::appliedTorque() const { return impl_->command; }
+
+void SimbodyPlant::setExternalTorque(const Eigen::VectorXd& torque) {
+  if (torque.size() != jointCount()) throw HarnessError("plant: an external torque needs " + std::to_string(jointCount()) + " values");
+  if (!torque.allFinite()) throw HarnessError("plant: an external torque must be finite");
+  impl_->external = torque;  // step() invalidates the cached forces
+}
+
+const Eigen::VectorXd& SimbodyPlant::externalTorque() const { return impl_->external; }
 
 SensorReading SimbodyPlant::sensor(const SensorMount& mount) const {
   const SimTK::State& s = impl_->integrator->getState();

@@ -14,9 +14,13 @@ namespace gravcomp::raven {
 
 enum class Arm { Left, Right };  ///< left = gold, right = green
 
-/// Where the centres of mass come from: the thesis's Table 2.3 (default) or the RAVEN software's
-/// constants (which differ in the third decimal, and for the right arm's link 2 in the sign of x).
-enum class ComSource { Thesis, Software, Seed = Thesis };  ///< Seed: the earlier name of Thesis, kept for callers
+/// Where the centres of mass come from (docs/design.md §3):
+///  * Thesis (default): the thesis's Table 2.3, with the right arm's link-2 x mirrored from the
+///    left arm's (-0.002 m, as the RAVEN software has it; the table prints +0.002, which would make
+///    the right arm no mirror image of the left);
+///  * Software: the RAVEN software's constants (they differ from the table in the fourth digit);
+///  * ThesisLiteral: Table 2.3 exactly as printed.
+enum class ComSource { Thesis, Software, ThesisLiteral, Seed = Thesis };  ///< Seed: the earlier name of Thesis, kept for callers
 
 inline constexpr int kJoints = 3;
 inline constexpr double kToolOffset = -0.47;  ///< d4, m along z3

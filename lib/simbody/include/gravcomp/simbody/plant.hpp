@@ -49,6 +49,11 @@ class SimbodyPlant {
   /// commands have no effect until they are released.
   void setBrakes(bool engaged);
   bool brakesEngaged() const;
+  /// An external generalized force on each joint (N m or N, joint space: a push by hand, a
+  /// collision), added to the actuators' torque after saturation, until changed. Throws
+  /// HarnessError for a wrong size or a non-finite value.
+  void setExternalTorque(const Eigen::VectorXd& torque);
+  const Eigen::VectorXd& externalTorque() const;
   /// The torque limits in force (max_torque, or the URDF's).
   const Eigen::VectorXd& torqueLimits() const;
 
