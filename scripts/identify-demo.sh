@@ -110,14 +110,14 @@ def share(tag):
         for i in range(n):
             pd[i] += float(r[f"pd_{i}"]) ** 2; total[i] += float(r[f"total_{i}"]) ** 2
     return [math.sqrt(p / max(s, 1e-300)) for p, s in zip(pd, total)], count
-print(f"| tilt | model      | PD share J1 |     J2 |     J3 |   mean | samples |")
+print(f"| tilt | model      | PD share J1 |     J2 |     J3 |   mean | status messages |")
 print("|---|---|---|---|---|---|---|")
 worst_after = 0.0
 for deg in [0, 10, 20, 25]:
     for model in ["wrong", "identified"]:
         s, count = share(f"check_{model}_{deg}")
         if model == "identified": worst_after = max(worst_after, max(s))
-        print(f"| {deg:3d}° | {model:10} | {100*s[0]:10.2f}% | {100*s[1]:5.2f}% | {100*s[2]:5.2f}% | {100*sum(s)/3:5.2f}% | {count:7d} |")
+        print(f"| {deg:3d}° | {model:10} | {100*s[0]:10.2f}% | {100*s[1]:5.2f}% | {100*s[2]:5.2f}% | {100*sum(s)/3:5.2f}% | {count:15d} |")
 print(f"\nlargest PD share after identification: {100*worst_after:.2f}% (goal: at most 2 %)")
 PY
 echo
