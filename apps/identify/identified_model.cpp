@@ -5,6 +5,7 @@
 
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/urdf_inertials.hpp"
+#include "predictor.hpp"
 
 namespace gravcomp::identify {
 
@@ -33,30 +34,17 @@ WrittenModel writeIdentifiedUrdf(const std::string& nominal_xml, const std::stri
   }
   out.xml = rewriteInertials(nominal_xml, links, out.cleared_links, source);
 
-  // Loaded back, the file must give the identified torques.
+  // Loaded back, the file must give the identified torques (offsets apart: a URDF has none).
   Chain<double, Dynamic> written(specFromUrdfString(out.xml, options, source + " (identified)"));
   Chain<double, Dynamic> nominal(spec);
-  Workspace<double, Dynamic> ws(nominal);
-  Eigen::MatrixXd y(nominal.size(), 4 * nominal.size());
+  Predictor predicted(nominal, rotation, bias);
+  Eigen::VectorXd links_only = theta;
+  links_only.tail(nominal.size()).setZero();
   for (const identification::Hold& hold : holds) {
-    for (const auto& [index, value] : hold.folded) {
-      (void)written.setFoldedJoint(index, value);
-      (void)nominal.setFoldedJoint(index, value);
-    }
+    for (const auto& [index, value] : hold.folded) (void)written.setFoldedJoint(index, value);
     const Eigen::Vector3d g = identification::apparentGravity(rotation, bias, hold.specific_force);
-    if (gravityRegressor(nominal, ws, hold.q, g, y) != Status::Ok) continue;
-    // The folded bodies as the nominal chain has them, plus the identified links.
-    Eigen::VectorXd total = massParameters(nominal);
-    for (int j = 0; j < nominal.size(); ++j) {
-      const Eigen::Index k = 4 * j;
-      const double own_mass = nominal.linkMass(j) + nominal.payloadMass(j);
-      const Eigen::Vector3d own_moment = nominal.linkRotation(j).transpose() * (nominal.linkMass(j) * nominal.linkCom(j));
-      total[k] += theta[k] - own_mass;
-      total.segment<3>(k + 1) += theta.segment<3>(k + 1) - own_moment;
-    }
-    const Eigen::VectorXd expected = y * total;
     const Eigen::VectorXd got = compensation(written, hold.q, g);
-    out.worst_mismatch = std::max(out.worst_mismatch, (got - expected).cwiseAbs().maxCoeff());
+    out.worst_mismatch = std::max(out.worst_mismatch, (got - predicted(links_only, hold)).cwiseAbs().maxCoeff());
   }
   return out;
 }

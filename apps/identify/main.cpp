@@ -22,6 +22,7 @@
 #include "gravcomp/urdf.hpp"
 #include "holds_csv.hpp"
 #include "identified_model.hpp"
+#include "predictor.hpp"
 #include "report.hpp"
 #include "urdf_arguments.hpp"
 
@@ -64,31 +65,6 @@ identification::Result identifyHolds(Chain<double, Dynamic>& chain, const std::v
   }
   return identifier.solve();
 }
-
-// G of parameters theta at a hold: the identified links plus the chain's folded bodies (as they
-// are at that hold) and the offsets.
-class Predictor {
- public:
-  Predictor(Chain<double, Dynamic>& chain, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& bias)
-      : chain_(chain), rotation_(rotation), bias_(bias), own_(identification::MassIdentifier<Dynamic>(chain).nominal()), ws_(chain),
-        y_(chain.size(), 4 * chain.size()) {}
-
-  Eigen::VectorXd operator()(const Eigen::VectorXd& theta, const identification::Hold& h) {
-    for (const auto& [index, value] : h.folded) (void)chain_.setFoldedJoint(index, value);
-    const int n = chain_.size();
-    const Eigen::VectorXd total = massParameters(chain_) + theta.head(4 * n) - own_.head(4 * n);
-    if (gravityRegressor(chain_, ws_, h.q, gravityOf(h, rotation_, bias_), y_) != Status::Ok) return Eigen::VectorXd::Zero(n);
-    return y_ * total + theta.tail(n);
-  }
-
- private:
-  Chain<double, Dynamic>& chain_;
-  Eigen::Matrix3d rotation_;
-  Eigen::Vector3d bias_;
-  Eigen::VectorXd own_;  // the links' own parameters, without folded bodies
-  Workspace<double, Dynamic> ws_;
-  Eigen::MatrixXd y_;
-};
 
 // Every file this run writes, checked before anything is: a directory that exists, not a
 // directory itself, and no two the same (nor the nominal URDF, for the report's files).
@@ -175,7 +151,7 @@ int run(int argc, char** argv) {
   // Residuals per joint, before and after, straight from the holds.
   const identification::MassIdentifier<Dynamic> nominal_model(chain, settings);
   Fit fit{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
-  Predictor predicted(chain, rotation, bias);
+  identify::Predictor predicted(chain, rotation, bias);
   for (const auto& h : holds) {
     fit.rms_before += (h.tau - predicted(nominal_model.nominal(), h)).cwiseAbs2();
     fit.rms_after += (h.tau - predicted(result.theta, h)).cwiseAbs2();

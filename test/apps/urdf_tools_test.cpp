@@ -12,34 +12,14 @@
 
 #include <gtest/gtest.h>
 
+#include "tool_run.hpp"
+
 namespace {
 
-struct ToolRun {
-  int code = -1;
-  std::string err, out;
-};
+using gravcomp_test::ToolRun;
 
-// Runs `exe args` with a 20 s guard against hangs; stdout and stderr kept apart.
-ToolRun run(const std::string& exe, const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "/urdf_tools_stderr.txt";
-  const std::string command = "timeout 20 " + exe + " " + args + " 2>" + err_file;
-  ToolRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.out += buffer.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return r;
-}
-
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+ToolRun run(const std::string& exe, const std::string& args) { return gravcomp_test::runTool(exe, args, 20); }
+std::string write(const std::string& name, const std::string& text) { return gravcomp_test::writeTempFile(name, text); }
 
 const std::string kMass = "<inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial>";
 std::string joint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child) {

@@ -18,6 +18,7 @@
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/urdf.hpp"
 #include "random_urdf.hpp"
+#include "tool_run.hpp"
 #include "truth_models.hpp"
 
 namespace {
@@ -28,32 +29,13 @@ using gravcomp::identification::Hold;
 
 constexpr double kDeg = M_PI / 180.0;
 
-struct ToolRun {
-  int code = -1;
-  std::string out, err;
-};
+using gravcomp_test::ToolRun;
 
-ToolRun identify(const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "/identify_stderr.txt";
-  const std::string command = "timeout 60 " GRAVCOMP_IDENTIFY_EXE " " + args + " 2>" + err_file;
-  ToolRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.out += buffer.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return r;
-}
+ToolRun identify(const std::string& args) { return gravcomp_test::runTool(GRAVCOMP_IDENTIFY_EXE, args, 60); }
 
 std::string temp(const std::string& name) { return ::testing::TempDir() + "/" + name; }
 
-std::string writeFile(const std::string& name, const std::string& text) {
-  std::ofstream(temp(name)) << text;
-  return temp(name);
-}
+std::string writeFile(const std::string& name, const std::string& text) { return gravcomp_test::writeTempFile(name, text); }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
