@@ -473,13 +473,43 @@ TEST(Controller, CartesianTargetFollowsTheThesisPathWithinTheLimits) {
     EXPECT_LT((reached - wanted).norm(), 2e-3) << t;  // IK tracks within a few iterations a tick
     // Each leg moves the tool target sinusoidally along one base axis: x, then y, then z.
     const double phase = 2.0 * M_PI * (trajectory_time - axis * leg) / 4.0;
-    const Eigen::Vector3d expected = amplitude * std::sin(phase) * Eigen::Vector3d::Unit(axis);
+    const double eased = gravcomp::control::cartesianLegEnvelope(trajectory_time - axis * leg, leg, 4.0);
+    const Eigen::Vector3d expected = amplitude * std::sin(phase) * eased * Eigen::Vector3d::Unit(axis);
     EXPECT_LT((wanted - home_tool - expected).norm(), 1e-12) << "t = " << t << ": " << (wanted - home_tool).transpose();
     for (int i = 0; i < 3; ++i) {
       EXPECT_GE(q_target[i], raven().lowerLimits()[i]);
       EXPECT_LE(q_target[i], raven().upperLimits()[i]);
     }
   }
+}
+
+// The legs are eased in and out: the target's position and velocity are continuous through the
+// start and both changes of axis, and the velocity is the position's derivative.
+TEST(Controller, CartesianTargetHasNoVelocityStepBetweenLegs) {
+  gravcomp::control::TargetConfig t;
+  t.kind = TargetConfig::Kind::Cartesian;
+  t.home = gravcomp::raven::home();
+  gravcomp::control::TargetGenerator target(raven(), t);
+  Eigen::VectorXd q(3), qdot(3), q_before(3), qdot_before(3);
+  const double dt = 1e-3;
+  double worst_velocity_jump = 0.0, worst_derivative_mismatch = 0.0;
+  target.at(0.0, q_before, qdot_before);
+  EXPECT_LT(qdot_before.norm(), 1e-9) << "starts at rest";
+  for (double time = dt; time < 3 * 8.0 + 0.5; time += dt) {
+    target.at(time, q, qdot);
+    worst_velocity_jump = std::max(worst_velocity_jump, (qdot - qdot_before).cwiseAbs().maxCoeff());
+    worst_derivative_mismatch = std::max(worst_derivative_mismatch, ((q - q_before) / dt - 0.5 * (qdot + qdot_before)).cwiseAbs().maxCoeff());
+    q_before = q;
+    qdot_before = qdot;
+  }
+  // The path accelerates by a few rad/s^2 (a few mrad/s per ms); a step between legs was A w /
+  // lever, about 1 rad/s.
+  EXPECT_LT(worst_velocity_jump, 2e-2) << "rad/s per ms: no step";
+  EXPECT_LT(worst_derivative_mismatch, 2e-3);
+  EXPECT_DOUBLE_EQ(gravcomp::control::cartesianLegEnvelope(0.0, 8.0, 4.0), 0.0);
+  EXPECT_DOUBLE_EQ(gravcomp::control::cartesianLegEnvelope(1.0, 8.0, 4.0), 1.0) << "the first peak keeps the full amplitude";
+  EXPECT_DOUBLE_EQ(gravcomp::control::cartesianLegEnvelope(7.0, 8.0, 4.0), 1.0);
+  EXPECT_DOUBLE_EQ(gravcomp::control::cartesianLegEnvelope(8.0, 8.0, 4.0), 0.0);
 }
 
 TEST(Controller, GapReportIsFlaggedAndRemembered) {

@@ -61,12 +61,30 @@ TargetGenerator::TargetGenerator(const Chain<double, Dynamic>& chain, const Targ
   }
 }
 
+double cartesianLegEnvelope(double tau, double leg, double period, double* slope) noexcept {
+  const double ramp = 0.25 * period;
+  double e = 1.0, de = 0.0;
+  const double from_edge = std::min(tau, leg - tau);
+  if (from_edge <= 0.0) {
+    e = 0.0;
+  } else if (from_edge < ramp) {
+    const double s = from_edge / ramp;
+    e = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+    de = 30.0 * s * s * (1.0 - s) * (1.0 - s) / ramp * (tau < leg - tau ? 1.0 : -1.0);
+  }
+  if (slope) *slope = de;
+  return e;
+}
+
+// Along axis k during leg k: A sin(w tau) times cartesianLegEnvelope, so each leg starts and
+// ends at home at rest and the path has no velocity or acceleration step between legs.
 Eigen::Vector3d TargetGenerator::cartesianPoint(double t, double amplitude) const noexcept {
   const double leg = config_.cycles * config_.period;
   Eigen::Vector3d point = home_tool_;
   if (t < 0 || t >= 3 * leg) return point;
   const int axis = static_cast<int>(t / leg);
-  point[axis] += amplitude * std::sin(2.0 * M_PI * (t - axis * leg) / config_.period);
+  const double tau = t - axis * leg;
+  point[axis] += amplitude * std::sin(2.0 * M_PI * tau / config_.period) * cartesianLegEnvelope(tau, leg, config_.period);
   return point;
 }
 
@@ -75,8 +93,10 @@ Eigen::Vector3d TargetGenerator::cartesianVelocity(double t, double amplitude) c
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   if (t < 0 || t >= 3 * leg) return velocity;
   const int axis = static_cast<int>(t / leg);
-  const double w = 2.0 * M_PI / config_.period;
-  velocity[axis] = amplitude * w * std::cos(w * (t - axis * leg));
+  const double tau = t - axis * leg, w = 2.0 * M_PI / config_.period;
+  double slope = 0.0;
+  const double e = cartesianLegEnvelope(tau, leg, config_.period, &slope);
+  velocity[axis] = amplitude * (w * std::cos(w * tau) * e + std::sin(w * tau) * slope);
   return velocity;
 }
 

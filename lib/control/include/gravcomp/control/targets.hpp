@@ -1,7 +1,8 @@
 #pragma once
 // Where the arm should be at each tick: hold a pose, follow a joint-space trajectory, move the
 // tool point along the thesis's Cartesian test (§4.4: sinusoids along each base axis in turn,
-// period 4 s, two cycles each, from home) through inverse kinematics on the library's Jacobian,
+// period 4 s, two cycles each, from home; each leg eased in and out over a quarter period so that
+// the path has no velocity or acceleration step) through inverse kinematics on the library's Jacobian,
 // or visit a list of poses and hold each still (for identification), approaching every pose once
 // from below and once from above so that joint friction cancels to first order over the two holds.
 // Every target has a velocity too, for damping on the velocity error: analytic for the joint
@@ -33,6 +34,11 @@ struct TargetConfig {
   Eigen::VectorXd approach;
   double move_time = 1.0, hold_time = 1.5;
 };
+
+/// The Cartesian path's easing at `tau` s into a leg of `leg` s: a quintic smoothstep from 0 to 1
+/// over the first quarter period and back to 0 over the last, 1 in between (so every peak of the
+/// sinusoid keeps the full amplitude); its derivative (1/s) in `slope` when given.
+double cartesianLegEnvelope(double tau, double leg, double period, double* slope = nullptr) noexcept;
 
 class TargetGenerator {
  public:
