@@ -4,6 +4,13 @@ target_include_directories(gravcomp_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gravcomp_cli PUBLIC gravcomp::gravcomp)
 target_compile_options(gravcomp_cli PRIVATE -Wall -Wextra)
 
+if(TARGET gravcomp_simbody)
+  # Arguments of the apps that simulate a robot (the plant, the experiments).
+  add_library(gravcomp_sim_cli STATIC push_argument.cpp robot_arguments.cpp)
+  target_link_libraries(gravcomp_sim_cli PUBLIC gravcomp_cli gravcomp::simbody)
+  target_compile_options(gravcomp_sim_cli PRIVATE -Wall -Wextra)
+endif()
+
 if(NOT TARGET gravcomp_lcmtypes)
   return()
 endif()

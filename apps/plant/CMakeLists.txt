@@ -1,5 +1,5 @@
 add_executable(gravcomp-plant main.cpp plant_options.cpp)
-target_link_libraries(gravcomp-plant PRIVATE gravcomp::simbody gravcomp::urdf gravcomp::gravcomp gravcomp::lcm_common gravcomp_cli)
+target_link_libraries(gravcomp-plant PRIVATE gravcomp::simbody gravcomp::urdf gravcomp::gravcomp gravcomp::lcm_common gravcomp_cli gravcomp_sim_cli)
 target_compile_definitions(gravcomp-plant PRIVATE GRAVCOMP_DEFAULT_URDF="${PROJECT_SOURCE_DIR}/urdf/raven_left.urdf")
 target_compile_options(gravcomp-plant PRIVATE -Wall -Wextra)
 install(TARGETS gravcomp-plant RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

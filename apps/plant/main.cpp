@@ -260,11 +260,11 @@ int run(int argc, char** argv) {
     std::cout << plant::plantUsage();
     return 0;
   }
-  simbody::SimbodyPlant robot(o.urdf, o.motion, o.plant);
+  simbody::SimbodyPlant robot(o.robot.document, o.motion, o.plant);
   simbody::HarnessOptions truth_options;
   static_cast<simbody::ChainChoice&>(truth_options) = o.plant;  // the same chain as the plant's
   truth_options.gravity = o.plant.gravity;
-  simbody::SimbodyArm truth(o.urdf, o.motion, truth_options);
+  simbody::SimbodyArm truth(o.robot.document, o.motion, truth_options);
   const int n = robot.jointCount();
   if (n > gravcomp_lcm::lcmt_joint_state::MAX_JOINTS) throw std::runtime_error("more joints than the messages carry");
   if (o.q0.size() == 0) o.q0 = o.raven ? Eigen::VectorXd(raven::home()) : o.zero_pose;
@@ -294,7 +294,9 @@ int run(int argc, char** argv) {
   std::printf("gravcomp-plant: %s, %d joints, %s, motion '%s', lcm %s, without a command: %s\n", o.urdf.c_str(), n,
               o.lockstep ? "lockstep" : "real time", o.motion.description.c_str(), o.lcm_url.c_str(),
               o.brake_on_timeout ? "brake" : "zero torque");
-  for (const plant::Push& p : o.pushes)
+  if (o.robot.preset.name != "ideal" || o.robot.preset.model_error)
+    for (const std::string& line : cli::describe(o.robot)) std::printf("gravcomp-plant: %s\n", line.c_str());
+  for (const simbody::JointPush& p : o.pushes)
     std::printf("gravcomp-plant: push on joint %d (%s): %g N m or N from %g s for %g s\n", p.joint + 1,
                 robot.jointNames()[static_cast<std::size_t>(p.joint)].c_str(), p.value, p.start, p.duration);
   std::fflush(stdout);
@@ -303,11 +305,14 @@ int run(int argc, char** argv) {
   TickTimes tick_times(o.lockstep ? 0 : o.duration * o.rate);
   const auto started = Clock::now();
   RunCounts counts;
-  Eigen::VectorXd command = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd command = Eigen::VectorXd::Zero(n), external = Eigen::VectorXd::Zero(n);
   while (!g_stop && (o.duration <= 0 || robot.time() < o.duration - 0.5 * dt)) {
     tick_times.mark(Clock::now());
     const auto utime = static_cast<std::int64_t>(std::llround(robot.time() * 1e6));
-    if (!o.pushes.empty()) robot.setExternalTorque(plant::pushTorque(o.pushes, n, robot.time()));
+    if (!o.pushes.empty()) {
+      simbody::pushTorque(o.pushes, robot.time(), external);
+      robot.setExternalTorque(external);
+    }
     if (counts.ticks % description_every == 0) {
       description.utime = utime;
       send(*lcm, channels::GRAVCOMP_DESCRIPTION, description);

@@ -6,6 +6,8 @@
 #include "gravcomp/sensor.hpp"
 #include "gravcomp/urdf.hpp"
 #include "lcm_common.hpp"
+#include "push_argument.hpp"
+#include "robot_arguments.hpp"
 #include "urdf_arguments.hpp"
 
 namespace gravcomp::plant {
@@ -26,6 +28,13 @@ const char* kUsage =
     "       [--push T,JOINT,VALUE,DURATION] (repeatable) an external force on a joint (number from 1 or name;\n"
     "                                  N m or N) from T s for DURATION s, on top of the actuators; in the truth\n"
     "                                  channel, never in the joint state's torque\n"
+    "       [--preset raven-ii|ideal] what the thesis's robot had that its model lacks: Coulomb friction\n"
+    "                                  0.3,0.3,1.5 and viscous 0.02,0.02,0.5 (joint space), accelerometer noise\n"
+    "                                  0.02 m/s^2 at 100 Hz, and a model error (seed 1); printed at start; the\n"
+    "                                  options above and below override it (give the controller --lowpass-hz 10)\n"
+    "       [--model-error SEED|none] [--mass-spread F] (0.1) [--com-offset M] (0.005) this plant's masses x\n"
+    "                                  U(1-F,1+F) and COMs moved up to M per axis from the URDF's\n"
+    "       [--payload KG] an unmodelled point mass at the tool point\n"
     "       [--accuracy A] [--wait-limit S] (lockstep, default 10; 0 = forever)\n"
     "       [--command-timeout S] (simulated time a command stays valid, default 0.02)\n"
     "       [--on-timeout brake|zero] (without a valid command: lock the joints, as a real arm's brakes, until\n"
@@ -56,45 +65,7 @@ std::vector<std::string> splitSpecs(const std::string& text) {
   }
   return specs;
 }
-// "T,JOINT,VALUE,DURATION", JOINT by number from 1 or by name.
-Push parsePush(const std::string& text, const std::vector<std::string>& joints) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    parts.push_back(text.substr(start, comma - start));
-    start = comma + 1;
-  }
-  if (parts.size() != 4) throw UsageError("--push takes T,JOINT,VALUE,DURATION (s, joint number from 1 or name, N m or N, s), got '" + printable(text) + "'");
-  Push push;
-  push.start = parseNumbers("push", parts[0], 1)[0];
-  push.value = parseNumbers("push", parts[2], 1)[0];
-  push.duration = parseNumbers("push", parts[3], 1)[0];
-  if (push.start < 0 || !(push.duration > 0)) throw UsageError("--push: T must not be negative and DURATION must be positive, got '" + printable(text) + "'");
-  push.joint = -1;
-  for (std::size_t j = 0; j < joints.size(); ++j)
-    if (joints[j] == parts[1]) push.joint = static_cast<int>(j);
-  if (push.joint < 0) {
-    const std::string& w = parts[1];
-    const bool digits = !w.empty() && w.size() < 4 && w.find_first_not_of("0123456789") == std::string::npos;
-    const int number = digits ? std::stoi(w) : 0;
-    if (number < 1 || number > static_cast<int>(joints.size())) {
-      std::string names;
-      for (const std::string& j : joints) names += (names.empty() ? "" : ", ") + printable(j);
-      throw UsageError("--push: no joint '" + printable(w) + "' (a number from 1 to " + std::to_string(joints.size()) + ", or one of " + names + ")");
-    }
-    push.joint = number - 1;
-  }
-  return push;
-}
 }  // namespace
-
-Eigen::VectorXd pushTorque(const std::vector<Push>& pushes, int joints, double t) {
-  Eigen::VectorXd torque = Eigen::VectorXd::Zero(joints);
-  for (const Push& p : pushes)
-    if (t >= p.start && t < p.start + p.duration && p.joint < joints) torque[p.joint] += p.value;
-  return torque;
-}
 
 const char* plantUsage() { return kUsage; }
 
@@ -102,7 +73,8 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   const Options o = cli::parseOptions(argc, argv,
       {"urdf", "tip", "base", "strict", "folded", "lcm-url", "realtime", "lockstep", "motion", "scenario", "duration", "rate", "accel-rate",
        "accel-noise", "accel-range", "gyro-noise", "truth-rate", "sensor-pos", "sensor-rpy", "seed", "rotor-inertia",
-       "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "on-timeout", "rt", "rt-priority", "rt-cpu", "push", "help"},
+       "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "on-timeout", "rt", "rt-priority", "rt-cpu", "push", "help",
+       "preset", "model-error", "mass-spread", "com-offset", "payload"},
       {"realtime", "lockstep", "no-rotors", "strict", "rt"}, {"folded", "push"});
   PlantAppOptions out;
   if (o.count("help")) {
@@ -117,8 +89,11 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   if (o.count("scenario")) out.motion += simbody::loadScenario(o.at("scenario"));
   out.duration = number(o, "duration", 0.0, false);
   out.rate = number(o, "rate", 1000.0, true);
-  out.accel_rate = number(o, "accel-rate", 100.0, true);
-  out.accel_noise = number(o, "accel-noise", 0.0, false);
+  const UrdfOptions urdf_options = cli::urdfOptions(o);
+  out.robot = cli::simulatedRobot(o, out.urdf, urdf_options);
+  const simbody::RobotPreset& preset = out.robot.preset;
+  out.accel_rate = number(o, "accel-rate", preset.accel_rate, true);
+  out.accel_noise = number(o, "accel-noise", preset.accel_noise, false);
   out.accel_range = number(o, "accel-range", 2.0 * kStandardGravity, true);
   out.gyro_noise = number(o, "gyro-noise", 0.0, false);
   out.truth_rate = number(o, "truth-rate", 100.0, true);
@@ -137,22 +112,26 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
     const auto v = parseNumbers("sensor-rpy", o.at("sensor-rpy"), 3);
     out.sensor.rotation = rotationFromRpy(v[0], v[1], v[2]);
   }
-  const UrdfOptions urdf_options = cli::urdfOptions(o);
   out.plant.tip = urdf_options.tip;
   out.plant.base = urdf_options.base;
   out.plant.strict = urdf_options.strict;
   out.plant.folded = cli::foldedPositions(o);
-  out.plant.viscous = list(o, "viscous");
-  out.plant.coulomb = list(o, "coulomb");
+  out.plant.viscous = o.count("viscous") ? list(o, "viscous") : preset.viscous;
+  out.plant.coulomb = o.count("coulomb") ? list(o, "coulomb") : preset.coulomb;
   out.plant.max_torque = list(o, "max-torque");
   out.plant.accuracy = number(o, "accuracy", 1e-6, true);
   out.q0 = list(o, "q0");
+  // The values in force, for the lines printed at start.
+  out.robot.preset.coulomb = out.plant.coulomb;
+  out.robot.preset.viscous = out.plant.viscous;
+  out.robot.preset.accel_noise = out.accel_noise;
+  out.robot.preset.accel_rate = out.accel_rate;
   // The same rule as the controller's: a RAVEN arm is a 3-joint chain whose root is raven_*.
   const ChainSpec spec = specFromUrdfFile(out.urdf, urdf_options);
   Chain<double, Dynamic> chain(spec);
   cli::applyFoldedPositions(chain, out.plant.folded);  // refuses names that are not folded joints here
   out.raven = raven::isRavenArm(chain);
-  for (const std::string& text : o.all("push")) out.pushes.push_back(parsePush(text, chain.jointNames()));
+  for (const std::string& text : o.all("push")) out.pushes.push_back(cli::parsePush(text, chain.jointNames()));
   out.zero_pose = Eigen::VectorXd::Zero(chain.size()).cwiseMax(chain.lowerLimits()).cwiseMin(chain.upperLimits());
   // Rotor inertia: RAVEN arms by default through their coupled transmission; another robot
   // through an identity transmission when --rotor-inertia is given.

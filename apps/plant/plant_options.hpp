@@ -8,17 +8,11 @@
 
 #include "gravcomp/simbody/base_motion.hpp"
 #include "realtime.hpp"
+#include "robot_arguments.hpp"
 #include "gravcomp/simbody/harness.hpp"
 #include "gravcomp/simbody/plant.hpp"
 
 namespace gravcomp::plant {
-
-/// --push T,JOINT,VALUE,DURATION: a rectangular external generalized force on one joint.
-struct Push {
-  double start = 0.0, duration = 0.0;  ///< s of simulated time
-  int joint = 0;                       ///< index, from 0
-  double value = 0.0;                  ///< N m or N, joint space
-};
 
 struct PlantAppOptions {
   bool help = false;
@@ -42,11 +36,9 @@ struct PlantAppOptions {
   unsigned seed = 1;
   simbody::SensorMount sensor;
   Eigen::VectorXd q0;         ///< empty: the RAVEN home, or zeros within the limits
-  std::vector<Push> pushes;   ///< --push, in the order given
+  cli::SimulatedRobot robot;  ///< the URDF this plant simulates (with any model error) and the preset
+  std::vector<simbody::JointPush> pushes;  ///< --push, in the order given
 };
-
-/// The external torque of the pushes active at t (start <= t < start + duration), summed.
-Eigen::VectorXd pushTorque(const std::vector<Push>& pushes, int joints, double t);
 
 PlantAppOptions parsePlantOptions(int argc, char** argv);
 const char* plantUsage();

@@ -1,6 +1,6 @@
 # The URDF loader: urdfdom stays behind its .cpp files.
 find_package(Threads REQUIRED)  # the parser runs urdfdom on a thread with a large stack
-add_library(gravcomp_urdf src/urdf_loader.cpp src/urdf_parse.cpp src/urdf_tree.cpp src/urdf_inertials.cpp)
+add_library(gravcomp_urdf src/urdf_loader.cpp src/urdf_parse.cpp src/urdf_tree.cpp src/urdf_inertials.cpp src/urdf_model_error.cpp)
 add_library(gravcomp::urdf ALIAS gravcomp_urdf)
 set_target_properties(gravcomp_urdf PROPERTIES EXPORT_NAME urdf)
 target_include_directories(gravcomp_urdf PUBLIC

@@ -31,8 +31,11 @@ struct SimbodyArm::Impl {
 };
 
 SimbodyArm::SimbodyArm(const std::string& urdf_path, const BaseMotion& motion, const HarnessOptions& options)
+    : SimbodyArm(detail::SimbodyModel::read(urdf_path), motion, options) {}
+
+SimbodyArm::SimbodyArm(const UrdfDocument& urdf, const BaseMotion& motion, const HarnessOptions& options)
     : impl_(std::make_unique<Impl>()) {
-  impl_->model.build(urdf_path, motion, options, options.gravity);
+  impl_->model.build(urdf, motion, options, options.gravity);
   try {
     impl_->state = impl_->model.system.realizeTopology();
     impl_->model.system.realizeModel(impl_->state);

@@ -78,10 +78,19 @@ struct SimbodyPlant::Impl {
   }
 };
 
+void pushTorque(const std::vector<JointPush>& pushes, double t, Eigen::Ref<Eigen::VectorXd> torque) noexcept {
+  torque.setZero();
+  for (const JointPush& p : pushes)
+    if (t >= p.start && t < p.start + p.duration && p.joint >= 0 && p.joint < torque.size()) torque[p.joint] += p.value;
+}
+
 SimbodyPlant::SimbodyPlant(const std::string& urdf_path, const BaseMotion& motion, const PlantOptions& options)
+    : SimbodyPlant(detail::SimbodyModel::read(urdf_path), motion, options) {}
+
+SimbodyPlant::SimbodyPlant(const UrdfDocument& urdf, const BaseMotion& motion, const PlantOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& p = *impl_;
-  p.model.build(urdf_path, motion, options, options.gravity);
+  p.model.build(urdf, motion, options, options.gravity);
   const int n = static_cast<int>(p.model.chain.size());
   p.viscous = orZeros(options.viscous, n, "viscous friction");
   p.coulomb = orZeros(options.coulomb, n, "Coulomb friction");

@@ -170,15 +170,23 @@ void SimbodyModel::addBodies(const urdf::ModelInterface& model, const std::strin
   }
 }
 
-void SimbodyModel::build(const std::string& urdf_path, const BaseMotion& base_motion, const ChainChoice& choice, double g) {
+UrdfDocument SimbodyModel::read(const std::string& urdf_path) {
+  try {
+    return UrdfDocument{gravcomp::detail::readUrdfFile(urdf_path), "'" + urdf_path + "'"};
+  } catch (const UrdfError& e) {
+    throw HarnessError(std::string("harness: ") + e.what());
+  }
+}
+
+void SimbodyModel::build(const UrdfDocument& document, const BaseMotion& base_motion, const ChainChoice& choice, double g) {
   if (!std::isfinite(g) || g < 0) throw HarnessError("harness: gravity must be a finite, non-negative magnitude in m/s^2");
   gravity_magnitude = g;
   motion = base_motion;
-  source = "'" + urdf_path + "'";
+  source = document.source;
   urdf::ModelInterfaceSharedPtr model;
   ChainSpec spec;
   try {
-    const std::string xml = gravcomp::detail::readUrdfFile(urdf_path);
+    const std::string& xml = document.xml;
     UrdfOptions options;
     options.base = choice.base;
     options.tip = choice.tip;

@@ -44,7 +44,9 @@ struct SimbodyModel {
 
   /// Builds the base, the chain with what hangs from it, and gravity (not yet realized). The
   /// chain (base link, joints, tip) is the URDF loader's choice. Throws HarnessError.
-  void build(const std::string& urdf_path, const BaseMotion& base_motion, const ChainChoice& choice, double gravity);
+  void build(const UrdfDocument& document, const BaseMotion& base_motion, const ChainChoice& choice, double gravity);
+  /// The file's text, named '<path>' in messages. Throws HarnessError.
+  static UrdfDocument read(const std::string& urdf_path);
 
   [[noreturn]] void fail(const std::string& what) const;
   /// The sensor readings and base state at the realized (Acceleration) state.

@@ -39,6 +39,13 @@ struct ChainChoice {
   std::map<std::string, double> folded;
 };
 
+/// A URDF document in memory (generated, or with a model error drawn into it); `source` names it
+/// in messages.
+struct UrdfDocument {
+  std::string xml;
+  std::string source = "<string>";
+};
+
 struct HarnessOptions : ChainChoice {
   double gravity = kStandardGravity;  ///< m/s^2, along Ground's -z
 };
@@ -70,6 +77,7 @@ class SimbodyArm {
   /// Throws HarnessError (bad URDF, unsupported joint, negative or non-finite mass, bad gravity).
   /// An unphysical rotational inertia gets gravcomp::nearestPhysicalInertia(), as the loader's.
   SimbodyArm(const std::string& urdf_path, const BaseMotion& motion, const HarnessOptions& options = {});
+  SimbodyArm(const UrdfDocument& urdf, const BaseMotion& motion, const HarnessOptions& options = {});
   ~SimbodyArm();
   SimbodyArm(SimbodyArm&&) noexcept;
   SimbodyArm& operator=(SimbodyArm&&) noexcept;

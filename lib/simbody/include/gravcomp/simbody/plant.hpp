@@ -31,10 +31,23 @@ struct PlantOptions : ChainChoice {
   double accuracy = 1e-6;        ///< integrator accuracy (Runge-Kutta-Merson, error controlled)
 };
 
+/// A rectangular external generalized force on one joint (a push by hand): `value` N m or N from
+/// `start` s for `duration` s of simulated time.
+struct JointPush {
+  double start = 0.0, duration = 0.0;
+  int joint = 0;  ///< index, from 0
+  double value = 0.0;
+};
+
+/// The external torque of the pushes active at t (start <= t < start + duration), summed, into
+/// `torque` (sized to the joint count; pushes on other joints are ignored). Allocation-free.
+void pushTorque(const std::vector<JointPush>& pushes, double t, Eigen::Ref<Eigen::VectorXd> torque) noexcept;
+
 class SimbodyPlant {
  public:
   /// Throws HarnessError for a bad URDF or a bad option (sizes, negative inertia or friction).
   SimbodyPlant(const std::string& urdf_path, const BaseMotion& motion, const PlantOptions& options = {});
+  SimbodyPlant(const UrdfDocument& urdf, const BaseMotion& motion, const PlantOptions& options = {});
   ~SimbodyPlant();
 
   int jointCount() const;
