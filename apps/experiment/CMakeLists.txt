@@ -1,0 +1,5 @@
+add_executable(gravcomp-experiment main.cpp observers.cpp)
+target_link_libraries(gravcomp-experiment PRIVATE gravcomp::simbody gravcomp::urdf gravcomp_sim_cli)
+target_compile_definitions(gravcomp-experiment PRIVATE GRAVCOMP_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
+target_compile_options(gravcomp-experiment PRIVATE -Wall -Wextra)
+install(TARGETS gravcomp-experiment RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

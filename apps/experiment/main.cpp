@@ -1,0 +1,366 @@
+// gravcomp-experiment: one closed-loop run of a simulated robot and the controller in one process
+// (simbody::ClosedLoop), as fast as Simbody integrates, with the thesis's metrics as JSON. The
+// robot may differ from the controller's model (--preset, --model-error, --payload); the base
+// moves as gravcomp-plant's does; the target is a hold, the thesis's Cartesian path, a sweep of
+// poses held in turn, or a step. scripts/experiments.sh runs the thesis's experiments with it.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "command_line.hpp"
+#include "gravcomp/control/controller.hpp"
+#include "gravcomp/control/raven_gains.hpp"
+#include "gravcomp/control/run_metrics.hpp"
+#include "gravcomp/raven.hpp"
+#include "gravcomp/simbody/closed_loop.hpp"
+#include "gravcomp/simbody/harness.hpp"
+#include "gravcomp/urdf.hpp"
+#include "json_out.hpp"
+#include "observers.hpp"
+#include "push_argument.hpp"
+#include "robot_arguments.hpp"
+#include "urdf_arguments.hpp"
+
+namespace {
+
+using namespace gravcomp;
+using cli::UsageError;
+
+const char* kUsage =
+    "usage: gravcomp-experiment [--model raven-left|raven-right | --urdf FILE [--tip LINK] [--base LINK]]\n"
+    "         [--controller-urdf FILE]   the controller's model (default: the robot's nominal URDF)\n"
+    "         [--preset raven-ii|ideal] [--model-error SEED|none] [--mass-spread F] [--com-offset M] [--payload KG]\n"
+    "         [--coulomb v,..] [--viscous v,..] [--accel-noise M/S2] [--accel-rate HZ] [--lowpass-hz HZ] [--rate HZ]\n"
+    "         [--rotor-scale F [--match-bandwidth]]  rotor inertia x F (RAVEN-I-like: 0.05), gains scaled so each\n"
+    "                                                joint keeps its bandwidth\n"
+    "         [--motion 'SPEC; SPEC'] [--mode pd|pd+sg|pd+dg|dg|sg|pd+exact]\n"
+    "         [--target hold|cartesian|poses|step] [--home q,..] [--amplitude M] [--period S] [--cycles N]\n"
+    "         poses: --poses 'q,..;q,..' [--move-time S] (1) [--hold-time S] (2.5) [--window S] (1): the last\n"
+    "                window of each hold is averaged\n"
+    "         step:  --step q,.. [--step-time S] (1)\n"
+    "         [--push T,JOINT,VALUE,DURATION] [--drift-window S] (2) [--rest-speed V] (0.005)\n"
+    "         [--brake-until S]  the joints are held (the plant's brakes: a hand holding the arm) until then\n"
+    "         [--accuracy A] (the integrator's, 1e-6) [--duration S] [--settle S] [--name TEXT] [--json FILE] [--trace FILE] [--trace-rate HZ] (100)\n";
+
+Eigen::VectorXd numbers(const cli::CommandLine& o, const std::string& name, int count = 0) {
+  const auto v = cli::parseNumbers(name, o.at(name), static_cast<std::size_t>(count));
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(separator, start), text.size());
+    const std::string part = text.substr(start, end - start);
+    if (part.find_first_not_of(" \t") != std::string::npos) parts.push_back(part);
+    start = end + 1;
+  }
+  return parts;
+}
+
+std::string modelPath(const cli::CommandLine& o) {
+  if (o.count("model") && o.count("urdf")) throw UsageError("give one of --model or --urdf");
+  if (o.count("urdf")) return o.at("urdf");
+  const std::string model = o.count("model") ? o.at("model") : "raven-left";
+  if (model == "raven-left") return GRAVCOMP_URDF_DIR "/raven_left.urdf";
+  if (model == "raven-right") return GRAVCOMP_URDF_DIR "/raven_right.urdf";
+  throw UsageError("unknown model '" + model + "' (raven-left, raven-right)");
+}
+
+// Each joint's effective inertia at q (the diagonal of the inverse of M^-1 with the rotors): the
+// acceleration from rest under the hold torque plus a small extra torque, one joint at a time.
+Eigen::VectorXd effectiveInertia(const simbody::UrdfDocument& urdf, const simbody::PlantOptions& options, const Eigen::VectorXd& q) {
+  simbody::PlantOptions bare = options;
+  bare.coulomb.resize(0);
+  bare.viscous.resize(0);
+  bare.max_torque = Eigen::VectorXd::Constant(q.size(), 1e9);
+  simbody::SimbodyPlant plant(urdf, simbody::parseMotion("still"), bare);
+  simbody::HarnessOptions h;
+  static_cast<simbody::ChainChoice&>(h) = options;
+  simbody::SimbodyArm arm(urdf, simbody::parseMotion("still"), h);
+  const Eigen::VectorXd hold = arm.holdTorque(0.0, q);
+  Eigen::VectorXd inertia(q.size());
+  const double dt = 1e-4;
+  for (int i = 0; i < q.size(); ++i) {
+    plant.reset(0.0, q, Eigen::VectorXd::Zero(q.size()));
+    Eigen::VectorXd command = hold;
+    const double extra = 1e-3;
+    command[i] += extra;
+    plant.step(command, dt);
+    inertia[i] = extra * dt / plant.velocities()[i];
+  }
+  return inertia;
+}
+
+struct Setup {
+  std::string name, nominal_path;
+  cli::SimulatedRobot robot;
+  simbody::PlantOptions plant;
+  simbody::BaseMotion motion;
+  control::ControllerConfig config;
+  std::shared_ptr<Chain<double, Dynamic>> chain;
+  simbody::ClosedLoopOptions loop;
+  std::string target_kind = "hold";
+  std::vector<std::pair<double, double>> windows;
+  double duration = 0.0, settle = 0.0, drift_window = 2.0, rest_speed = 0.005, step_time = 1.0, trace_rate = 100.0;
+  double rotor_scale = 1.0, brake_until = 0.0;
+  Eigen::VectorXd step_to, gain_scale;
+  std::string json_path, trace_path;
+};
+
+// Pose sweep: from home to each pose in move_time (linear), then hold; window = the hold's end.
+void poseWaypoints(const cli::CommandLine& o, Setup& s) {
+  const int n = s.chain->size();
+  const double move = cli::numberOption(o, "move-time", 1.0, true), hold = cli::numberOption(o, "hold-time", 2.5, true);
+  const double window = cli::numberOption(o, "window", 1.0, true);
+  if (window > hold) throw UsageError("--window must not exceed --hold-time");
+  if (!o.count("poses")) throw UsageError("--target poses needs --poses 'q,..;q,..'");
+  auto& t = s.config.target;
+  t.kind = control::TargetConfig::Kind::JointWaypoints;
+  Eigen::VectorXd row(n + 1);
+  row << 0.0, t.home;
+  t.waypoints.push_back(row);
+  double clock = 0.0;
+  for (const std::string& text : split(o.at("poses"), ';')) {
+    const auto v = cli::parseNumbers("poses", text, static_cast<std::size_t>(n));
+    const Eigen::VectorXd pose = Eigen::Map<const Eigen::VectorXd>(v.data(), n);
+    clock += move;
+    row << clock, pose;
+    t.waypoints.push_back(row);
+    clock += hold;
+    row << clock, pose;
+    t.waypoints.push_back(row);
+    s.windows.emplace_back(clock - window, clock);
+  }
+  if (s.duration <= 0) s.duration = clock;
+}
+
+Setup parse(int argc, char** argv) {
+  std::vector<std::string> known = {"model", "urdf", "controller-urdf", "coulomb", "viscous", "accel-noise", "accel-rate", "lowpass-hz", "rate",
+                                    "rotor-scale", "match-bandwidth", "motion", "mode", "target", "home", "amplitude", "period", "cycles",
+                                    "poses", "move-time", "hold-time", "window", "step", "step-time", "push", "drift-window", "rest-speed",
+                                    "duration", "settle", "accuracy", "brake-until", "name", "json", "trace", "trace-rate", "folded", "help"};
+  known.insert(known.end(), cli::kUrdfOptionNames.begin(), cli::kUrdfOptionNames.end());
+  known.insert(known.end(), cli::kRobotOptionNames.begin(), cli::kRobotOptionNames.end());
+  const cli::CommandLine o = cli::parseOptions(argc, argv, known, {"strict", "match-bandwidth"}, {"push", "folded"});
+  if (o.count("help")) {
+    std::cout << kUsage;
+    std::exit(0);
+  }
+  Setup s;
+  s.nominal_path = modelPath(o);
+  const UrdfOptions urdf_options = cli::urdfOptions(o);
+  s.robot = cli::simulatedRobot(o, s.nominal_path, urdf_options);
+  s.name = o.count("name") ? o.at("name") : "run";
+  s.chain = std::make_shared<Chain<double, Dynamic>>(
+      loadUrdf<double, Dynamic>(o.count("controller-urdf") ? o.at("controller-urdf") : s.nominal_path, urdf_options));
+  cli::applyFoldedPositions(*s.chain, cli::foldedPositions(o));
+  const int n = s.chain->size();
+  const bool raven = raven::isRavenArm(*s.chain);
+  simbody::RobotPreset& preset = s.robot.preset;
+  s.plant.tip = urdf_options.tip;
+  s.plant.base = urdf_options.base;
+  s.plant.folded = cli::foldedPositions(o);
+  s.plant.coulomb = o.count("coulomb") ? numbers(o, "coulomb", n) : preset.coulomb;
+  s.plant.viscous = o.count("viscous") ? numbers(o, "viscous", n) : preset.viscous;
+  preset.coulomb = s.plant.coulomb;
+  preset.viscous = s.plant.viscous;
+  s.plant.accuracy = cli::numberOption(o, "accuracy", 1e-6, true);
+  s.rotor_scale = cli::numberOption(o, "rotor-scale", 1.0, true);
+  if (raven) {
+    s.plant.transmission = raven::motorTransmission();
+    s.plant.rotor_inertia = Eigen::Vector3d::Constant(1.3e-5 * s.rotor_scale);
+  }
+  s.motion = simbody::parseMotions(split(o.count("motion") ? o.at("motion") : "still", ';'));
+  s.loop.rate = cli::numberOption(o, "rate", 1000.0, true);
+  s.loop.sensors.accel_rate = preset.accel_rate = cli::numberOption(o, "accel-rate", preset.accel_rate, true);
+  s.loop.sensors.accel_noise = preset.accel_noise = cli::numberOption(o, "accel-noise", preset.accel_noise, false);
+  for (const std::string& text : o.all("push")) s.loop.pushes.push_back(cli::parsePush(text, s.chain->jointNames()));
+
+  control::ControllerConfig& c = s.config;
+  const std::string mode = o.count("mode") ? o.at("mode") : "pd+dg";
+  if (!control::parseMode(mode, c.mode)) throw UsageError("unknown mode '" + mode + "' (" + control::kModeNames + ")");
+  if (raven) {
+    control::ravenJointGains(c.kp, c.kd);
+  } else {
+    c.kp = Eigen::MatrixXd::Identity(n, n) * 100.0;
+    c.kd = Eigen::MatrixXd::Identity(n, n) * 5.0;
+  }
+  if (raven) c.transmission = raven::motorTransmission();
+  c.accel.lowpass_hz = preset.controller_lowpass_hz = cli::numberOption(o, "lowpass-hz", preset.controller_lowpass_hz, false);
+  c.target.home = o.count("home") ? numbers(o, "home", n) : (raven ? Eigen::VectorXd(raven::home()) : Eigen::VectorXd::Zero(n));
+  s.duration = cli::numberOption(o, "duration", 0.0, false);
+  s.settle = cli::numberOption(o, "settle", 0.0, false);
+  s.target_kind = o.count("target") ? o.at("target") : "hold";
+  if (s.target_kind == "hold") {
+    c.target.kind = control::TargetConfig::Kind::Hold;
+  } else if (s.target_kind == "cartesian") {
+    c.target.kind = control::TargetConfig::Kind::Cartesian;
+    c.target.amplitude = cli::numberOption(o, "amplitude", 0.078, true);
+    c.target.period = cli::numberOption(o, "period", 4.0, true);
+    c.target.cycles = static_cast<int>(cli::numberOption(o, "cycles", 2.0, true));
+    if (s.duration <= 0) s.duration = 3 * c.target.cycles * c.target.period + 0.5;
+  } else if (s.target_kind == "poses") {
+    poseWaypoints(o, s);
+  } else if (s.target_kind == "step") {
+    if (!o.count("step")) throw UsageError("--target step needs --step q,..");
+    s.step_to = numbers(o, "step", n);
+    s.step_time = cli::numberOption(o, "step-time", 1.0, true);
+    c.target.kind = control::TargetConfig::Kind::JointWaypoints;
+    Eigen::VectorXd row(n + 1);
+    for (double t : {0.0, s.step_time}) {
+      row << t, c.target.home;
+      c.target.waypoints.push_back(row);
+    }
+    row << s.step_time + 1e-3, s.step_to;
+    c.target.waypoints.push_back(row);
+    row << 1e6, s.step_to;
+    c.target.waypoints.push_back(row);
+  } else {
+    throw UsageError("unknown target '" + s.target_kind + "' (hold, cartesian, poses, step)");
+  }
+  if (!(s.duration > 0)) throw UsageError("--duration must be given and positive for this target");
+  if (s.rotor_scale != 1.0 && o.count("match-bandwidth")) {
+    if (!raven) throw UsageError("--match-bandwidth needs a RAVEN arm (rotors through its transmission)");
+    simbody::PlantOptions full = s.plant;
+    full.rotor_inertia = Eigen::Vector3d::Constant(1.3e-5);
+    const Eigen::VectorXd ratio = effectiveInertia(s.robot.document, s.plant, c.target.home).cwiseQuotient(
+        effectiveInertia(s.robot.document, full, c.target.home));
+    s.gain_scale = ratio;
+    const Eigen::MatrixXd root = ratio.cwiseSqrt().asDiagonal();
+    c.kp = root * c.kp * root;
+    c.kd = root * c.kd * root;
+  }
+  s.drift_window = cli::numberOption(o, "drift-window", 2.0, false);
+  s.brake_until = cli::numberOption(o, "brake-until", 0.0, false);
+  s.rest_speed = cli::numberOption(o, "rest-speed", 0.005, true);
+  s.trace_rate = cli::numberOption(o, "trace-rate", 100.0, true);
+  if (o.count("json")) s.json_path = o.at("json");
+  if (o.count("trace")) s.trace_path = o.at("trace");
+  return s;
+}
+
+int run(int argc, char** argv) {
+  Setup s = parse(argc, argv);
+  const int n = s.chain->size();
+  simbody::SimbodyPlant plant(s.robot.document, s.motion, s.plant);
+  simbody::HarnessOptions truth_options;
+  static_cast<simbody::ChainChoice&>(truth_options) = s.plant;
+  simbody::SimbodyArm truth(s.robot.document, s.motion, truth_options);
+  control::Controller controller(*s.chain, s.config);
+  plant.reset(0.0, s.config.target.home, Eigen::VectorXd::Zero(n));
+  simbody::ClosedLoop loop(plant, controller, s.loop);
+  control::RunMetrics metrics(n, s.settle, s.config.transmission);
+
+  experiment::PoseWindows windows;
+  for (const auto& [start, end] : s.windows) windows.addWindow(start, end, n);
+  std::vector<bool> revolute;
+  for (int i = 0; i < n; ++i) revolute.push_back(s.chain->jointType(i) == JointType::Revolute);
+  double push_start = 0.0, push_end = 0.0;
+  for (const simbody::JointPush& p : s.loop.pushes) {
+    push_start = push_end == 0.0 ? p.start : std::min(push_start, p.start);
+    push_end = std::max(push_end, p.start + p.duration);
+  }
+  experiment::DriftCheck drift(push_start, push_end, s.loop.pushes.empty() ? 0.0 : s.drift_window, s.rest_speed, revolute);
+  experiment::StepCheck step(s.step_time, s.config.target.home, s.step_to.size() ? s.step_to : s.config.target.home);
+  if (!s.step_to.size()) step = experiment::StepCheck(0.0, Eigen::VectorXd(), Eigen::VectorXd());
+
+  std::ofstream trace;
+  if (!s.trace_path.empty()) {
+    trace.open(s.trace_path);
+    if (!trace) throw UsageError("cannot write '" + s.trace_path + "'");
+    trace << "t";
+    for (const char* what : {"q", "target", "torque", "pd", "sg", "dg", "exact"})
+      for (int i = 1; i <= n; ++i) trace << "," << what << i;
+    trace << ",tool_error,gx,gy,gz\n";
+  }
+  const long trace_every = std::max(1L, std::lround(s.loop.rate / s.trace_rate));
+  Eigen::VectorXd hold;
+  const auto started = std::chrono::steady_clock::now();
+  long answered = 0, hold_every = std::max(1L, std::lround(s.loop.rate / 100.0));
+  while (plant.time() < s.duration - 0.5 / s.loop.rate) {
+    const double t = plant.time();
+    if (plant.brakesEngaged() != (t < s.brake_until)) plant.setBrakes(t < s.brake_until);
+    const control::TickVerdict verdict = loop.step();
+    if (!control::commands(verdict)) continue;
+    ++answered;
+    const control::Output& out = controller.output();
+    metrics.add(out);
+    const Eigen::VectorXd& q = plant.positions();
+    if (windows.wants(t) && loop.ticks() % hold_every == 0) {
+      hold = truth.holdTorque(t, q);
+      windows.add(t, out, q, hold);
+    }
+    drift.add(plant.time(), q, plant.velocities());
+    step.add(plant.time(), q);
+    if (trace.is_open() && loop.ticks() % trace_every == 0) {
+      trace << t;
+      for (const Eigen::VectorXd* v : {&q, &out.target, &out.torque, &out.pd, &out.sg, &out.dg, &out.exact})
+        for (int i = 0; i < n; ++i) trace << "," << (*v)[i];
+      trace << "," << (out.tool_target - out.tool_position).norm() << "," << out.gravity.x() << "," << out.gravity.y() << "," << out.gravity.z() << "\n";
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  experiment::JsonObject json;
+  json.add("name", s.name).add("mode", control::modeName(s.config.mode)).add("target", s.target_kind).add("motion", s.motion.description);
+  std::string lines = "[";
+  for (const std::string& line : cli::describe(s.robot)) lines += (lines.size() > 1 ? ", " : "") + experiment::jsonString(line);
+  json.raw("robot", lines + "]");
+  json.add("sim_seconds", plant.time()).add("wall_seconds", wall).add("ticks", static_cast<double>(loop.ticks()));
+  json.add("unanswered", static_cast<double>(loop.unanswered())).add("settle", s.settle);
+  json.add("rms_error", metrics.rmsError()).add("rms_tool_error", metrics.rmsToolError()).add("rms_torque", metrics.rmsTorque());
+  json.add("pd_share", metrics.pdShare()).add("motor_rms_torque", metrics.motorRmsTorque()).add("motor_pd_share", metrics.motorPdShare());
+  const Eigen::VectorXd motor_share = metrics.motorPdShare();
+  json.add("mean_motor_pd_share", motor_share.size() ? motor_share.mean() : metrics.pdShare().mean());
+  if (s.config.target.kind == control::TargetConfig::Kind::Cartesian) json.add("amplitude", controller.target().usedAmplitude());
+  if (s.gain_scale.size()) json.add("gain_scale", s.gain_scale);
+  if (!windows.windows().empty()) {
+    std::string poses = "[";
+    for (const experiment::PoseWindow& w : windows.windows()) {
+      experiment::JsonObject p;
+      p.add("start", w.start).add("end", w.end).add("q", w.q).add("pd", w.pd).add("sg", w.sg).add("dg", w.dg).add("exact", w.exact);
+      p.add("torque", w.torque).add("hold", w.hold);
+      poses += (poses.size() > 1 ? ", " : "") + p.str();
+    }
+    json.raw("poses", poses + "]");
+  }
+  if (drift.enabled()) {
+    const experiment::DriftResult& d = drift.result();
+    experiment::JsonObject j;
+    j.add("came_to_rest", d.came_to_rest).add("rest_time", d.rest_time).add("drift_deg", d.drift_deg).add("drift_m", d.drift_m);
+    j.add("moved_by_push_deg", d.moved_by_push_deg).add("window", s.drift_window);
+    json.raw("drift", j.str());
+  }
+  if (step.enabled()) {
+    const experiment::StepResult r = step.result();
+    json.raw("step", experiment::JsonObject().add("overshoot", r.overshoot).add("settling", r.settling).str());
+  }
+  const std::string text = json.str() + "\n";
+  if (!s.json_path.empty()) {
+    std::ofstream file(s.json_path);
+    file << text;
+    if (!file) throw UsageError("cannot write '" + s.json_path + "'");
+  } else {
+    std::cout << text;
+  }
+  std::fprintf(stderr, "gravcomp-experiment: %s: %.1f s simulated in %.1f s (%.1fx real time)\n", s.name.c_str(), plant.time(), wall,
+               plant.time() / std::max(wall, 1e-9));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "gravcomp-experiment: " << cli::oneLine(e.what()) << "\n";
+  }
+  return 2;
+}
