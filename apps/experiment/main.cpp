@@ -320,6 +320,10 @@ int run(int argc, char** argv) {
   json.add("mean_motor_pd_share", motor_share.size() ? motor_share.mean() : metrics.pdShare().mean());
   if (s.config.target.kind == control::TargetConfig::Kind::Cartesian) json.add("amplitude", controller.target().usedAmplitude());
   if (s.gain_scale.size()) json.add("gain_scale", s.gain_scale);
+  if (s.config.transmission.size()) {
+    const Eigen::MatrixXd rows = s.config.transmission.transpose();  // row after row
+    json.add("transmission", Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(rows.data(), rows.size())));
+  }
   if (!windows.windows().empty()) {
     std::string poses = "[";
     for (const experiment::PoseWindow& w : windows.windows()) {

@@ -1,0 +1,80 @@
+"""The thesis's experiments (Chapters 4-5) and its future work (Chapters 6-7) as runs of
+gravcomp-experiment: each run is a name, its group and its arguments. Run lengths are chosen so
+that the whole plan fits in about ten minutes on two cores (see report.py for what each shows)."""
+
+import math
+
+LEFT_ARM = ["--model", "raven-left"]
+ROBOT = LEFT_ARM + ["--preset", "raven-ii"]   # friction, sensor noise, low-pass, model error (seed 1)
+CONTROLLERS = ["pd", "pd+sg", "pd+dg"]
+
+
+def tilt(deg):
+    return ["--motion", f"tilt axis=y deg={deg}"] if deg else ["--motion", "still"]
+
+
+def sweep_poses(count=11):
+    # Joint 1 across its range (0-90 deg, 2 deg clear of each stop), joints 2-3 at home.
+    lo, hi = math.radians(2), math.radians(88)
+    return ";".join(f"{lo + (hi - lo) * k / (count - 1):.6f},1.570796,0.40" for k in range(count))
+
+
+def plan():
+    runs = []
+
+    def add(name, group, args):
+        runs.append({"name": name, "group": group, "args": args})
+
+    poses = ["--target", "poses", "--poses", sweep_poses(), "--move-time", "0.8", "--hold-time", "2.0", "--window", "1.0"]
+    for deg in (0, 10, 20, 25):
+        for mode in CONTROLLERS:
+            add(f"poses-{mode}-{deg}", "poses", ROBOT + tilt(deg) + ["--mode", mode] + poses)
+
+    cartesian = ["--target", "cartesian", "--cycles", "1", "--settle", "0.5"]
+    for deg in (0, 5, 10, 15, 20):
+        for mode in CONTROLLERS:
+            add(f"track-{mode}-{deg}", "tracking", ROBOT + tilt(deg) + ["--mode", mode] + cartesian)
+
+    rocking = ["--motion", "rock axis=y min=10 max=20 freq=1"]
+    for mode in CONTROLLERS + ["pd+exact"]:
+        add(f"rock-{mode}", "rocking", ROBOT + rocking + ["--mode", mode] + cartesian)
+
+    hold = ["--brake-until", "1", "--push", "1,1,0.6,0.2", "--duration", "3.5"]
+    for deg in (0, 20):
+        for mode in ("dg", "sg"):
+            add(f"hold-{mode}-{deg}", "hold", ROBOT + tilt(deg) + ["--mode", mode] + hold)
+
+    # Future work: a known added load, and a RAVEN-I-like arm with low gearing.
+    for arm, extra in (("raven-ii", []), ("low-gear", ["--rotor-scale", "0.05", "--match-bandwidth"])):
+        for load in (0.0, 0.25):
+            for mode in CONTROLLERS:
+                payload = ["--payload", str(load)] if load else []
+                add(f"load-{arm}-{load:g}-{mode}", "load", ROBOT + tilt(20) + ["--mode", mode] + extra + payload + cartesian)
+
+    step = ["--target", "step", "--step", "0.6981,1.7453,0.43", "--step-time", "0.5", "--duration", "3.0"]
+    for deg in (0, 20):
+        for mode in CONTROLLERS:
+            add(f"step-{mode}-{deg}", "step", ROBOT + tilt(deg) + ["--mode", mode] + step)
+
+    # Disturbance rejection: rocking +-10 deg about y, hold at home.
+    for freq in (0.1, 0.3, 1.0, 2.0, 5.0):
+        duration = max(2.0 / freq, 3.0) + 1.0
+        base = ROBOT + ["--motion", f"rock axis=y min=-10 max=10 freq={freq}", "--duration", f"{duration:g}", "--settle", "1"]
+        for rate in (100, 1000):
+            for cutoff in (2, 10, 50):
+                add(f"reject-dg-{freq:g}-{rate}-{cutoff}", "rejection",
+                    base + ["--mode", "pd+dg", "--accel-rate", str(rate), "--lowpass-hz", str(cutoff)])
+        for mode in ("pd", "pd+sg", "pd+exact"):
+            add(f"reject-{mode}-{freq:g}", "rejection", base + ["--mode", mode])
+
+    vehicles = {
+        "vehicle": "vehicle axis=x accel=3 accel_time=3 cruise=2 brake=6",
+        "elevator": "elevator accel=1.5 accel_time=2 cruise=3",
+        "ship": "ship roll=[8] roll_freq=[0.12] pitch=[3] pitch_freq=[0.17] heave=[1] heave_freq=[0.08]",
+        "parabolic": "parabolic high=1.8 low=0.1 pull=4 float=6",
+    }
+    lengths = {"vehicle": 8.0, "elevator": 8.0, "ship": 16.0, "parabolic": 15.0}
+    for name, spec in vehicles.items():
+        for mode in ("pd", "pd+sg", "pd+dg", "pd+exact"):
+            add(f"ride-{name}-{mode}", "vehicles", ROBOT + ["--motion", spec, "--mode", mode, "--duration", str(lengths[name]), "--settle", "0.5"])
+    return runs
