@@ -1,8 +1,6 @@
 #include "robot_arguments.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "gravcomp/urdf_model_error.hpp"
 
@@ -36,11 +34,7 @@ SimulatedRobot simulatedRobot(const CommandLine& o, const std::string& urdf_path
     e.mass_spread = 0.0;
     e.com_offset = 0.0;
   }
-  std::ifstream file(urdf_path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (!file) throw UsageError("cannot read '" + printable(urdf_path) + "'");
-  out.document = simbody::UrdfDocument{text.str(), "'" + urdf_path + "'"};
+  out.document = simbody::UrdfDocument{readUrdfText(urdf_path), "'" + urdf_path + "'"};
   if (out.preset.model_error) {
     const PerturbedUrdf perturbed = perturbInertials(out.document.xml, urdf_options, e, out.document.source);
     out.document.xml = perturbed.xml;

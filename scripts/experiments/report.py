@@ -21,7 +21,10 @@ LABEL = {"pd": "PD", "pd+sg": "PD+SG", "pd+dg": "PD+DG", "pd+exact": "PD+exact",
 
 def motor(run, joint_vector):
     """Joint torques to motor torques, T^-T tau, as the thesis measured them."""
-    t = np.array(run["transmission"]).reshape(3, 3)
+    if "transmission" not in run:  # an arm without one: joint space is motor space
+        return np.array(joint_vector)
+    n = len(joint_vector)
+    t = np.array(run["transmission"]).reshape(n, n)
     return np.linalg.solve(t.T, np.array(joint_vector))
 
 
@@ -202,7 +205,9 @@ class Report:
                    f"at 20 deg PD+DG is {pct(gain_dg)} and PD+SG {pct(gain_sg)} better than PD on joint 1; joint 3's error with "
                    f"PD+DG is {j3['pd+dg'][20]:.4f} mm against PD's {j3['pd'][20]:.4f} mm.",
                    gain_dg > 0.05 and gain_sg < gain_dg,
-                   "Joint 3 does not get worse here: the thesis blames the tool cable's drag on the carriage, which is not modelled.")
+                   ("Joint 3 does not get worse here" if j3["pd+dg"][20] <= j3["pd"][20] else "Joint 3 gets worse here too, but")
+                   + ": the thesis blames the tool cable's drag on the carriage, which is not modelled. Our joint-1 gain is "
+                   "larger than the thesis's: with damping on the velocity error, gravity's share of the tracking error is larger.")
         effort = {m: series(6, m) for m in ("pd", "pd+sg", "pd+dg")}
         spread = max(max(v) for v in effort.values()) / min(min(v) for v in effort.values())
         self.claim("Figure 5.7", "RMS total effort nearly constant across controllers, except PD+SG at 20 deg.",

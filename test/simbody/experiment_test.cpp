@@ -99,6 +99,21 @@ TEST(Experiment, PoseValidationWithAModelErrorOfOurOwn) {
   EXPECT_GT(std::sqrt(sg_error), 3.0 * std::sqrt(dg_error));
 }
 
+// The preset says what the robot has, with the values in force: an option given on its own wins.
+TEST(Experiment, ThePresetIsPrintedAsItStands) {
+  auto r = runTool(kTool, "--preset raven-ii --duration 0.05", 60);
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* line : {"preset raven-ii", "Coulomb friction (joint space, N m or N): 0.3, 0.3, 1.5",
+                           "viscous friction (joint space, N m s/rad or N s/m): 0.02, 0.02, 0.5",
+                           "accelerometer: 0.02 m/s^2 RMS noise per axis at 100 Hz; controller low-pass 10 Hz",
+                           "model error: masses x U(0.9, 1.1), COMs +-5 mm per axis, seed 1", "not modelled: cable elasticity"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+  r = runTool(kTool, "--preset raven-ii --coulomb 0.1,0.1,0.5 --model-error none --duration 0.05", 60);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("Coulomb friction (joint space, N m or N): 0.1, 0.1, 0.5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("model error: none"), std::string::npos) << r.out;
+}
+
 TEST(Experiment, BadArgumentsGetOneLineAndExitTwo) {
   for (const std::string args : {"--mode nope", "--preset raven-x", "--model-error -3", "--target poses", "--target step",
                                  "--push 1,9,1,1", "--mass-spread 1.5 --model-error 1", "--model raven-middle", "--urdf /nonexistent.urdf"}) {

@@ -421,4 +421,8 @@ ChainSpec specFromUrdfFile(const std::string& path, const UrdfOptions& options) 
   return specFromUrdfString(detail::readUrdfFile(path), options, "'" + path + "'");
 }
 
+std::string readUrdfText(const std::string& path) {
+  return detail::readUrdfFile(path);
+}
+
 }  // namespace gravcomp

@@ -51,6 +51,11 @@ struct UrdfOptions {
   bool strict = false;
 };
 
+/// The text of a URDF file, read as the loader reads one: at most kMaxUrdfBytes (a device such as
+/// /dev/zero is refused, not read forever), a directory or an unreadable file refused. Throws
+/// UrdfError naming the file.
+std::string readUrdfText(const std::string& path);
+
 /// Parses a URDF file into a ChainSpec. The tool point is the tip link's origin.
 ChainSpec specFromUrdfFile(const std::string& path, const UrdfOptions& options = {});
 /// The same from a URDF document in memory; `source` names it in messages.
