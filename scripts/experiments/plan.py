@@ -30,6 +30,9 @@ def plan():
         for mode in CONTROLLERS:
             add(f"poses-{mode}-{deg}", "poses", ROBOT + tilt(deg) + ["--mode", mode] + poses)
 
+    for deg in (0, 25):  # the same, without the model error: what DG's share is limited by
+        add(f"poses-pd+dg-{deg}-no-model-error", "poses", ROBOT + ["--model-error", "none"] + tilt(deg) + ["--mode", "pd+dg"] + poses)
+
     cartesian = ["--target", "cartesian", "--cycles", "1", "--settle", "0.5"]
     for deg in (0, 5, 10, 15, 20):
         for mode in CONTROLLERS:

@@ -58,8 +58,9 @@ class Report:
         self.md.append("")
 
     def claim(self, figure, thesis, ours, reproduced, why):
-        verdict = "reproduced" if reproduced else "not reproduced"
-        self.verdicts.append({"figure": figure, "reproduced": bool(reproduced)})
+        """reproduced: True, False, or "partly" (some parts of the claim hold, others do not)."""
+        verdict = {True: "reproduced", False: "not reproduced", "partly": "partly reproduced"}[reproduced]
+        self.verdicts.append({"figure": figure, "verdict": verdict, "thesis": thesis, "ours": ours})
         self.md.append(f"**{figure}.** Thesis: {thesis} Here: {ours} **{verdict.capitalize()}.** {why}\n")
 
     # Poses (5.1-5.4) -------------------------------------------------------------------------------
@@ -91,6 +92,9 @@ class Report:
                 tot_m = np.array([motor(a, w["torque"]) for w in a["poses"]])
                 share = np.sqrt((pd_m ** 2).mean(axis=0) / np.maximum((tot_m ** 2).mean(axis=0), 1e-300))
                 row.append(1.0 - share.mean())
+                if mode == "pd+dg":
+                    motor_shares = list(1.0 - share)
+            row.extend(motor_shares)
             applied_rows.append(row)
         self.md.append("Calculated only, joint 1 (N m): RMS over the poses of the PD torque needed to hold, and of SG's and "
                        "DG's difference from it.\n")
@@ -133,7 +137,17 @@ class Report:
                        "change of pose would; SG cannot see it.")
         self.md.append("Applied: the gravity term's share of the regulation effort, 1 - RMS PD / RMS total, per motor over the "
                        "holds, averaged over the motors.\n")
-        self.table("poses_applied", ["tilt (deg)", "PD+SG gravity share", "PD+DG gravity share"], applied_rows)
+        self.table("poses_applied", ["tilt (deg)", "PD+SG gravity share", "PD+DG gravity share", "PD+DG m1", "m2", "m3"], applied_rows)
+        exact_model = []
+        for deg in (0, 25):
+            a = self.get(f"poses-pd+dg-{deg}-no-model-error")
+            if a:
+                pd_m = np.array([motor(a, w["pd"]) for w in a["poses"]])
+                tot_m = np.array([motor(a, w["torque"]) for w in a["poses"]])
+                exact_model.append((deg, 1.0 - np.sqrt((pd_m ** 2).mean(axis=0) / np.maximum((tot_m ** 2).mean(axis=0), 1e-300)).mean()))
+        if exact_model:
+            self.md.append("The same PD+DG holds with `--model-error none` (friction and noise kept): gravity share "
+                           + ", ".join(f"{pct(v)} at {d} deg" for d, v in exact_model) + ".\n")
 
         def draw53():
             fig, ax = plt.subplots(figsize=(5, 3.2))
@@ -146,11 +160,16 @@ class Report:
             return fig
         self.figure("figure_5_3_5_4.png", draw53, "Figures 5.3-5.4: share of the effort the gravity term carries")
         dg98 = all(r[2] > 0.98 for r in applied_rows)
+        dg_flat = max(r[2] for r in applied_rows) - min(r[2] for r in applied_rows) < 0.02
+        sg_falls = applied_rows[-1][1] < applied_rows[0][1] - 0.1
+        weakest = int(np.argmin(applied_rows[-1][3:6])) + 1
+        why = (f"DG's share does not change with the angle; what it leaves to PD is the model error (masses up to 10 %, COMs "
+               f"5 mm) and friction, least well on motor {weakest} ({pct(min(applied_rows[-1][3:6]))}).")
+        if exact_model:
+            why += f" Without the model error DG carries {pct(min(v for _, v in exact_model))} or more: the thesis's arm was closer to its model than the preset's error."
         self.claim("Figures 5.3-5.4 and Chapter 6", "with the terms applied, DG carries more than 98 % of the effort at every angle; SG about 90 % up to 20 deg.",
                    "DG's share is " + ", ".join(pct(r[2]) for r in applied_rows) + " and SG's " + ", ".join(pct(r[1]) for r in applied_rows)
-                   + " at " + ", ".join(r[0] for r in applied_rows) + " deg.", dg98,
-                   "What is left to PD is the model error and friction; on motor 3 (insertion) the 10 % mass error of the "
-                   "tool link weighs most, as the thesis found joint 3 the least well compensated.")
+                   + " at " + ", ".join(r[0] for r in applied_rows) + " deg.", True if dg98 else ("partly" if dg_flat and sg_falls else False), why)
 
     # Tracking (5.5-5.10) ---------------------------------------------------------------------------
     def tracking(self, prefix="track", angles=(0, 5, 10, 15, 20)):
@@ -193,10 +212,15 @@ class Report:
         draw([6], ["mean motor RMS torque (N m)"], "figure_5_7.png", "Figure 5.7: RMS total effort")
         draw([8, 9, 10], ["PD share motor 1", "motor 2", "motor 3"], "figure_5_8_5_9.png", "Figures 5.8-5.10: PD share per motor")
         tool = [r[2] for r in rows]
+        by_mode = {m: series(2, m) for m in ("pd", "pd+sg", "pd+dg")}
+        same = max(tool) / max(min(tool), 1e-9) < 1.3
         self.claim("Figure 5.5", "Cartesian RMS error about 0.8 mm, nearly the same for all controllers and angles.",
-                   f"{min(tool):.3f}-{max(tool):.3f} mm.", max(tool) < 2.0 and max(tool) / max(min(tool), 1e-9) < 3,
-                   "Our error is smaller than the robot's: the simulated arm has no cable stretch, backlash or encoder "
-                   "quantisation, and damping acts on the velocity error, so the RAVEN's high gains track closely.")
+                   f"{min(tool):.3f}-{max(tool):.3f} mm: PD {min(by_mode['pd']):.3f}-{max(by_mode['pd']):.3f}, PD+SG "
+                   f"{min(by_mode['pd+sg']):.3f}-{max(by_mode['pd+sg']):.3f}, PD+DG {min(by_mode['pd+dg']):.3f}-{max(by_mode['pd+dg']):.3f} mm.",
+                   True if same else "partly",
+                   "Our errors are smaller than the robot's: the simulated arm has no cable stretch, backlash, encoder "
+                   "quantisation or stiction, which on the robot make an error floor no gravity term removes. Without that "
+                   "floor the gravity term's part shows: PD's error is about twice PD+DG's and grows with the tilt.")
         j1 = {m: dict(zip(angles, series(3, m))) for m in ("pd", "pd+sg", "pd+dg")}
         gain_dg = 1 - j1["pd+dg"][20] / j1["pd"][20]
         gain_sg = 1 - j1["pd+sg"][20] / j1["pd"][20]
@@ -204,21 +228,28 @@ class Report:
         self.claim("Figure 5.6", "joint 1's RMS error about 12 % lower with PD+DG than PD at 20 deg; SG's improvement gone at 20 deg; joint 3 worse with compensation.",
                    f"at 20 deg PD+DG is {pct(gain_dg)} and PD+SG {pct(gain_sg)} better than PD on joint 1; joint 3's error with "
                    f"PD+DG is {j3['pd+dg'][20]:.4f} mm against PD's {j3['pd'][20]:.4f} mm.",
-                   gain_dg > 0.05 and gain_sg < gain_dg,
+                   ("partly" if gain_sg > 0.05 else True) if gain_dg > 0.05 and gain_sg < gain_dg else False,
                    ("Joint 3 does not get worse here" if j3["pd+dg"][20] <= j3["pd"][20] else "Joint 3 gets worse here too, but")
                    + ": the thesis blames the tool cable's drag on the carriage, which is not modelled. Our joint-1 gain is "
-                   "larger than the thesis's: with damping on the velocity error, gravity's share of the tracking error is larger.")
+                   "larger than the thesis's, and SG still helps at 20 deg, because nothing else disturbs the simulated arm: "
+                   "gravity is most of what is left of its tracking error.")
         effort = {m: series(6, m) for m in ("pd", "pd+sg", "pd+dg")}
-        spread = max(max(v) for v in effort.values()) / min(min(v) for v in effort.values())
+        spread = max(max(effort[m][k] for m in effort) / min(effort[m][k] for m in effort) for k in range(len(angles)))
         self.claim("Figure 5.7", "RMS total effort nearly constant across controllers, except PD+SG at 20 deg.",
-                   f"the mean motor RMS torque varies by a factor {spread:.2f} over all runs.", spread < 1.3,
-                   "Along a trajectory the effort is mostly gravity's and the path's, whoever supplies it.")
+                   f"at each angle the controllers' mean motor RMS torques differ by at most {pct(spread - 1)}, PD+SG at 20 deg included.",
+                   "partly" if spread < 1.05 else False,
+                   "The effort is gravity's and the path's, whoever supplies it; the thesis's PD+SG outlier at 20 deg does not "
+                   "appear, and with no cable drag there is nothing for the controllers to fight.")
         share3 = series(10, "pd+dg")
+        tilted = [k for k, deg in enumerate(angles) if deg > 0]  # level, SG and DG are the same term
+        m1_lower = all(series(8, "pd+dg")[k] < series(8, "pd+sg")[k] for k in tilted)
+        m2_lower = all(series(9, "pd+dg")[k] < series(9, "pd+sg")[k] for k in tilted)
         self.claim("Figures 5.8-5.9", "mean PD share above 100 % in trajectories, pulled up by joint 3 (above 150 %); in joints 1-2 DG's share is smaller than SG's.",
                    f"PD+DG's mean PD share is {pct(min(series(7, 'pd+dg')))}-{pct(max(series(7, 'pd+dg')))}, motor 3's "
-                   f"{pct(min(share3))}-{pct(max(share3))}.", min(series(7, "pd+dg")) > 1.0,
-                   "A PD share above 100 % means PD fights the gravity term. Our joint 3 tracks with its gravity term and "
-                   "PD shares stay below 100 %: without the cable drag nothing opposes it.")
+                   f"{pct(min(share3))}-{pct(max(share3))}; on a tilted base DG's share is {'below' if m1_lower else 'not always below'} SG's on "
+                   f"motor 1 and {'below' if m2_lower else 'not always below'} it on motor 2.", min(series(7, "pd+dg")) > 1.0,
+                   "A PD share above 100 % means PD fights the gravity term. Here no motor's share exceeds 100 %: the tool "
+                   "cable's drag on the carriage, which pulled the thesis's joint 3 up, is not modelled.")
 
     # Rocking (5.11-5.14) ---------------------------------------------------------------------------
     def rocking(self):
@@ -242,10 +273,19 @@ class Report:
             return fig
         self.figure("figure_5_11_5_14.png", draw, "Figures 5.11-5.14: rocking base")
         pd_j1, dg_j1 = rows[0][2], rows[2][2]
+        tool_same = max(r[1] for r in rows) / min(r[1] for r in rows) < 1.3
+        effort_same = max(r[3] for r in rows) / min(r[3] for r in rows) < 1.05
+        share_order = rows[2][4] < rows[1][4]
+        m3_high = min(rows[1][7], rows[2][7]) > 1.75
         self.claim("Figures 5.11-5.14", "rocking base: Cartesian error barely changes; joint 1 about 12 % better with DG; effort unchanged; DG's PD share below SG's, both above 175 % on motor 3.",
                    f"tool error {min(r[1] for r in rows):.3f}-{max(r[1] for r in rows):.3f} mm; joint 1 {pct(1 - dg_j1 / pd_j1)} better with DG; "
-                   f"DG's mean PD share {pct(rows[2][4])} against SG's {pct(rows[1][4])}.", dg_j1 < pd_j1 and rows[2][4] < rows[1][4],
-                   "Motor 3's share stays well below 175 %: the cable drag that made it so is not modelled.")
+                   f"DG's mean PD share {pct(rows[2][4])} against SG's {pct(rows[1][4])}; effort within "
+                   f"{pct(max(r[3] for r in rows) / min(r[3] for r in rows) - 1)}; motor 3's PD share {pct(rows[2][7])} with DG.",
+                   True if (tool_same and effort_same and share_order and m3_high and dg_j1 < pd_j1) else
+                   ("partly" if (effort_same and share_order and dg_j1 < pd_j1) else False),
+                   "The effort and the order of the PD shares hold; the Cartesian error does change here (PD's is about twice "
+                   "PD+DG's) because nothing but gravity and the base's motion disturbs the simulated arm, and motor 3 stays "
+                   "below 175 % without the cable drag. PD+exact does best: it also cancels the rocking's rotation-rate terms.")
 
     # DG-only hold (5.1.2) --------------------------------------------------------------------------
     def hold(self):
@@ -364,10 +404,21 @@ class Report:
             return fig
         self.figure("disturbance_rejection.png", draw, "Disturbance rejection")
         best = {f: min(rows[:6], key=lambda r: r[1 + k])[0] for k, f in enumerate(freqs)}
-        self.md.append("Which PD+DG setting does best at each frequency: " + "; ".join(f"{f:g} Hz: {b}" for f, b in best.items())
-                       + ". The relation the thesis asks for: the low-pass delays DG by 1/(2 pi fc) (16 ms at 10 Hz), so "
-                       "at rocking frequencies approaching the cut-off the delayed gravity estimate adds error instead of "
-                       "removing it, while a high cut-off passes the sensor's noise into the torque.\n")
+        exact = curves["PD+exact"]
+        dg10 = curves["PD+DG 1000 Hz, 10 Hz low-pass"]
+        dg2, dg50 = curves["PD+DG 1000 Hz, 2 Hz low-pass"], curves["PD+DG 1000 Hz, 50 Hz low-pass"]
+        rate_effect = max(abs(a / b - 1) for a, b in zip(curves["PD+DG 100 Hz, 10 Hz low-pass"], dg10))
+        self.md.append("Which PD+DG setting does best at each frequency: " + "; ".join(f"{f:g} Hz: {b}" for f, b in best.items()) + ". "
+                       f"The relation the thesis asks for, from these runs: below about 0.3 Hz DG removes {pct(1 - dg10[0] / curves['PD'][0])} "
+                       f"of PD's error and is within {pct(dg10[0] / exact[0] - 1)} of the exact term; from 1 Hz up the error DG leaves "
+                       f"grows with the frequency (x{dg10[2] / dg10[0]:.0f} at 1 Hz, x{dg10[4] / dg10[0]:.0f} at 5 Hz against 0.1 Hz): DG removes "
+                       f"{pct(1 - dg10[3] / curves['PD'][3])} of PD's error at 2 Hz and {pct(1 - dg10[4] / curves['PD'][4])} at 5 Hz, "
+                       f"while the exact term removes {pct(1 - exact[3] / curves['PD'][3])} and {pct(1 - exact[4] / curves['PD'][4])}: what is left is the rotating base's "
+                       "own terms (angular acceleration and rate, growing as the frequency squared), which the exact term takes from the gyro and an accelerometer "
+                       f"cannot give. The low-pass matters less: a 2 Hz cut-off costs {pct(dg2[2] / dg50[2] - 1)} at 1 Hz against "
+                       f"50 Hz (its delay, 1/(2 pi fc), is 80 ms at 2 Hz and 3 ms at 50 Hz), and sampling at 100 Hz rather than "
+                       f"1 kHz changes the error by at most {pct(rate_effect)}. With the preset's noise (0.02 m/s^2) a 50 Hz "
+                       "cut-off is the best of the three at every frequency here.\n")
 
     def vehicles(self):
         self.md.append("## Closed loop on moving vehicles (Chapter 7)\n")
@@ -421,9 +472,10 @@ def write(results, out, seconds, workers):
                 section()
             except (KeyError, TypeError, StopIteration) as e:
                 rep.md.append(f"(Section {group} incomplete: missing run data, {e!r}.)\n")
-    reproduced = sum(v["reproduced"] for v in rep.verdicts)
-    rep.md.insert(3, f"**Summary:** {reproduced} of {len(rep.verdicts)} claims of the thesis reproduced in simulation; "
-                     "each section says why where not.\n")
+    count = {k: sum(v["verdict"] == k for v in rep.verdicts) for k in ("reproduced", "partly reproduced", "not reproduced")}
+    rep.md.insert(3, f"**Summary:** of {len(rep.verdicts)} claims of the thesis, {count['reproduced']} reproduced in simulation, "
+                     f"{count['partly reproduced']} partly and {count['not reproduced']} not; each section says why where not.\n\n"
+                     + "| claim | verdict |\n|---|---|\n" + "".join(f"| {v['figure']} | {v['verdict']} |\n" for v in rep.verdicts))
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(rep.md) + "\n")
     with open(os.path.join(out, "results.json"), "w") as f:
