@@ -22,8 +22,8 @@ SimulatedRobot simulatedRobot(const CommandLine& o, const std::string& urdf_path
       e.seed = static_cast<unsigned>(value);
     }
   }
-  const bool tuned = o.count("mass-spread") || o.count("com-offset") || o.count("payload");
-  if (tuned && !out.preset.model_error && !o.count("payload")) throw UsageError("--mass-spread and --com-offset need --model-error SEED (or --preset raven-ii)");
+  if ((o.count("mass-spread") || o.count("com-offset")) && !out.preset.model_error)
+    throw UsageError("--mass-spread and --com-offset need --model-error SEED (or --preset raven-ii)");
   e.mass_spread = numberOption(o, "mass-spread", e.mass_spread, false);
   if (e.mass_spread >= 1) throw UsageError("--mass-spread must be below 1 (a mass factor of U(1 - F, 1 + F))");
   e.com_offset = numberOption(o, "com-offset", e.com_offset, false);

@@ -21,9 +21,9 @@ inline std::string jsonString(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\') out += std::string("\\") + c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
+    else if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x80) {  // bytes, not UTF-8: kept ASCII
       char e[8];
-      std::snprintf(e, sizeof e, "\\u%04x", c);
+      std::snprintf(e, sizeof e, "\\u%04x", static_cast<unsigned char>(c));
       out += e;
     } else out += c;
   }

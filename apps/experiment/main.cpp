@@ -30,6 +30,8 @@ namespace {
 using namespace gravcomp;
 using cli::UsageError;
 
+std::string jsonNumberText(double v) { return experiment::jsonNumber(v); }
+
 const char* kUsage =
     "usage: gravcomp-experiment [--model raven-left|raven-right | --urdf FILE [--tip LINK] [--base LINK]]\n"
     "         [--controller-urdf FILE]   the controller's model (default: the robot's nominal URDF)\n"
@@ -44,7 +46,22 @@ const char* kUsage =
     "         step:  --step q,.. [--step-time S] (1)\n"
     "         [--push T,JOINT,VALUE,DURATION] [--drift-window S] (2) [--rest-speed V] (0.005)\n"
     "         [--brake-until S]  the joints are held (the plant's brakes: a hand holding the arm) until then\n"
-    "         [--accuracy A] (the integrator's, 1e-6) [--duration S] [--settle S] [--name TEXT] [--json FILE] [--trace FILE] [--trace-rate HZ] (100)\n";
+    "         [--accuracy A] (the integrator's, 1e-6) [--duration S] (needed for hold and step; at most 1e5)\n"
+    "         [--settle S] [--name TEXT] [--json FILE] [--trace FILE] [--trace-rate HZ] (100) [--strict] [--folded NAME=VALUE,..]\n";
+
+// A number option within [low, high] (positive or not as numberOption takes it).
+double within(const cli::CommandLine& o, const std::string& name, double fallback, double low, double high) {
+  const double v = cli::numberOption(o, name, fallback, low > 0);
+  if (v < low || v > high) throw UsageError("--" + name + " must be from " + jsonNumberText(low) + " to " + jsonNumberText(high));
+  return v;
+}
+
+// Options that only mean something with one target (or another option): given otherwise, a usage
+// error rather than silently ignored.
+void onlyWith(const cli::CommandLine& o, const std::vector<std::string>& names, bool allowed, const std::string& needs) {
+  for (const std::string& name : names)
+    if (o.count(name) && !allowed) throw UsageError("--" + name + " needs " + needs);
+}
 
 Eigen::VectorXd numbers(const cli::CommandLine& o, const std::string& name, int count = 0) {
   const auto v = cli::parseNumbers(name, o.at(name), static_cast<std::size_t>(count));
@@ -116,8 +133,8 @@ struct Setup {
 // Pose sweep: from home to each pose in move_time (linear), then hold; window = the hold's end.
 void poseWaypoints(const cli::CommandLine& o, Setup& s) {
   const int n = s.chain->size();
-  const double move = cli::numberOption(o, "move-time", 1.0, true), hold = cli::numberOption(o, "hold-time", 2.5, true);
-  const double window = cli::numberOption(o, "window", 1.0, true);
+  const double move = within(o, "move-time", 1.0, 1e-3, 3600), hold = within(o, "hold-time", 2.5, 1e-3, 3600);
+  const double window = within(o, "window", 1.0, 1e-3, 3600);
   if (window > hold) throw UsageError("--window must not exceed --hold-time");
   if (!o.count("poses")) throw UsageError("--target poses needs --poses 'q,..;q,..'");
   auto& t = s.config.target;
@@ -126,7 +143,9 @@ void poseWaypoints(const cli::CommandLine& o, Setup& s) {
   row << 0.0, t.home;
   t.waypoints.push_back(row);
   double clock = 0.0;
-  for (const std::string& text : split(o.at("poses"), ';')) {
+  const std::vector<std::string> pose_texts = split(o.at("poses"), ';');
+  if (pose_texts.empty() || pose_texts.size() > 1000) throw UsageError("--poses takes 1 to 1000 poses");
+  for (const std::string& text : pose_texts) {
     const auto v = cli::parseNumbers("poses", text, static_cast<std::size_t>(n));
     const Eigen::VectorXd pose = Eigen::Map<const Eigen::VectorXd>(v.data(), n);
     clock += move;
@@ -138,6 +157,7 @@ void poseWaypoints(const cli::CommandLine& o, Setup& s) {
     s.windows.emplace_back(clock - window, clock);
   }
   if (s.duration <= 0) s.duration = clock;
+  if (s.duration < clock) throw UsageError("--duration is shorter than the pose sweep (" + jsonNumberText(clock) + " s)");
 }
 
 Setup parse(int argc, char** argv) {
@@ -157,6 +177,7 @@ Setup parse(int argc, char** argv) {
   const UrdfOptions urdf_options = cli::urdfOptions(o);
   s.robot = cli::simulatedRobot(o, s.nominal_path, urdf_options);
   s.name = o.count("name") ? o.at("name") : "run";
+  if (s.name.find_first_of("\n\r") != std::string::npos) throw UsageError("--name must be one line");
   s.chain = std::make_shared<Chain<double, Dynamic>>(
       loadUrdf<double, Dynamic>(o.count("controller-urdf") ? o.at("controller-urdf") : s.nominal_path, urdf_options));
   cli::applyFoldedPositions(*s.chain, cli::foldedPositions(o));
@@ -165,20 +186,25 @@ Setup parse(int argc, char** argv) {
   simbody::RobotPreset& preset = s.robot.preset;
   s.plant.tip = urdf_options.tip;
   s.plant.base = urdf_options.base;
+  s.plant.strict = urdf_options.strict;
   s.plant.folded = cli::foldedPositions(o);
   s.plant.coulomb = o.count("coulomb") ? numbers(o, "coulomb", n) : preset.coulomb;
   s.plant.viscous = o.count("viscous") ? numbers(o, "viscous", n) : preset.viscous;
   preset.coulomb = s.plant.coulomb;
   preset.viscous = s.plant.viscous;
   s.plant.accuracy = cli::numberOption(o, "accuracy", 1e-6, true);
-  s.rotor_scale = cli::numberOption(o, "rotor-scale", 1.0, true);
+  s.rotor_scale = within(o, "rotor-scale", 1.0, 1e-3, 1e3);
+  onlyWith(o, {"rotor-scale"}, raven, "a RAVEN arm (its rotors sit behind its transmission)");
+  onlyWith(o, {"match-bandwidth"}, o.count("rotor-scale") > 0, "--rotor-scale");
   if (raven) {
     s.plant.transmission = raven::motorTransmission();
     s.plant.rotor_inertia = Eigen::Vector3d::Constant(1.3e-5 * s.rotor_scale);
   }
   s.motion = simbody::parseMotions(split(o.count("motion") ? o.at("motion") : "still", ';'));
-  s.loop.rate = cli::numberOption(o, "rate", 1000.0, true);
-  s.loop.sensors.accel_rate = preset.accel_rate = cli::numberOption(o, "accel-rate", preset.accel_rate, true);
+  s.loop.rate = within(o, "rate", 1000.0, 10.0, 100000.0);
+  s.loop.sensors.accel_rate = within(o, "accel-rate", preset.accel_rate, 0.1, s.loop.rate);
+  // The reading comes every whole number of ticks: say the rate that gives.
+  preset.accel_rate = s.loop.rate / std::max(1.0, std::round(s.loop.rate / s.loop.sensors.accel_rate));
   s.loop.sensors.accel_noise = preset.accel_noise = cli::numberOption(o, "accel-noise", preset.accel_noise, false);
   for (const std::string& text : o.all("push")) s.loop.pushes.push_back(cli::parsePush(text, s.chain->jointNames()));
 
@@ -192,25 +218,31 @@ Setup parse(int argc, char** argv) {
     c.kd = Eigen::MatrixXd::Identity(n, n) * 5.0;
   }
   if (raven) c.transmission = raven::motorTransmission();
-  c.accel.lowpass_hz = preset.controller_lowpass_hz = cli::numberOption(o, "lowpass-hz", preset.controller_lowpass_hz, false);
+  c.accel.lowpass_hz = preset.controller_lowpass_hz = within(o, "lowpass-hz", preset.controller_lowpass_hz, 0.0, 1e4);
   c.target.home = o.count("home") ? numbers(o, "home", n) : (raven ? Eigen::VectorXd(raven::home()) : Eigen::VectorXd::Zero(n));
-  s.duration = cli::numberOption(o, "duration", 0.0, false);
-  s.settle = cli::numberOption(o, "settle", 0.0, false);
+  s.duration = within(o, "duration", 0.0, 0.0, 1e5);
+  s.settle = within(o, "settle", 0.0, 0.0, 1e5);
   s.target_kind = o.count("target") ? o.at("target") : "hold";
+  onlyWith(o, {"amplitude", "period", "cycles"}, s.target_kind == "cartesian", "--target cartesian");
+  onlyWith(o, {"poses", "move-time", "hold-time", "window"}, s.target_kind == "poses", "--target poses");
+  onlyWith(o, {"step", "step-time"}, s.target_kind == "step", "--target step");
+  onlyWith(o, {"drift-window", "rest-speed"}, o.count("push") > 0, "--push");
   if (s.target_kind == "hold") {
     c.target.kind = control::TargetConfig::Kind::Hold;
   } else if (s.target_kind == "cartesian") {
     c.target.kind = control::TargetConfig::Kind::Cartesian;
-    c.target.amplitude = cli::numberOption(o, "amplitude", 0.078, true);
-    c.target.period = cli::numberOption(o, "period", 4.0, true);
-    c.target.cycles = static_cast<int>(cli::numberOption(o, "cycles", 2.0, true));
+    c.target.amplitude = within(o, "amplitude", 0.078, 1e-6, 1.0);
+    c.target.period = within(o, "period", 4.0, 0.01, 3600);
+    const double cycles = within(o, "cycles", 2.0, 1, 1000);
+    if (cycles != std::floor(cycles)) throw UsageError("--cycles must be a whole number from 1 to 1000");
+    c.target.cycles = static_cast<int>(cycles);
     if (s.duration <= 0) s.duration = 3 * c.target.cycles * c.target.period + 0.5;
   } else if (s.target_kind == "poses") {
     poseWaypoints(o, s);
   } else if (s.target_kind == "step") {
     if (!o.count("step")) throw UsageError("--target step needs --step q,..");
     s.step_to = numbers(o, "step", n);
-    s.step_time = cli::numberOption(o, "step-time", 1.0, true);
+    s.step_time = within(o, "step-time", 1.0, 1e-3, 1e5);
     c.target.kind = control::TargetConfig::Kind::JointWaypoints;
     Eigen::VectorXd row(n + 1);
     for (double t : {0.0, s.step_time}) {
@@ -225,23 +257,30 @@ Setup parse(int argc, char** argv) {
     throw UsageError("unknown target '" + s.target_kind + "' (hold, cartesian, poses, step)");
   }
   if (!(s.duration > 0)) throw UsageError("--duration must be given and positive for this target");
+  if (s.duration * s.loop.rate > 1e9) throw UsageError("--duration x --rate must be at most 1e9 ticks");
   if (s.rotor_scale != 1.0 && o.count("match-bandwidth")) {
     if (!raven) throw UsageError("--match-bandwidth needs a RAVEN arm (rotors through its transmission)");
     simbody::PlantOptions full = s.plant;
     full.rotor_inertia = Eigen::Vector3d::Constant(1.3e-5);
     const Eigen::VectorXd ratio = effectiveInertia(s.robot.document, s.plant, c.target.home).cwiseQuotient(
         effectiveInertia(s.robot.document, full, c.target.home));
+    if (!ratio.allFinite() || (ratio.array() <= 0).any()) throw UsageError("--match-bandwidth: the effective inertias could not be measured at home");
     s.gain_scale = ratio;
     const Eigen::MatrixXd root = ratio.cwiseSqrt().asDiagonal();
     c.kp = root * c.kp * root;
     c.kd = root * c.kd * root;
   }
-  s.drift_window = cli::numberOption(o, "drift-window", 2.0, false);
-  s.brake_until = cli::numberOption(o, "brake-until", 0.0, false);
-  s.rest_speed = cli::numberOption(o, "rest-speed", 0.005, true);
-  s.trace_rate = cli::numberOption(o, "trace-rate", 100.0, true);
+  s.drift_window = within(o, "drift-window", 2.0, 1e-3, 1e5);
+  s.brake_until = within(o, "brake-until", 0.0, 0.0, 1e5);
+  s.rest_speed = within(o, "rest-speed", 0.005, 1e-9, 1e3);
+  s.trace_rate = within(o, "trace-rate", 100.0, 0.01, s.loop.rate);
+  double push_end = 0.0;
+  for (const simbody::JointPush& p : s.loop.pushes) push_end = std::max(push_end, p.start + p.duration);
+  if (!s.loop.pushes.empty() && s.duration < push_end + 0.25 + s.drift_window)
+    throw UsageError("--duration must cover the push, 0.25 s and the drift window (" + jsonNumberText(push_end + 0.25 + s.drift_window) + " s)");
   if (o.count("json")) s.json_path = o.at("json");
   if (o.count("trace")) s.trace_path = o.at("trace");
+  if (!s.json_path.empty() && !std::ofstream(s.json_path)) throw UsageError("cannot write '" + s.json_path + "'");
   return s;
 }
 
@@ -314,7 +353,9 @@ int run(int argc, char** argv) {
   json.raw("robot", lines + "]");
   json.add("sim_seconds", plant.time()).add("wall_seconds", wall).add("ticks", static_cast<double>(loop.ticks()));
   json.add("unanswered", static_cast<double>(loop.unanswered())).add("settle", s.settle);
-  json.add("rms_error", metrics.rmsError()).add("rms_tool_error", metrics.rmsToolError()).add("rms_torque", metrics.rmsTorque());
+  // The tool's error against its target: for hold and cartesian (poses and steps move the joints on purpose).
+  const bool tool_metric = s.target_kind == "hold" || s.target_kind == "cartesian";
+  json.add("rms_error", metrics.rmsError()).add("rms_tool_error", tool_metric ? metrics.rmsToolError() : NAN).add("rms_torque", metrics.rmsTorque());
   json.add("pd_share", metrics.pdShare()).add("motor_rms_torque", metrics.motorRmsTorque()).add("motor_pd_share", metrics.motorPdShare());
   const Eigen::VectorXd motor_share = metrics.motorPdShare();
   json.add("mean_motor_pd_share", motor_share.size() ? motor_share.mean() : metrics.pdShare().mean());
@@ -329,7 +370,7 @@ int run(int argc, char** argv) {
     for (const experiment::PoseWindow& w : windows.windows()) {
       experiment::JsonObject p;
       p.add("start", w.start).add("end", w.end).add("q", w.q).add("pd", w.pd).add("sg", w.sg).add("dg", w.dg).add("exact", w.exact);
-      p.add("torque", w.torque).add("hold", w.hold);
+      p.add("torque", w.torque).add("hold", w.hold).add("samples", static_cast<double>(w.samples));
       poses += (poses.size() > 1 ? ", " : "") + p.str();
     }
     json.raw("poses", poses + "]");
@@ -349,6 +390,7 @@ int run(int argc, char** argv) {
   if (!s.json_path.empty()) {
     std::ofstream file(s.json_path);
     file << text;
+    file.close();
     if (!file) throw UsageError("cannot write '" + s.json_path + "'");
   } else {
     std::cout << text;

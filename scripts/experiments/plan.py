@@ -5,7 +5,10 @@ that the whole plan fits in about ten minutes on two cores (see report.py for wh
 import math
 
 LEFT_ARM = ["--model", "raven-left"]
-ROBOT = LEFT_ARM + ["--preset", "raven-ii"]   # friction, sensor noise, low-pass, model error (seed 1)
+# Friction, sensor noise, low-pass, model error (seed 1). The integrator's accuracy 1e-4 instead of
+# 1e-6: the metrics agree to six digits and the stiff runs (low gearing, fast rocking, 1 kHz noise)
+# stay faster than real time.
+ROBOT = LEFT_ARM + ["--preset", "raven-ii", "--accuracy", "1e-4"]
 CONTROLLERS = ["pd", "pd+sg", "pd+dg"]
 
 

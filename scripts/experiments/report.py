@@ -28,6 +28,11 @@ def motor(run, joint_vector):
     return np.linalg.solve(t.T, np.array(joint_vector))
 
 
+def verdict_of(*clauses):
+    """All parts of a claim hold: True; none: False; some: "partly"."""
+    return True if all(clauses) else (False if not any(clauses) else "partly")
+
+
 def pct(x):
     return f"{100 * x:.1f} %"
 
@@ -126,10 +131,13 @@ class Report:
         self.figure("figure_5_2.png", draw52, "Figure 5.2: RMS errors of the calculated terms")
         at25 = next((r for r in calc_rows if r[0] == "25"), None)
         dg_follows = all(r[3] < 0.2 * max(r[1], 1e-9) for r in calc_rows)
+        sg_grows = all(b[2] > a[2] for a, b in zip(calc_rows, calc_rows[1:])) and calc_rows[-1][2] > 3 * calc_rows[0][2]
         self.claim("Figure 5.1", "calculated DG follows the PD torque needed to hold at every angle; SG drifts away as the angle grows.",
-                   f"DG's RMS difference from the PD torque stays within {max(r[3] for r in calc_rows):.3f} N m; SG's grows to "
-                   f"{max(r[2] for r in calc_rows):.3f} N m.", dg_follows,
-                   "DG differs only by the model error (masses 10 %, COMs 5 mm) and friction, which the hold's PD term also carries.")
+                   f"DG's RMS difference from the PD torque is {min(r[3] for r in calc_rows):.3f}-{max(r[3] for r in calc_rows):.3f} N m "
+                   f"(at most {pct(max(r[3] / r[1] for r in calc_rows))} of it); SG's is " + ", ".join(f"{r[2]:.3f}" for r in calc_rows)
+                   + " N m at " + ", ".join(r[0] for r in calc_rows) + " deg.", verdict_of(dg_follows, sg_grows),
+                   ("DG differs from the PD torque only by the model error and friction, which the hold's PD term carries." if dg_follows else
+                    "DG's difference from the PD torque is larger than the model error explains; see the figure."))
         if at25:
             self.claim("Figure 5.2", "SG's RMS error exceeds half the RMS PD torque at 25 deg.",
                        f"at 25 deg SG's RMS error is {at25[2]:.3f} N m against half the RMS PD torque {0.5 * at25[1]:.3f} N m.",
@@ -167,9 +175,16 @@ class Report:
                f"5 mm) and friction, least well on motor {weakest} ({pct(min(applied_rows[-1][3:6]))}).")
         if exact_model:
             why += f" Without the model error DG carries {pct(min(v for _, v in exact_model))} or more: the thesis's arm was closer to its model than the preset's error."
+        sg90 = all(0.85 <= r[1] for r in applied_rows if int(r[0]) <= 20)
+        verdict = verdict_of(dg98, sg90)
+        if verdict is False and dg_flat and sg_falls:
+            verdict = "partly"
+            why += " The shape holds (DG flat, SG falling with the angle); the levels do not."
+        if not dg_flat:
+            why = why.replace("DG's share does not change with the angle; what", "What")
         self.claim("Figures 5.3-5.4 and Chapter 6", "with the terms applied, DG carries more than 98 % of the effort at every angle; SG about 90 % up to 20 deg.",
                    "DG's share is " + ", ".join(pct(r[2]) for r in applied_rows) + " and SG's " + ", ".join(pct(r[1]) for r in applied_rows)
-                   + " at " + ", ".join(r[0] for r in applied_rows) + " deg.", True if dg98 else ("partly" if dg_flat and sg_falls else False), why)
+                   + " at " + ", ".join(r[0] for r in applied_rows) + " deg.", verdict, why)
 
     # Tracking (5.5-5.10) ---------------------------------------------------------------------------
     def tracking(self, prefix="track", angles=(0, 5, 10, 15, 20)):
@@ -179,7 +194,7 @@ class Report:
         self.md.append("The tool point follows the thesis's Cartesian path (sinusoids of period 4 s along x, y, z of B in turn, "
                        f"each leg eased in and out over a quarter period) at an amplitude of {1000 * amp:.1f} mm, the largest "
                        "up to the thesis's 78 mm whose whole path stays inside the joint limits from home; one cycle per axis "
-                       "(12 s, after 0.5 s settling) on a base tilted about y, for PD, PD+SG and PD+DG.\n")
+                       "(12 s; the metrics leave out the first 0.5 s) on a base tilted about y, for PD, PD+SG and PD+DG.\n")
         rows = []
         for deg in angles:
             for mode in ("pd", "pd+sg", "pd+dg"):
@@ -214,13 +229,15 @@ class Report:
         tool = [r[2] for r in rows]
         by_mode = {m: series(2, m) for m in ("pd", "pd+sg", "pd+dg")}
         same = max(tool) / max(min(tool), 1e-9) < 1.3
+        level = 0.4 <= float(np.median(tool)) <= 1.6
+        pd_over_dg = float(np.mean(by_mode["pd"])) / max(float(np.mean(by_mode["pd+dg"])), 1e-12)
         self.claim("Figure 5.5", "Cartesian RMS error about 0.8 mm, nearly the same for all controllers and angles.",
                    f"{min(tool):.3f}-{max(tool):.3f} mm: PD {min(by_mode['pd']):.3f}-{max(by_mode['pd']):.3f}, PD+SG "
                    f"{min(by_mode['pd+sg']):.3f}-{max(by_mode['pd+sg']):.3f}, PD+DG {min(by_mode['pd+dg']):.3f}-{max(by_mode['pd+dg']):.3f} mm.",
-                   True if same else "partly",
-                   "Our errors are smaller than the robot's: the simulated arm has no cable stretch, backlash, encoder "
-                   "quantisation or stiction, which on the robot make an error floor no gravity term removes. Without that "
-                   "floor the gravity term's part shows: PD's error is about twice PD+DG's and grows with the tilt.")
+                   verdict_of(level, same),
+                   ("" if level else "Our errors are smaller than the robot's: the simulated arm has no cable stretch, backlash, encoder "
+                    "quantisation or stiction, which on the robot make an error floor no gravity term removes. ")
+                   + ("" if same else f"Without that floor the gravity term's part shows: PD's error is {pd_over_dg:.1f} times PD+DG's on average."))
         j1 = {m: dict(zip(angles, series(3, m))) for m in ("pd", "pd+sg", "pd+dg")}
         gain_dg = 1 - j1["pd+dg"][20] / j1["pd"][20]
         gain_sg = 1 - j1["pd+sg"][20] / j1["pd"][20]
@@ -228,18 +245,23 @@ class Report:
         self.claim("Figure 5.6", "joint 1's RMS error about 12 % lower with PD+DG than PD at 20 deg; SG's improvement gone at 20 deg; joint 3 worse with compensation.",
                    f"at 20 deg PD+DG is {pct(gain_dg)} and PD+SG {pct(gain_sg)} better than PD on joint 1; joint 3's error with "
                    f"PD+DG is {j3['pd+dg'][20]:.4f} mm against PD's {j3['pd'][20]:.4f} mm.",
-                   ("partly" if gain_sg > 0.05 else True) if gain_dg > 0.05 and gain_sg < gain_dg else False,
-                   ("Joint 3 does not get worse here" if j3["pd+dg"][20] <= j3["pd"][20] else "Joint 3 gets worse here too, but")
-                   + ": the thesis blames the tool cable's drag on the carriage, which is not modelled. Our joint-1 gain is "
-                   "larger than the thesis's, and SG still helps at 20 deg, because nothing else disturbs the simulated arm: "
-                   "gravity is most of what is left of its tracking error.")
+                   verdict_of(gain_dg > 0.05, gain_sg < 0.05, j3["pd+dg"][20] > j3["pd"][20]),
+                   ("Joint 3 does not get worse here: the thesis blames the tool cable's drag on the carriage, which is not modelled. "
+                    if j3["pd+dg"][20] <= j3["pd"][20] else "Joint 3 gets worse here too. ")
+                   + ("Our joint-1 gain is larger than the thesis's" + (", and SG still helps at 20 deg," if gain_sg >= 0.05 else "")
+                      + " because nothing else disturbs the simulated arm: gravity is most of what is left of its tracking error."
+                      if gain_dg > 0.2 else ""))
         effort = {m: series(6, m) for m in ("pd", "pd+sg", "pd+dg")}
-        spread = max(max(effort[m][k] for m in effort) / min(effort[m][k] for m in effort) for k in range(len(angles)))
+        spread = max(max(effort[m][k] for m in effort) / min(effort[m][k] for m in effort) for k in range(len(angles)) if angles[k] != 20)
+        at20 = angles.index(20)
+        outlier = abs(effort["pd+sg"][at20] / effort["pd+dg"][at20] - 1) > 0.05
         self.claim("Figure 5.7", "RMS total effort nearly constant across controllers, except PD+SG at 20 deg.",
-                   f"at each angle the controllers' mean motor RMS torques differ by at most {pct(spread - 1)}, PD+SG at 20 deg included.",
-                   "partly" if spread < 1.05 else False,
-                   "The effort is gravity's and the path's, whoever supplies it; the thesis's PD+SG outlier at 20 deg does not "
-                   "appear, and with no cable drag there is nothing for the controllers to fight.")
+                   f"below 20 deg the controllers' mean motor RMS torques differ by at most {pct(spread - 1)} at each angle; at 20 deg "
+                   f"PD+SG's differs from PD+DG's by {pct(abs(effort['pd+sg'][at20] / effort['pd+dg'][at20] - 1))}.",
+                   verdict_of(spread < 1.05, outlier),
+                   "The effort is gravity's and the path's, whoever supplies it"
+                   + ("." if outlier else "; the thesis's PD+SG outlier at 20 deg does not appear: with no cable drag there is "
+                      "nothing for the controllers to fight."))
         share3 = series(10, "pd+dg")
         tilted = [k for k, deg in enumerate(angles) if deg > 0]  # level, SG and DG are the same term
         m1_lower = all(series(8, "pd+dg")[k] < series(8, "pd+sg")[k] for k in tilted)
@@ -247,9 +269,11 @@ class Report:
         self.claim("Figures 5.8-5.9", "mean PD share above 100 % in trajectories, pulled up by joint 3 (above 150 %); in joints 1-2 DG's share is smaller than SG's.",
                    f"PD+DG's mean PD share is {pct(min(series(7, 'pd+dg')))}-{pct(max(series(7, 'pd+dg')))}, motor 3's "
                    f"{pct(min(share3))}-{pct(max(share3))}; on a tilted base DG's share is {'below' if m1_lower else 'not always below'} SG's on "
-                   f"motor 1 and {'below' if m2_lower else 'not always below'} it on motor 2.", min(series(7, "pd+dg")) > 1.0,
-                   "A PD share above 100 % means PD fights the gravity term. Here no motor's share exceeds 100 %: the tool "
-                   "cable's drag on the carriage, which pulled the thesis's joint 3 up, is not modelled.")
+                   f"motor 1 and {'below' if m2_lower else 'not always below'} it on motor 2.",
+                   verdict_of(min(series(7, "pd+dg")) > 1.0, min(share3) > 1.5, m1_lower and m2_lower),
+                   "A PD share above 100 % means PD fights the gravity term."
+                   + (" Here no motor's share exceeds 100 %: the tool cable's drag on the carriage, which pulled the thesis's joint 3 "
+                      "up, is not modelled." if max(share3) < 1.0 else ""))
 
     # Rocking (5.11-5.14) ---------------------------------------------------------------------------
     def rocking(self):
@@ -283,9 +307,10 @@ class Report:
                    f"{pct(max(r[3] for r in rows) / min(r[3] for r in rows) - 1)}; motor 3's PD share {pct(rows[2][7])} with DG.",
                    True if (tool_same and effort_same and share_order and m3_high and dg_j1 < pd_j1) else
                    ("partly" if (effort_same and share_order and dg_j1 < pd_j1) else False),
-                   "The effort and the order of the PD shares hold; the Cartesian error does change here (PD's is about twice "
-                   "PD+DG's) because nothing but gravity and the base's motion disturbs the simulated arm, and motor 3 stays "
-                   "below 175 % without the cable drag. PD+exact does best: it also cancels the rocking's rotation-rate terms.")
+                   ("" if tool_same else f"The Cartesian error does change here (PD's is {rows[0][1] / rows[2][1]:.1f} times PD+DG's): "
+                    "nothing but gravity and the base's motion disturbs the simulated arm. ")
+                   + ("" if m3_high else "Motor 3 stays below 175 % without the cable drag. ")
+                   + ("PD+exact does best: it also cancels the rocking's rotation-rate terms." if rows[3][1] == min(r[1] for r in rows) else ""))
 
     # DG-only hold (5.1.2) --------------------------------------------------------------------------
     def hold(self):
@@ -312,7 +337,8 @@ class Report:
         dg20 = rows[2][4]
         sg20 = rows[3][4]
         self.claim("Section 5.1.2", "DG alone holds any pose by hand at any angle; SG alone drifts once tipped more than a few degrees.",
-                   f"at 20 deg DG drifts {dg20:.3f} deg and SG {sg20:.1f} deg in the 2 s after the push.", dg20 < 0.2 and sg20 > 2.0,
+                   f"at 20 deg DG drifts {dg20:.3f} deg and SG {sg20:.1f} deg in the 2 s after the push; level, DG {rows[0][4]:.3f} deg "
+                   f"and SG {rows[1][4]:.3f} deg.", verdict_of(dg20 < 0.2 and rows[0][4] < 0.2, sg20 > 2.0),
                    "Friction (0.3 N m) holds the model error's remainder; SG's error at 20 deg is several times larger.")
 
     # Future work -----------------------------------------------------------------------------------
@@ -348,8 +374,11 @@ class Report:
         g_hi, g_lo = gain("raven-ii", "0"), gain("low-gear", "0")
         self.claim("Chapter 6 hypothesis", "compensation matters most where gravity dominates the effort (low gearing, added load).",
                    f"PD+DG lowers the tool error by {pct(g_hi)} on the RAVEN II and by {pct(g_lo)} on the low-gear arm "
-                   f"({pct(gain('raven-ii', '0.25'))} and {pct(gain('low-gear', '0.25'))} with the payload).", g_lo > g_hi,
-                   "With less rotor inertia the gravity load is a larger part of what each joint must overcome.")
+                   f"({pct(gain('raven-ii', '0.25'))} and {pct(gain('low-gear', '0.25'))} with the payload).",
+                   verdict_of(g_lo > g_hi, gain("raven-ii", "0.25") > g_hi and gain("low-gear", "0.25") > g_lo),
+                   ("With less rotor inertia the gravity load is a larger part of what each joint must overcome. " if g_lo > g_hi else "")
+                   + ("" if gain("raven-ii", "0.25") > g_hi else "The unmodelled payload is an error DG cannot see either: it adds to "
+                      "what PD must carry, so the share DG removes does not grow with it."))
 
     def step(self):
         self.md.append("## Step responses on tilted bases (Chapter 7)\n")
@@ -417,8 +446,9 @@ class Report:
                        "own terms (angular acceleration and rate, growing as the frequency squared), which the exact term takes from the gyro and an accelerometer "
                        f"cannot give. The low-pass matters less: a 2 Hz cut-off costs {pct(dg2[2] / dg50[2] - 1)} at 1 Hz against "
                        f"50 Hz (its delay, 1/(2 pi fc), is 80 ms at 2 Hz and 3 ms at 50 Hz), and sampling at 100 Hz rather than "
-                       f"1 kHz changes the error by at most {pct(rate_effect)}. With the preset's noise (0.02 m/s^2) a 50 Hz "
-                       "cut-off is the best of the three at every frequency here.\n")
+                       f"1 kHz changes the error by at most {pct(rate_effect)}. "
+                       + ("With the preset's noise (0.02 m/s^2) a 50 Hz cut-off is the best of the three at every frequency here."
+                          if all("50 Hz" in b for b in best.values()) else "No one cut-off is best at every frequency.") + "\n")
 
     def vehicles(self):
         self.md.append("## Closed loop on moving vehicles (Chapter 7)\n")
@@ -452,9 +482,24 @@ class Report:
                        " PD+exact also cancels the rotation-rate terms of the ship's roll.\n")
 
 
+def finite(value):
+    """NaN and infinities as null: results.json stays strict JSON."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: finite(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [finite(v) for v in value]
+    if isinstance(value, np.generic):
+        return finite(value.item())
+    return value
+
+
 def write(results, out, seconds, workers):
     rep = Report(results, out)
     rep.md.append("# The thesis's experiments in simulation\n")
+    if not results:
+        raise SystemExit("experiments: no results to report")
     any_run = next(iter(results.values()))
     rep.md.append(f"{len(results)} closed-loop runs of `gravcomp-experiment` (a Simbody RAVEN II left arm and the controller in one "
                   f"process, 1 kHz), {seconds:.0f} s on {workers} cores.\n")
@@ -470,7 +515,7 @@ def write(results, out, seconds, workers):
         if group in groups:
             try:
                 section()
-            except (KeyError, TypeError, StopIteration) as e:
+            except Exception as e:  # one section's missing data must not cost the others
                 rep.md.append(f"(Section {group} incomplete: missing run data, {e!r}.)\n")
     count = {k: sum(v["verdict"] == k for v in rep.verdicts) for k in ("reproduced", "partly reproduced", "not reproduced")}
     rep.md.insert(3, f"**Summary:** of {len(rep.verdicts)} claims of the thesis, {count['reproduced']} reproduced in simulation, "
@@ -479,4 +524,4 @@ def write(results, out, seconds, workers):
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(rep.md) + "\n")
     with open(os.path.join(out, "results.json"), "w") as f:
-        json.dump({"tables": rep.tables, "claims": rep.verdicts, "runs": results}, f, indent=1)
+        json.dump(finite({"tables": rep.tables, "claims": rep.verdicts, "runs": results}), f, indent=1, allow_nan=False)

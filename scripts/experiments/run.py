@@ -30,8 +30,17 @@ def expected_seconds(run):
 def main():
     build, out = sys.argv[1], sys.argv[2]
     only = None
+    groups = sorted({r["group"] for r in plan.plan()})
     if "--only" in sys.argv:
-        only = set(sys.argv[sys.argv.index("--only") + 1].split(","))
+        at = sys.argv.index("--only") + 1
+        if at >= len(sys.argv):
+            print("experiments: --only needs groups: " + ",".join(groups), file=sys.stderr)
+            return 2
+        only = set(sys.argv[at].split(","))
+        unknown = only - set(groups)
+        if unknown:
+            print(f"experiments: unknown group(s) {','.join(sorted(unknown))}; the groups are {','.join(groups)}", file=sys.stderr)
+            return 2
     binary = os.path.join(build, "bin", "gravcomp-experiment")
     runs_dir = os.path.join(out, "runs")
     os.makedirs(runs_dir, exist_ok=True)
@@ -44,7 +53,11 @@ def main():
 
     def one(run):
         path = os.path.join(runs_dir, run["name"] + ".json")
-        proc = subprocess.run([binary, "--name", run["name"], "--json", path] + run["args"], capture_output=True, text=True)
+        try:
+            proc = subprocess.run([binary, "--name", run["name"], "--json", path] + run["args"], capture_output=True, text=True,
+                                  timeout=900)
+        except subprocess.TimeoutExpired:
+            proc = subprocess.CompletedProcess([], 124, "", f"gravcomp-experiment: {run['name']}: no result within 900 s")
         return run, proc
 
     done = 0

@@ -16,6 +16,8 @@ TargetGenerator::TargetGenerator(const Chain<double, Dynamic>& chain, const Targ
   if (config_.home.size() != n || !config_.home.allFinite())
     throw ConfigError("the home pose needs " + std::to_string(n) + " finite joint positions");
   if (!(config_.period > 0)) throw ConfigError("the trajectory period must be positive");
+  if (config_.kind == TargetConfig::Kind::Cartesian && (config_.cycles < 1 || config_.cycles > 1000))
+    throw ConfigError("the Cartesian path needs 1 to 1000 cycles per axis");
   if (config_.kind == TargetConfig::Kind::JointSine && config_.sine_amplitude.size() != n)
     throw ConfigError("the joint sine needs " + std::to_string(n) + " amplitudes");
   if (config_.kind == TargetConfig::Kind::JointWaypoints) {
@@ -82,7 +84,7 @@ Eigen::Vector3d TargetGenerator::cartesianPoint(double t, double amplitude) cons
   const double leg = config_.cycles * config_.period;
   Eigen::Vector3d point = home_tool_;
   if (t < 0 || t >= 3 * leg) return point;
-  const int axis = static_cast<int>(t / leg);
+  const int axis = std::min(2, static_cast<int>(t / leg));  // rounding can give 3 just below 3 legs
   const double tau = t - axis * leg;
   point[axis] += amplitude * std::sin(2.0 * M_PI * tau / config_.period) * cartesianLegEnvelope(tau, leg, config_.period);
   return point;
@@ -92,7 +94,7 @@ Eigen::Vector3d TargetGenerator::cartesianVelocity(double t, double amplitude) c
   const double leg = config_.cycles * config_.period;
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   if (t < 0 || t >= 3 * leg) return velocity;
-  const int axis = static_cast<int>(t / leg);
+  const int axis = std::min(2, static_cast<int>(t / leg));  // rounding can give 3 just below 3 legs
   const double tau = t - axis * leg, w = 2.0 * M_PI / config_.period;
   double slope = 0.0;
   const double e = cartesianLegEnvelope(tau, leg, config_.period, &slope);

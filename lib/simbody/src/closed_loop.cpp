@@ -22,7 +22,9 @@ SensorReading SensorSampler::sample(const SensorReading& ideal) {
 
 ClosedLoop::ClosedLoop(SimbodyPlant& plant, control::Controller& controller, const ClosedLoopOptions& options)
     : plant_(plant), controller_(controller), options_(options), sampler_(options.sensors) {
-  if (!(options.rate > 0) || !std::isfinite(options.rate)) throw HarnessError("closed loop: the rate must be positive");
+  if (!(options.rate > 0) || !(options.rate <= 1e6)) throw HarnessError("closed loop: the rate must be positive and at most 1 MHz");
+  if (!(options.sensors.accel_rate <= options.rate) || options.sensors.accel_rate < options.rate * 1e-6)
+    throw HarnessError("closed loop: the accelerometer rate must be at most the loop's and at least a millionth of it");
   if (controller.chain().size() != plant.jointCount()) throw HarnessError("closed loop: the controller and the plant have different joint counts");
   accel_every_ = std::max(1L, std::lround(options.rate / options.sensors.accel_rate));
   external_ = Eigen::VectorXd::Zero(plant.jointCount());

@@ -191,6 +191,7 @@ void SimbodyPlant::step(const Eigen::VectorXd& command, double dt) {
   p.integrator->updAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
   p.integrator->reinitialize(SimTK::Stage::Dynamics, false);
   const double target = p.integrator->getTime() + dt;
+  if (!(target > p.integrator->getTime())) throw HarnessError("plant: the step is below the clock's resolution at t = " + std::to_string(target) + " s");
   try {
     // The first stepTo() after initialize() only reports the start of the interval.
     for (int calls = 0; p.integrator->getTime() < target && calls < 100; ++calls) p.integrator->stepTo(target);

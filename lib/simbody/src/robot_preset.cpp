@@ -45,9 +45,9 @@ std::vector<std::string> describe(const RobotPreset& p) {
   out.push_back("Coulomb friction (joint space, N m or N): " + list(p.coulomb));
   out.push_back("viscous friction (joint space, N m s/rad or N s/m): " + list(p.viscous));
   std::snprintf(line, sizeof line, "accelerometer: %g m/s^2 RMS noise per axis at %g Hz; controller low-pass %g Hz%s", p.accel_noise,
-                p.accel_rate, p.controller_lowpass_hz, p.controller_lowpass_hz > 0 ? "" : " (none)");
+                p.accel_rate, p.controller_lowpass_hz, p.controller_lowpass_hz > 0 ? " (the controller's --lowpass-hz)" : " (none)");
   out.push_back(line);
-  out.push_back(p.saturate ? "torques saturate at the URDF's effort limits" : "torques do not saturate");
+  out.push_back(p.saturate ? "torques saturate at the actuators' limits (the URDF's effort limits unless --max-torque)" : "torques do not saturate");
   if (p.model_error) {
     std::snprintf(line, sizeof line, "model error: masses x U(%g, %g), COMs +-%g mm per axis, seed %u%s", 1 - p.perturbation.mass_spread,
                   1 + p.perturbation.mass_spread, p.perturbation.com_offset * 1e3, p.perturbation.seed,

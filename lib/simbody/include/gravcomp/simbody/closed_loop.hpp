@@ -25,7 +25,8 @@ struct SensorModel {
   unsigned seed = 1;
 };
 
-/// Noise and clipping of ideal readings, the same sequence for the same seed.
+/// Noise and clipping of ideal readings, the same sequence for the same seed (with the same
+/// standard library: std::normal_distribution differs between implementations).
 class SensorSampler {
  public:
   explicit SensorSampler(const SensorModel& model);
