@@ -46,7 +46,7 @@ const char* kUsage =
     "         step:  --step q,.. [--step-time S] (1)\n"
     "         [--push T,JOINT,VALUE,DURATION] [--drift-window S] (2) [--rest-speed V] (0.005)\n"
     "         [--brake-until S]  the joints are held (the plant's brakes: a hand holding the arm) until then\n"
-    "         [--accuracy A] (the integrator's, 1e-6) [--duration S] (needed for hold and step; at most 1e5)\n"
+    "         [--accuracy A] (the integrator's, 1e-6) [--integrator rk-merson|rk3] [--duration S] (needed for hold and step; at most 1e5)\n"
     "         [--settle S] [--name TEXT] [--json FILE] [--trace FILE] [--trace-rate HZ] (100) [--strict] [--folded NAME=VALUE,..]\n";
 
 // A number option within [low, high] (positive or not as numberOption takes it).
@@ -164,7 +164,7 @@ Setup parse(int argc, char** argv) {
   std::vector<std::string> known = {"model", "urdf", "controller-urdf", "coulomb", "viscous", "accel-noise", "accel-rate", "lowpass-hz", "rate",
                                     "rotor-scale", "match-bandwidth", "motion", "mode", "target", "home", "amplitude", "period", "cycles",
                                     "poses", "move-time", "hold-time", "window", "step", "step-time", "push", "drift-window", "rest-speed",
-                                    "duration", "settle", "accuracy", "brake-until", "name", "json", "trace", "trace-rate", "folded", "help"};
+                                    "duration", "settle", "accuracy", "integrator", "brake-until", "name", "json", "trace", "trace-rate", "folded", "help"};
   known.insert(known.end(), cli::kUrdfOptionNames.begin(), cli::kUrdfOptionNames.end());
   known.insert(known.end(), cli::kRobotOptionNames.begin(), cli::kRobotOptionNames.end());
   const cli::CommandLine o = cli::parseOptions(argc, argv, known, {"strict", "match-bandwidth"}, {"push", "folded"});
@@ -192,7 +192,10 @@ Setup parse(int argc, char** argv) {
   s.plant.viscous = o.count("viscous") ? numbers(o, "viscous", n) : preset.viscous;
   preset.coulomb = s.plant.coulomb;
   preset.viscous = s.plant.viscous;
-  s.plant.accuracy = cli::numberOption(o, "accuracy", 1e-6, true);
+  s.plant.accuracy = within(o, "accuracy", 1e-6, 1e-12, 0.1);
+  const std::string integrator = o.count("integrator") ? o.at("integrator") : "rk-merson";
+  if (integrator == "rk3") s.plant.integrator = simbody::PlantOptions::Integrator::RungeKutta3;
+  else if (integrator != "rk-merson") throw UsageError("unknown integrator '" + integrator + "' (rk-merson, rk3)");
   s.rotor_scale = within(o, "rotor-scale", 1.0, 1e-3, 1e3);
   onlyWith(o, {"rotor-scale"}, raven, "a RAVEN arm (its rotors sit behind its transmission)");
   onlyWith(o, {"match-bandwidth"}, o.count("rotor-scale") > 0, "--rotor-scale");

@@ -5,10 +5,10 @@ that the whole plan fits in about ten minutes on two cores (see report.py for wh
 import math
 
 LEFT_ARM = ["--model", "raven-left"]
-# Friction, sensor noise, low-pass, model error (seed 1). The integrator's accuracy 1e-4 instead of
-# 1e-6: the metrics agree to six digits and the stiff runs (low gearing, fast rocking, 1 kHz noise)
-# stay faster than real time.
-ROBOT = LEFT_ARM + ["--preset", "raven-ii", "--accuracy", "1e-4"]
+# Friction, sensor noise, low-pass, model error (seed 1). Runge-Kutta 3 at accuracy 1e-4 instead of
+# Runge-Kutta-Merson at 1e-6: the metrics agree to five digits and every run is about twice as
+# fast, the stiff ones (low gearing, fast rocking, 1 kHz noise) included.
+ROBOT = LEFT_ARM + ["--preset", "raven-ii", "--integrator", "rk3", "--accuracy", "1e-4"]
 CONTROLLERS = ["pd", "pd+sg", "pd+dg"]
 
 

@@ -120,7 +120,7 @@ TEST(Experiment, BadArgumentsGetOneLineAndExitTwo) {
                                  "--urdf /dev/zero", "--target cartesian --cycles 0.5", "--target cartesian --cycles 1e6", "--rate 1e9 --duration 1",
                                  "--duration 1e300", "--poses 0.5,1.57,0.4 --duration 1", "--target poses --poses 0.5,1.57,0.4 --duration 1",
                                  "--duration 2 --push 1,1,1,0.5", "--payload 0.1 --mass-spread 0.2 --duration 1", "--rotor-scale 0.05 --urdf " GRAVCOMP_SOURCE_DIR "/urdf/six_axis_arm.urdf --duration 1",
-                                 "--match-bandwidth --duration 1", "--name 'a\nb' --duration 1", "--json /nonexistent/dir/x.json --duration 1"}) {
+                                 "--match-bandwidth --duration 1", "--integrator euler --duration 1", "--accuracy 1 --duration 1", "--name 'a\nb' --duration 1", "--json /nonexistent/dir/x.json --duration 1"}) {
     const auto r = runTool(kTool, args, 60);
     EXPECT_EQ(r.code, 2) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;

@@ -66,7 +66,7 @@ struct SimbodyPlant::Impl {
   Eigen::VectorXd command, external, viscous, coulomb, max_torque;
   JointStops stops;
   Eigen::VectorXd q, qdot;
-  std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator;
+  std::unique_ptr<SimTK::Integrator> integrator;
   bool braked = false;
 
   void readBack() {
@@ -139,7 +139,8 @@ SimbodyPlant::SimbodyPlant(const UrdfDocument& urdf, const BaseMotion& motion, c
   SimTK::Force::Custom(p.model.forces, new JointActuation(p.model.chain, p.command, p.external, p.viscous, p.coulomb, p.stops));
   try {
     SimTK::State s = p.model.system.realizeTopology();
-    p.integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(p.model.system);
+    if (options.integrator == PlantOptions::Integrator::RungeKutta3) p.integrator = std::make_unique<SimTK::RungeKutta3Integrator>(p.model.system);
+    else p.integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(p.model.system);
     p.integrator->setAccuracy(options.accuracy);
     p.integrator->setConstraintTolerance(1e-10);
     p.integrator->setAllowInterpolation(false);  // stop exactly at each tick: getState() is the advanced state

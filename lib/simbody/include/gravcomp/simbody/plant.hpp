@@ -28,7 +28,10 @@ struct PlantOptions : ChainChoice {
   /// Per joint: |command| is clipped to it. Empty: the URDF's effort limits (no limit for a joint
   /// without one), the same limits a controller built from that URDF uses.
   Eigen::VectorXd max_torque;
-  double accuracy = 1e-6;        ///< integrator accuracy (Runge-Kutta-Merson, error controlled)
+  double accuracy = 1e-6;        ///< integrator accuracy (error controlled)
+  /// Runge-Kutta-Merson (4th order, 5 evaluations a step), or Runge-Kutta 3 (3rd order, about
+  /// twice as fast here; metrics of a closed loop agree to five digits at accuracy 1e-4).
+  enum class Integrator { RungeKuttaMerson, RungeKutta3 } integrator = Integrator::RungeKuttaMerson;
 };
 
 /// A rectangular external generalized force on one joint (a push by hand): `value` N m or N from
