@@ -8,6 +8,7 @@ gravcomp_add_test(gravcomp_core_test
     dh_test.cpp
     exact_compensation_test.cpp
     fast_trig_test.cpp
+    batch_test.cpp
     kinematics_test.cpp
     model_errors_test.cpp
     payload_test.cpp

@@ -1,15 +1,12 @@
-// fastSinCos against libm over the range it covers and beyond, and the compensation it feeds
-// against the same recursion on libm's sines and cosines.
+// fastSinCos (the batch kernels' sines, one lane at a time) against libm over the range it covers
+// and beyond.
 #include <cmath>
 #include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "gravcomp/gravcomp.hpp"
-#include "random_chain.hpp"
-#include "reference_model.hpp"
-#include "torque_compare.hpp"
+#include "gravcomp/fast_trig.hpp"
 
 namespace {
 
@@ -60,28 +57,6 @@ TEST(FastTrig, FallsBackToLibmBeyondItsRangeAndForNonFiniteAngles) {
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
   gravcomp::fastSinCos(INFINITY, s, c);
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
-}
-
-// The compensation on the cached polynomial sines against the thesis's O(N^2) method in long
-// double on libm's (independent of the cache): within 1e-12 of max(1, max|tau|), for angles far
-// beyond one turn and beyond the fast range.
-TEST(FastTrig, CompensationMatchesAnIndependentLongDoubleReference) {
-  std::mt19937 rng(11);
-  gravcomp_test::RandomChainGenerator random(11);
-  for (int trial = 0; trial < 200; ++trial) {
-    const gravcomp::ChainSpec spec = random.chain(2 + trial % 12);
-    const gravcomp::Chain<double, gravcomp::Dynamic> chain(spec);
-    std::uniform_real_distribution<double> wide(-300.0, 300.0);
-    Eigen::VectorXd q(chain.size());
-    for (int i = 0; i < q.size(); ++i) q[i] = chain.jointType(i) == gravcomp::JointType::Revolute ? wide(rng) : wide(rng) / 3000.0;
-    if (trial % 10 == 0) q[0] = chain.jointType(0) == gravcomp::JointType::Revolute ? 2e5 : q[0];  // beyond the fast range: libm
-    const Eigen::Vector3d g(0.3, -1.2, -9.7);
-    gravcomp::Workspace<double, gravcomp::Dynamic> ws(chain);
-    Eigen::VectorXd tau(chain.size());
-    ASSERT_EQ(gravcomp::compensation(chain, ws, q, g, tau), gravcomp::Status::Ok);
-    EXPECT_TRUE(gravcomp_test::torquesAgree(tau, gravcomp_test::seedCompensation<long double>(spec, q.cast<long double>(), g.cast<long double>()), 1e-12))
-        << "trial " << trial;
-  }
 }
 
 }  // namespace

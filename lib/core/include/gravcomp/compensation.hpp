@@ -58,9 +58,9 @@ void gravityIntoJointFrames(const Chain<Scalar, N>& chain, Workspace<Scalar, N>&
                             const Eigen::Ref<const JointVector<Scalar, N>>& q,
                             const Vector3<Scalar>& gravity_base) noexcept {
   Vector3<Scalar> g = gravity_base;
-  cacheJoints(chain, ws, q);
   for (int i = 0; i < chain.size(); ++i) {
     const Vector3<Scalar> g_fixed = chain.fixedRotation(i).transpose() * g;
+    cacheJoint(chain, ws, i, q[i]);
     const Scalar c = ws.cos_q[i], s = ws.sin_q[i];  // 1 and 0 for a prismatic joint
     g = Vector3<Scalar>(c * g_fixed.x() + s * g_fixed.y(), c * g_fixed.y() - s * g_fixed.x(), g_fixed.z());
     ws.gravity[i] = g;

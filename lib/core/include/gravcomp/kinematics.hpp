@@ -20,8 +20,8 @@ Status forwardKinematics(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
   if (!q.allFinite()) return Status::NonFiniteInput;
   Matrix3<Scalar> parent_rotation = Matrix3<Scalar>::Identity(), rotation;
   Vector3<Scalar> parent_position = Vector3<Scalar>::Zero(), position;
-  detail::cacheJoints(chain, ws, q);
   for (int i = 0; i < chain.size(); ++i) {
+    detail::cacheJoint(chain, ws, i, q[i]);
     detail::jointPlacement(chain, ws, i, rotation, position);
     ws.position[i] = parent_position + parent_rotation * position;
     ws.rotation[i] = parent_rotation * rotation;

@@ -53,8 +53,8 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
   Vec3 origin_force = base.specific_force + alpha.cross(base_origin_offset) + w.cross(w.cross(base_origin_offset));
   Mat3 rotation;
   Vec3 position;
-  detail::cacheJoints(chain, ws, q);
   for (int i = 0; i < chain.size(); ++i) {
+    detail::cacheJoint(chain, ws, i, q[i]);
     detail::jointPlacement(chain, ws, i, rotation, position);
     origin_force += alpha.cross(position) + w.cross(w.cross(position));
     origin_force = rotation.transpose() * origin_force;

@@ -3,12 +3,10 @@
 // start-up (for Dynamic this is the only allocation); the algorithms then never allocate.
 
 #include <cmath>
-#include <type_traits>
 
 #include <Eigen/Core>
 
 #include "gravcomp/chain.hpp"
-#include "gravcomp/fast_trig.hpp"
 #include "gravcomp/types.hpp"
 
 namespace gravcomp {
@@ -62,33 +60,17 @@ bool sizesMatch(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws, E
   return ws.size() == chain.size() && a == chain.size() && b == chain.size();
 }
 
-// Caches every joint's value and, for a revolute joint, its cosine and sine. In double, all
-// angles first in one branch-free loop (fastSinCos's polynomial, which vectorises), then the
-// prismatic joints and any angle beyond kFastTrigRange put right; other scalars use libm.
+// Caches joint i's value and, for a revolute joint, its cosine and sine.
 template <typename Scalar, int N>
-void cacheJoints(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws, const Eigen::Ref<const JointVector<Scalar, N>>& q) noexcept {
-  const int n = chain.size();
-  if constexpr (std::is_same_v<Scalar, double>) {
-    double* cosine = ws.cos_q.data();
-    double* sine = ws.sin_q.data();
-    const double* angle = q.data();
-    for (int i = 0; i < n; ++i) sinCosInRange(angle[i], sine[i], cosine[i]);
-    for (int i = 0; i < n; ++i) {
-      ws.q[i] = angle[i];
-      if (chain.jointType(i) != JointType::Revolute) {
-        cosine[i] = 1.0;
-        sine[i] = 0.0;
-      } else if (!(std::abs(angle[i]) <= kFastTrigRange)) {
-        fastSinCos(angle[i], sine[i], cosine[i]);
-      }
-    }
+void cacheJoint(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws, int i, Scalar q) noexcept {
+  ws.q[i] = q;
+  if (chain.jointType(i) == JointType::Revolute) {
+    const Scalar c = std::cos(q), s = std::sin(q);  // side by side: the compiler fuses them to one sincos
+    ws.cos_q[i] = c;
+    ws.sin_q[i] = s;
   } else {
-    for (int i = 0; i < n; ++i) {
-      ws.q[i] = q[i];
-      const bool revolute = chain.jointType(i) == JointType::Revolute;
-      ws.cos_q[i] = revolute ? Scalar(std::cos(q[i])) : Scalar(1);
-      ws.sin_q[i] = revolute ? Scalar(std::sin(q[i])) : Scalar(0);
-    }
+    ws.cos_q[i] = Scalar(1);
+    ws.sin_q[i] = Scalar(0);
   }
 }
 

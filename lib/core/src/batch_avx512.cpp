@@ -1,0 +1,21 @@
+// The batch kernel for Avx512 (this file is compiled with the instruction set's flags; the
+// dispatch calls it only when the CPU has them).
+#include "gravcomp/batch.hpp"
+
+#include "batch_kernel.hpp"
+
+namespace gravcomp::detail {
+namespace {
+template <typename Scalar>
+void run(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scalar* tau, long count, Scalar* block) noexcept {
+  batch::kernel<Scalar, 64 / sizeof(Scalar)>(packed, n, q, g, tau, count, block);
+}
+}  // namespace
+
+template <typename Scalar>
+BatchKernel<Scalar> avx512Kernel() noexcept {
+  return &run<Scalar>;
+}
+template BatchKernel<double> avx512Kernel<double>() noexcept;
+template BatchKernel<float> avx512Kernel<float>() noexcept;
+}  // namespace gravcomp::detail
