@@ -41,6 +41,7 @@
 #include <Eigen/Geometry>
 
 #include "bench_support.hpp"
+#include "gravcomp/batch.hpp"
 #include "gravcomp/compensation.hpp"
 #include "gravcomp/kinematics.hpp"
 #include "gravcomp/rotating_base.hpp"
@@ -404,6 +405,57 @@ void registerTrigSeparate(const Prepared& p) {
   });
 }
 
+// compensationBatch over the whole pool in one call, per path this CPU has, double and float:
+// batch/<robot>/N:<n>/<path>_<scalar>, with the configurations per call as a counter. Before
+// timing, every configuration of every path is checked against the single call (1e-12 relative in
+// double, 2e-4 in float).
+template <typename Scalar>
+void registerBatchFor(const Prepared& p, gravcomp::BatchPath path) {
+  const int n = p.robot.n;
+  auto chain = std::make_shared<gravcomp::Chain<Scalar, Dynamic>>(p.spec);
+  auto ws = std::make_shared<gravcomp::BatchWorkspace<Scalar>>(*chain);
+  using Mat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  auto q = std::make_shared<Mat>(n, kPoolSize);
+  auto g = std::make_shared<Eigen::Matrix<Scalar, 3, Eigen::Dynamic>>(3, kPoolSize);
+  auto tau = std::make_shared<Mat>(n, kPoolSize);
+  for (int k = 0; k < kPoolSize; ++k) {
+    q->col(k) = p.pool[static_cast<std::size_t>(k)].template cast<Scalar>();
+    g->col(k) = kGravity.template cast<Scalar>();
+  }
+  const std::string label = std::string(gravcomp::batchPathName(path)) + (sizeof(Scalar) == 8 ? "_double" : "_float");
+  checkStatus(gravcomp::compensationBatch(*chain, *ws, *q, *g, *tau, path), ("compensationBatch " + label).c_str(), p.robot);
+  const gravcomp::Chain<double, Dynamic> single(p.spec);
+  gravcomp::Workspace<double, Dynamic> single_ws(single);
+  for (int k = 0; k < kPoolSize; ++k) {
+    Eigen::VectorXd expected(n);
+    checkStatus(gravcomp::compensation(single, single_ws, Eigen::VectorXd(q->col(k).template cast<double>()), kGravity, expected), "compensation", p.robot);
+    const double scale = std::max(1.0, expected.cwiseAbs().maxCoeff());
+    const double error = (tau->col(k).template cast<double>() - expected).cwiseAbs().maxCoeff() / scale;
+    if (!(error <= (sizeof(Scalar) == 8 ? 1e-12 : 2e-4)))
+      abortBench("compensationBatch (" + label + ") and the single call disagree by " + num(error) + " on " + p.robot.label + " N=" +
+                 std::to_string(n) + ", configuration " + std::to_string(k));
+  }
+  benchmark::RegisterBenchmark(("batch/" + p.robot.label + "/N:" + std::to_string(n) + "/" + label).c_str(),
+                               [chain, ws, q, g, tau, path](benchmark::State& state) {
+                                 for (auto _ : state) {
+                                   Status status = gravcomp::compensationBatch(*chain, *ws, *q, *g, *tau, path);
+                                   benchmark::DoNotOptimize(status);
+                                   benchmark::DoNotOptimize(tau->data());
+                                   benchmark::ClobberMemory();
+                                 }
+                                 state.counters["configs"] = kPoolSize;
+                               });
+}
+
+void registerBatch(const Prepared& p) {
+  for (gravcomp::BatchPath path : {gravcomp::BatchPath::Sse2, gravcomp::BatchPath::Avx2, gravcomp::BatchPath::Avx512, gravcomp::BatchPath::Portable}) {
+    if (!gravcomp::batchPathAvailable(path)) continue;
+    if (path == gravcomp::BatchPath::Portable && gravcomp::batchPathAvailable(gravcomp::BatchPath::Sse2)) continue;  // the same kernel
+    registerBatchFor<double>(p, path);
+    registerBatchFor<float>(p, path);
+  }
+}
+
 void registerRobot(const Robot& robot) {
   const Prepared& p = prepare(robot);
   switch (robot.n) {
@@ -419,6 +471,7 @@ void registerRobot(const Robot& robot) {
     default: abortBench("no fixed-N instantiation for N = " + std::to_string(robot.n));
   }
   registerCommon(p);
+  if (robot.label == "raven" || robot.n == 3 || robot.n == 7 || robot.n == 50) registerBatch(p);
   if (robot.label == "random" && (robot.n == 3 || robot.n == 7 || robot.n == 50)) {
     registerTrigFloor(p);
     registerTrigSeparate(p);
@@ -453,6 +506,7 @@ int main(int argc, char** argv) {
                                   num(worstRelativeError()) + ")";
     std::fprintf(stderr, "gravcomp bench: %s\n", agreement.c_str());
     benchmark::AddCustomContext("gravcomp_agreement", agreement);
+    benchmark::AddCustomContext("gravcomp_batch_path", gravcomp::batchPathName(gravcomp::bestBatchPath()));
   } catch (const std::exception& e) {
     abortBench(std::string("set-up failed: ") + e.what());
   }

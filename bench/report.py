@@ -121,11 +121,17 @@ def load(paths):
             entry = runs.setdefault(name, {"cpu": [], "real": [], "counters": {}})
             entry["cpu"].append(b["cpu_time"] * scale)
             entry["real"].append(b["real_time"] * scale)
-            for counter in ("goal_ns", "revolute_joints", "p50_ns", "p99_ns", "p999_ns",
+            for counter in ("goal_ns", "revolute_joints", "configs", "p50_ns", "p99_ns", "p999_ns",
                             "p50_us", "p99_us", "p999_us", "max_us", "ticks", "missed", "late"):
                 if counter in b:
                     entry["counters"][counter] = b[counter]
     return runs, context or {}
+
+
+def kind_of_pool(runs):
+    """The configurations per batch call, as the benchmark said."""
+    counts = {e["counters"]["configs"] for n, e in runs.items() if n.startswith("batch/") and e["counters"].get("configs")}
+    return "/".join(f"{c:.0f}" for c in sorted(counts)) or "?"
 
 
 def stats(values):
@@ -166,7 +172,12 @@ def report(runs, context, repetitions_hint):
     comp = {}  # (robot, n) -> impl -> (median, max, wall median, reps)
     diag = {}
     revolute = {}  # (robot, n) -> joints that need sin/cos
+    batch = {}  # (robot, n) -> "<path>_<scalar>" -> median ns per configuration
     for name, entry in runs.items():
+        parts = name.split("/")
+        if len(parts) == 4 and parts[0] == "batch" and parts[2].startswith("N:") and entry["counters"].get("configs"):
+            batch.setdefault((parts[1], int(parts[2][2:])), {})[parts[3]] = stats(entry["cpu"])[0] / entry["counters"]["configs"]
+            continue
         parsed = parse_comp(name)
         if not parsed:
             continue
@@ -263,6 +274,45 @@ def report(runs, context, repetitions_hint):
                 f"{c['missed']:.0f} of {ticks:.0f} ({100 * c['missed'] / ticks:.1f} %) | {c['late']:.0f} |")
         add("")
 
+    # --- the batch API ----------------------------------------------------------------------------
+    batch_goals = []
+    if batch:
+        add("## compensationBatch, per configuration")
+        add("")
+        add(f"One call over the robot's pool ({kind_of_pool(runs)} configurations), divided by their number; every path "
+            f"this CPU has (auto picks `{context.get('gravcomp_batch_path', '?')}`). Checked first against the single call "
+            "on every configuration (1e-12 relative in double, 2e-4 in float). Median ns per configuration; M/s is "
+            "millions of configurations per second on one core.")
+        add("")
+        add("| robot | N | path | double ns | double M/s | float ns | float M/s | float / double throughput | single call ns | single / batch |")
+        add("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|")
+        for key in sorted(batch, key=lambda k: (k[1], k[0] != "raven")):
+            paths = sorted({label.rsplit("_", 1)[0] for label in batch[key]})
+            single = comp.get(key, {}).get("gravcomp_fixed")
+            for path in paths:
+                d, f = batch[key].get(path + "_double"), batch[key].get(path + "_float")
+                cells = [fmt_ns(d) if d else "-", f"{1e3 / d:.0f}" if d else "-", fmt_ns(f) if f else "-", f"{1e3 / f:.0f}" if f else "-",
+                         f"{d / f:.2f}x" if d and f else "-", fmt_ns(single[0]) if single else "-", f"{single[0] / d:.1f}x" if single and d else "-"]
+                add(f"| {key[0]} | {key[1]} | {path} | " + " | ".join(cells) + " |")
+        add("")
+
+        def best(key, scalar):
+            values = [v for label, v in batch.get(key, {}).items() if label.endswith("_" + scalar)]
+            return min(values) if values else None
+
+        d7, s7 = best(("random", 7), "double"), comp.get(("random", 7), {}).get("gravcomp_fixed")
+        if d7 and s7:
+            batch_goals.append((f"batch per configuration <= 1/4 of a single call at random N=7 (double): {fmt_ns(d7)} vs "
+                                f"{fmt_ns(s7[0])} ns = 1/{s7[0] / d7:.1f}", s7[0] / d7 >= 4))
+        for robot in ("raven", "random"):
+            d3 = best((robot, 3), "double")
+            if d3:
+                batch_goals.append((f"batch >= 50 M configurations/s per core at {robot} N=3 (double): {1e3 / d3:.0f} M/s", 1e3 / d3 >= 50))
+        for key in (("random", 3), ("random", 7)):
+            d, f = best(key, "double"), best(key, "float")
+            if d and f:
+                batch_goals.append((f"float batch >= 1.6x the double throughput at {key[0]} N={key[1]}: {d / f:.2f}x", d / f >= 1.6))
+
     # --- goals ------------------------------------------------------------------------------------
     add("## Goals (from this run)")
     add("")
@@ -323,6 +373,8 @@ def report(runs, context, repetitions_hint):
                 f"{ours / ref:.2f}x the reference — {mark(ours <= ref)}")
     for text, ok, note in goal_results:
         add(f"- {text}: " + (note if ok is None else mark(ok)))
+    for text, ok in batch_goals:
+        add(f"- {text} — {mark(ok)}")
     add("")
 
     # --- diagnostics ------------------------------------------------------------------------------

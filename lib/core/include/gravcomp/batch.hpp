@@ -112,6 +112,7 @@ Status compensationBatch(const Chain<Scalar, N>& chain, BatchWorkspace<Scalar>& 
   if (misalignment) block += (64 - misalignment) / sizeof(Scalar);
   kernel(ws.packed_.data(), n, q.data(), gravity.data(), tau.data(), static_cast<long>(count), block);
   Status status = Status::Ok;
+  if (q.allFinite() && gravity.allFinite() && tau.allFinite()) return status;  // the usual case: one pass each
   for (Eigen::Index k = 0; k < count; ++k) {
     if (!q.col(k).allFinite() || !gravity.col(k).allFinite()) {
       tau.col(k).setZero();
