@@ -309,8 +309,9 @@ int run(int argc, char** argv) {
     push_end = std::max(push_end, p.start + p.duration);
   }
   experiment::DriftCheck drift(push_start, push_end, s.loop.pushes.empty() ? 0.0 : s.drift_window, s.rest_speed, revolute);
-  experiment::StepCheck step(s.step_time, s.config.target.home, s.step_to.size() ? s.step_to : s.config.target.home);
-  if (!s.step_to.size()) step = experiment::StepCheck(0.0, Eigen::VectorXd(), Eigen::VectorXd());
+  // Without --step: empty vectors, a check that is not enabled.
+  const Eigen::VectorXd step_from = s.step_to.size() ? s.config.target.home : Eigen::VectorXd();
+  experiment::StepCheck step(s.step_time, step_from, s.step_to);
 
   std::ofstream trace;
   if (!s.trace_path.empty()) {

@@ -66,6 +66,7 @@ struct StepResult {
 
 class StepCheck {
  public:
+  /// Empty `from` and `to`: no step, not enabled.
   StepCheck(double time, const Eigen::VectorXd& from, const Eigen::VectorXd& to);
   void add(double t, const Eigen::VectorXd& q);
   StepResult result() const;

@@ -24,6 +24,7 @@
 
 #include "command_line.hpp"
 #include "channels.hpp"
+#include "gravcomp/simbody/closed_loop.hpp"
 #include "gravcomp/simbody/harness.hpp"
 #include "gravcomp/simbody/plant.hpp"
 #include "gravcomp/raven.hpp"
@@ -127,20 +128,19 @@ void send(lcm::LCM& lcm, const char* channel, const Message& message) {
   lcm.publish(channel, &message);
 }
 
-// The accelerometer and gyro readings of this tick: noise added, the accelerometer clipped to its range.
-void publishSensors(lcm::LCM& lcm, const simbody::SimbodyPlant& robot, const plant::PlantAppOptions& o, std::int64_t utime,
-                    std::mt19937& rng, std::normal_distribution<double>& unit) {
-  const simbody::SensorReading reading = robot.sensor(o.sensor);
+// The accelerometer and gyro readings of this tick, as the sampler makes them (noise, the
+// accelerometer clipped to its range).
+void publishSensors(lcm::LCM& lcm, const simbody::SimbodyPlant& robot, std::int64_t utime, simbody::SensorSampler& sampler) {
+  const simbody::SensorReading reading = sampler.sample(robot.sensor(sampler.model().mount));
   gravcomp_lcm::lcmt_accelerometer accel{};
   accel.utime = utime;
-  for (int k = 0; k < 3; ++k)
-    accel.specific_force[k] = std::clamp(reading.specific_force[k] + o.accel_noise * unit(rng), -o.accel_range, o.accel_range);
+  for (int k = 0; k < 3; ++k) accel.specific_force[k] = reading.specific_force[k];
   accel.magnitude = std::sqrt(accel.specific_force[0] * accel.specific_force[0] + accel.specific_force[1] * accel.specific_force[1] +
                               accel.specific_force[2] * accel.specific_force[2]);
   send(lcm, channels::GRAVCOMP_ACCEL, accel);
   gravcomp_lcm::lcmt_gyro gyro{};
   gyro.utime = utime;
-  for (int k = 0; k < 3; ++k) gyro.angular_velocity[k] = reading.angular_velocity[k] + o.gyro_noise * unit(rng);
+  for (int k = 0; k < 3; ++k) gyro.angular_velocity[k] = reading.angular_velocity[k];
   send(lcm, channels::GRAVCOMP_GYRO, gyro);
 }
 
@@ -282,8 +282,14 @@ int run(int argc, char** argv) {
   const long accel_every = std::max(1L, std::lround(o.rate / o.accel_rate));
   const long truth_every = std::max(1L, std::lround(o.rate / o.truth_rate));
   const long description_every = std::max(1L, std::lround(o.rate));
-  std::mt19937 rng(o.seed);
-  std::normal_distribution<double> unit(0.0, 1.0);
+  simbody::SensorModel sensors;
+  sensors.mount = o.sensor;
+  sensors.accel_rate = o.accel_rate;
+  sensors.accel_noise = o.accel_noise;
+  sensors.accel_range = o.accel_range;
+  sensors.gyro_noise = o.gyro_noise;
+  sensors.seed = o.seed;
+  simbody::SensorSampler sampler(sensors);
 
   gravcomp_lcm::lcmt_robot_description description;
   description.robot_name = o.urdf;
@@ -317,7 +323,7 @@ int run(int argc, char** argv) {
       description.utime = utime;
       send(*lcm, channels::GRAVCOMP_DESCRIPTION, description);
     }
-    if (counts.ticks % accel_every == 0) publishSensors(*lcm, robot, o, utime, rng, unit);
+    if (counts.ticks % accel_every == 0) publishSensors(*lcm, robot, utime, sampler);
     if (counts.ticks % truth_every == 0) publishTruth(*lcm, robot, truth, utime);
     const gravcomp_lcm::lcmt_joint_state state = jointState(robot, utime, inbox.run_id);
     inbox.sent.add(utime);

@@ -8,7 +8,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 
 namespace gravcomp {
 
@@ -17,35 +16,58 @@ inline constexpr double kFastTrigRange = 1.0e5;
 
 namespace detail {
 
-// sin and cos for |x| <= kFastTrigRange, branch-free.
-inline void sinCosInRange(double x, double& sine, double& cosine) noexcept {
-  constexpr double kTwoOverPi = 0.6366197723675814;
-  constexpr double kPio2Hi = 1.5707963267341256, kPio2Mid = 6.077100506303966e-11, kPio2Lo = 2.0222662487959506e-21;
-  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-  const double shifted = x * kTwoOverPi + kRound;
-  const double k = shifted - kRound;
-  std::uint64_t bits;
-  std::memcpy(&bits, &shifted, sizeof bits);  // the low bits of the mantissa are k mod 2^51
-  const std::uint64_t quadrant = bits & 3u;
-  const double r = ((x - k * kPio2Hi) - k * kPio2Mid) - k * kPio2Lo;
-  const double z = r * r;
-  const double s = r + r * z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
-                   z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0)))))));
-  const double c = 1.0 + z * (-0.5 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 +
-                   z * (1.0 / 479001600 + z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0))))))));
-  // Quadrant q: sin x = (sin r, cos r, -sin r, -cos r)[q], cos x = (cos r, -sin r, -cos r, sin r)[q],
-  // chosen with masks and sign bits, not branches.
-  std::uint64_t s_bits, c_bits;
-  std::memcpy(&s_bits, &s, sizeof s_bits);
-  std::memcpy(&c_bits, &c, sizeof c_bits);
-  const std::uint64_t swap = 0u - (quadrant & 1u);
-  std::uint64_t sine_bits = (s_bits & ~swap) | (c_bits & swap);
-  std::uint64_t cosine_bits = (c_bits & ~swap) | (s_bits & swap);
-  sine_bits ^= (quadrant & 2u) << 62;
-  cosine_bits ^= ((quadrant + 1u) & 2u) << 62;
-  std::memcpy(&sine, &sine_bits, sizeof sine);
-  std::memcpy(&cosine, &cosine_bits, sizeof cosine);
+template <typename Scalar>
+struct TrigConstants;
+template <>
+struct TrigConstants<double> {
+  using Bits = std::uint64_t;
+  static constexpr double kTwoOverPi = 0.6366197723675814, kRound = 6755399441055744.0;
+  static constexpr double kHi = 1.5707963267341256, kMid = 6.077100506303966e-11, kLo = 2.0222662487959506e-21;
+  static constexpr double kRange = kFastTrigRange;
+  static constexpr int kSignShift = 62;
+};
+template <>
+struct TrigConstants<float> {
+  using Bits = std::uint32_t;
+  static constexpr float kTwoOverPi = 0.636619772f, kRound = 12582912.0f;  // 1.5 * 2^23
+  // pi/2 in three parts, the first two short enough that k times them is exact for |k| < 2^13.
+  static constexpr float kHi = 1.5703125f, kMid = 4.837512969970703125e-4f, kLo = 7.54978995489188216e-8f;
+  static constexpr float kRange = 8000.0f;
+  static constexpr int kSignShift = 30;
+};
+
+// sin and cos of x for |x| within TrigConstants<Scalar>::kRange: V is Scalar itself, or a GCC
+// vector of them (VI the unsigned integers of the same width), so one code serves the single
+// call and every SIMD lane; angles beyond the range are left for the caller to redo.
+template <typename V, typename VI, typename Scalar>
+inline void sinCos(V x, V& sine, V& cosine) noexcept {
+  using C = TrigConstants<Scalar>;
+  const V shifted = x * C::kTwoOverPi + C::kRound;
+  const V k = shifted - C::kRound;
+  const VI quadrant = __builtin_bit_cast(VI, shifted) & 3;
+  const V r = ((x - k * C::kHi) - k * C::kMid) - k * C::kLo;
+  const V z = r * r;
+  V s, c;
+  if constexpr (sizeof(Scalar) == 8) {
+    s = r + r * z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
+        z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0)))))));
+    c = 1.0 + z * (-0.5 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 +
+        z * (1.0 / 479001600 + z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0))))))));
+  } else {
+    s = r + r * z * (-1.0f / 6 + z * (1.0f / 120 + z * (-1.0f / 5040 + z * (1.0f / 362880 + z * (-1.0f / 39916800)))));
+    c = 1.0f + z * (-0.5f + z * (1.0f / 24 + z * (-1.0f / 720 + z * (1.0f / 40320 + z * (-1.0f / 3628800 + z * (1.0f / 479001600))))));
+  }
+  const VI swap = VI{} - (quadrant & 1u);  // all ones where the quadrant is odd
+  const VI s_bits = __builtin_bit_cast(VI, s), c_bits = __builtin_bit_cast(VI, c);
+  VI sine_bits = (s_bits & ~swap) | (c_bits & swap);
+  VI cosine_bits = (c_bits & ~swap) | (s_bits & swap);
+  sine_bits ^= (quadrant & 2) << C::kSignShift;
+  cosine_bits ^= ((quadrant + 1) & 2) << C::kSignShift;
+  sine = __builtin_bit_cast(V, sine_bits);
+  cosine = __builtin_bit_cast(V, cosine_bits);
 }
+
+inline void sinCosInRange(double x, double& sine, double& cosine) noexcept { sinCos<double, std::uint64_t, double>(x, sine, cosine); }
 
 }  // namespace detail
 
