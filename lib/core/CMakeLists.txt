@@ -5,15 +5,16 @@ add_library(gravcomp
   src/instantiations.cpp
   src/number_list.cpp
   src/raven.cpp
-  src/batch_baseline.cpp)
+  src/batch_baseline.cpp
+  src/trig_dispatch.cpp)
 add_library(gravcomp::gravcomp ALIAS gravcomp)
-# The batch kernels for wider instruction sets, each in its own file with its own flags, called
-# only when the CPU has them (batch_baseline.cpp dispatches).
+# The batch kernels and the array sines for wider instruction sets, each in its own file with its
+# own flags, called only when the CPU has them (batch_baseline.cpp and trig_dispatch.cpp dispatch).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_sources(gravcomp PRIVATE src/batch_avx2.cpp src/batch_avx512.cpp)
-  set_source_files_properties(src/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  target_sources(gravcomp PRIVATE src/batch_avx2.cpp src/batch_avx512.cpp src/trig_avx2.cpp)
+  set_source_files_properties(src/batch_avx2.cpp src/trig_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set_source_files_properties(src/batch_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx2;-mfma")
-  set_source_files_properties(src/batch_baseline.cpp PROPERTIES COMPILE_DEFINITIONS GRAVCOMP_BATCH_X86)
+  set_source_files_properties(src/batch_baseline.cpp src/trig_dispatch.cpp PROPERTIES COMPILE_DEFINITIONS GRAVCOMP_BATCH_X86)
 endif()
 target_include_directories(gravcomp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -7,6 +7,7 @@ gravcomp_add_test(gravcomp_core_test
     compensation_properties_test.cpp
     dh_test.cpp
     exact_compensation_test.cpp
+    fast_single_call_test.cpp
     fast_trig_test.cpp
     batch_test.cpp
     kinematics_test.cpp

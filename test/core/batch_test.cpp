@@ -127,8 +127,11 @@ TEST(Batch, WrongSizesAndUnavailablePathsComputeNothing) {
   g = Eigen::Matrix3Xd::Zero(3, 5);
   MatX q3 = MatX::Zero(3, 5), tau3(3, 5);
   EXPECT_EQ(gravcomp::compensationBatch(other, batch, q3, g, tau3), gravcomp::Status::SizeMismatch);
-  for (BatchPath p : {BatchPath::Portable, BatchPath::Sse2, BatchPath::Avx2, BatchPath::Avx512})
-    if (!gravcomp::batchPathAvailable(p)) EXPECT_EQ(gravcomp::compensationBatch(chain, batch, q, g, tau, p), gravcomp::Status::BadValue);
+  for (BatchPath p : {BatchPath::Portable, BatchPath::Sse2, BatchPath::Avx2, BatchPath::Avx512}) {
+    if (!gravcomp::batchPathAvailable(p)) {
+      EXPECT_EQ(gravcomp::compensationBatch(chain, batch, q, g, tau, p), gravcomp::Status::BadValue);
+    }
+  }
   EXPECT_TRUE(gravcomp::batchPathAvailable(gravcomp::bestBatchPath()));
   EXPECT_EQ(gravcomp::compensationBatch(chain, batch, q, g, tau), gravcomp::Status::Ok);
 }

@@ -51,23 +51,6 @@ JointVector<Scalar, N> compensation(const Chain<Scalar, N>& chain,
 
 // ------------------------------------------------------------------------------------------------
 
-namespace detail {
-// Caches cos/sin of each joint and carries the apparent gravity into every joint frame.
-template <typename Scalar, int N>
-void gravityIntoJointFrames(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
-                            const Eigen::Ref<const JointVector<Scalar, N>>& q,
-                            const Vector3<Scalar>& gravity_base) noexcept {
-  Vector3<Scalar> g = gravity_base;
-  for (int i = 0; i < chain.size(); ++i) {
-    const Vector3<Scalar> g_fixed = chain.fixedRotation(i).transpose() * g;
-    cacheJoint(chain, ws, i, q[i]);
-    const Scalar c = ws.cos_q[i], s = ws.sin_q[i];  // 1 and 0 for a prismatic joint
-    g = Vector3<Scalar>(c * g_fixed.x() + s * g_fixed.y(), c * g_fixed.y() - s * g_fixed.x(), g_fixed.z());
-    ws.gravity[i] = g;
-  }
-}
-}  // namespace detail
-
 template <typename Scalar, int N>
 Status compensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
                     const typename Chain<Scalar, N>::ConstJointRef& q,
@@ -81,23 +64,30 @@ Status compensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
     tau.setZero();
     return Status::NonFiniteInput;
   }
-  detail::gravityIntoJointFrames(chain, ws, q, gravity_base);
-
-  // Backward pass: distal mass M and first moment h, carried from J_{i+1} into J_i.
-  Vector3<Scalar> h = Vector3<Scalar>::Zero();
-  Scalar distal_mass = Scalar(0);
-  Matrix3<Scalar> rotation;
-  Vector3<Scalar> position;
-  for (int i = chain.size() - 1; i >= 0; --i) {
-    if (i + 1 < chain.size()) {
-      detail::jointPlacement(chain, ws, i + 1, rotation, position);
-      h = rotation * h + distal_mass * position;
-    }
-    h += chain.firstMoment(i);
-    distal_mass += chain.mass(i);
-    const Vector3<Scalar>& g = ws.gravity[i];
-    const Scalar load = chain.jointType(i) == JointType::Revolute ? h.x() * g.y() - h.y() * g.x()
-                                                                 : distal_mass * g.z();
+  detail::cacheJoints(chain, ws, q);
+  // Two recursions that do not depend on each other, run side by side so that the CPU overlaps
+  // their dependent chains: forward, the apparent gravity g_k in each joint frame; backward, the
+  // mass and first moment h_j of the links distal to joint j, in J_j.
+  const int n = chain.size();
+  Vector3<Scalar> g = gravity_base, h = Vector3<Scalar>::Zero();
+  Scalar mass = Scalar(0);
+  Vector3<Scalar> turned;
+  for (int k = 0; k < n; ++k) {
+    turned.noalias() = ws.joint_rotation[k].transpose() * g;
+    g = turned;
+    ws.gravity[k] = g;
+    const int j = n - 1 - k;
+    if (j + 1 < n) h = ws.joint_rotation[j + 1] * h + mass * ws.joint_position[j + 1];
+    h += chain.firstMoment(j);
+    mass += chain.mass(j);
+    ws.distal_moment[j] = h;
+    ws.distal_mass[j] = mass;
+  }
+  for (int i = 0; i < n; ++i) {
+    const Vector3<Scalar>& gi = ws.gravity[i];
+    const Vector3<Scalar>& hi = ws.distal_moment[i];
+    const Scalar load = chain.jointType(i) == JointType::Revolute ? hi.x() * gi.y() - hi.y() * gi.x()
+                                                                 : ws.distal_mass[i] * gi.z();
     tau[i] = -load;
   }
   return detail::checkResult(tau);

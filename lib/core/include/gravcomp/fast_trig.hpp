@@ -1,13 +1,14 @@
 #pragma once
 // Sine and cosine of joint angles without libm's data-dependent branches: one Cody-Waite range
 // reduction by pi/2 (pi/2 split into three parts, the first two of 33 bits so that k times them is
-// exact for |k| < 2^20) and the Taylor polynomials of sin and cos on [-pi/4, pi/4] to degrees 15
-// and 16 (truncation below 5e-17). Within kFastTrigRange the results are within a few units in the
+// exact for |k| < 2^20) and minimax polynomials of sin and cos on [-pi/4, pi/4] of degrees 13
+// and 14 (fdlibm's coefficients; float: Taylor to degrees 11 and 12). Within kFastTrigRange the results are within a few units in the
 // last place of libm's; outside it (and for non-finite angles) libm is used. Branch-free in the
 // range, so a loop over joints vectorises.
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace gravcomp {
 
@@ -49,10 +50,15 @@ inline void sinCos(V x, V& sine, V& cosine) noexcept {
   const V z = r * r;
   V s, c;
   if constexpr (sizeof(Scalar) == 8) {
-    s = r + r * z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
-        z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0)))))));
-    c = 1.0 + z * (-0.5 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 +
-        z * (1.0 / 479001600 + z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0))))))));
+    // fdlibm's minimax coefficients on [-pi/4, pi/4] (error below 2^-58), each polynomial in two
+    // halves so that its dependent chain is four steps instead of six.
+    const V z3 = z * z * z;
+    const V sin_low = -1.66666666666666324348e-01 + z * (8.33333333332248946124e-03 + z * -1.98412698298579493134e-04);
+    const V sin_high = 2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10);
+    s = r + r * z * (sin_low + z3 * sin_high);
+    const V cos_low = 4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05);
+    const V cos_high = -2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11);
+    c = 1.0 - 0.5 * z + z * z * (cos_low + z3 * cos_high);
   } else {
     s = r + r * z * (-1.0f / 6 + z * (1.0f / 120 + z * (-1.0f / 5040 + z * (1.0f / 362880 + z * (-1.0f / 39916800)))));
     c = 1.0f + z * (-0.5f + z * (1.0f / 24 + z * (-1.0f / 720 + z * (1.0f / 40320 + z * (-1.0f / 3628800 + z * (1.0f / 479001600))))));
@@ -80,5 +86,70 @@ inline void fastSinCos(double x, double& sine, double& cosine) noexcept {
     cosine = std::cos(x);
   }
 }
+
+/// sin and cos of n angles at once, a vector of them at a time (no step depends on another, so
+/// the polynomials overlap across joints); libm for angles beyond the range or non-finite. Uses
+/// AVX2+FMA when the CPU has them (4 doubles or 8 floats per vector), else SSE2's 2 or 4. x, sine
+/// and cosine each hold n values and must not overlap. Allocation-free and lock-free.
+void fastSinCos(const double* x, int n, double* sine, double* cosine) noexcept;
+void fastSinCos(const float* x, int n, float* sine, float* cosine) noexcept;
+
+namespace detail {
+/// libm for those of the m angles at x that the polynomial does not cover (beyond its range, NaN).
+template <typename Scalar>
+inline void redoBeyondRange(const Scalar* x, int m, Scalar* sine, Scalar* cosine) noexcept {
+  for (int l = 0; l < m; ++l) {
+    if (!(std::abs(x[l]) <= TrigConstants<Scalar>::kRange)) {
+      sine[l] = std::sin(x[l]);
+      cosine[l] = std::cos(x[l]);
+    }
+  }
+}
+
+/// sin and cos of the `lanes` angles at x (a vector's worth): the polynomial's results in s and
+/// c, or libm's where an angle is beyond the range or NaN (a vector compare, so the usual case
+/// costs no branch per angle).
+template <typename V, typename Scalar>
+inline void storeSinCos(V angle, V s, V c, const Scalar* x, int lanes, Scalar* sine, Scalar* cosine) noexcept {
+  constexpr Scalar kRange = TrigConstants<Scalar>::kRange;
+  const auto inside = (angle <= kRange) & (angle >= -kRange);  // all ones where inside; NaN is not
+  auto all = inside[0];
+  for (int l = 1; l < static_cast<int>(sizeof(V) / sizeof(Scalar)); ++l) all &= inside[l];
+  std::memcpy(sine, &s, lanes * sizeof(Scalar));
+  std::memcpy(cosine, &c, lanes * sizeof(Scalar));
+  if (!all) redoBeyondRange(x, lanes, sine, cosine);
+}
+
+/// Every whole vector V of the n angles at x; returns where the tail starts.
+template <typename V, typename VI, typename Scalar>
+inline int wholeVectors(const Scalar* x, int n, Scalar* sine, Scalar* cosine) noexcept {
+  constexpr int kLanes = sizeof(V) / sizeof(Scalar);
+  V angle, s, c;
+  int start = 0;
+  for (; start + kLanes <= n; start += kLanes) {
+    std::memcpy(&angle, x + start, sizeof angle);
+    sinCos<V, VI, Scalar>(angle, s, c);
+    storeSinCos(angle, s, c, x + start, kLanes, sine + start, cosine + start);
+  }
+  return start;
+}
+
+/// The array form at the baseline instruction set (SSE2 on x86-64, or plain scalars elsewhere).
+template <typename Scalar>
+inline void sinCosArrayBaseline(const Scalar* x, int n, Scalar* sine, Scalar* cosine) noexcept {
+  typedef Scalar V __attribute__((vector_size(16)));
+  typedef typename TrigConstants<Scalar>::Bits VI __attribute__((vector_size(16)));
+  int start = wholeVectors<V, VI>(x, n, sine, cosine);
+  using Bits = typename TrigConstants<Scalar>::Bits;
+  for (; start < n; ++start) {  // the tail one at a time: padding a vector costs more (store forwarding)
+    if (std::abs(x[start]) <= TrigConstants<Scalar>::kRange) {
+      sinCos<Scalar, Bits, Scalar>(x[start], sine[start], cosine[start]);
+    } else {
+      sine[start] = std::sin(x[start]);
+      cosine[start] = std::cos(x[start]);
+    }
+  }
+}
+}  // namespace detail
 
 }  // namespace gravcomp

@@ -18,13 +18,12 @@ Status forwardKinematics(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
                          const typename Chain<Scalar, N>::ConstJointRef& q) noexcept {
   if (!detail::sizesMatch(chain, ws, q.size(), q.size())) return Status::SizeMismatch;
   if (!q.allFinite()) return Status::NonFiniteInput;
-  Matrix3<Scalar> parent_rotation = Matrix3<Scalar>::Identity(), rotation;
-  Vector3<Scalar> parent_position = Vector3<Scalar>::Zero(), position;
+  detail::cacheJoints(chain, ws, q);
+  Matrix3<Scalar> parent_rotation = Matrix3<Scalar>::Identity();
+  Vector3<Scalar> parent_position = Vector3<Scalar>::Zero();
   for (int i = 0; i < chain.size(); ++i) {
-    detail::cacheJoint(chain, ws, i, q[i]);
-    detail::jointPlacement(chain, ws, i, rotation, position);
-    ws.position[i] = parent_position + parent_rotation * position;
-    ws.rotation[i] = parent_rotation * rotation;
+    ws.position[i] = parent_position + parent_rotation * ws.joint_position[i];
+    ws.rotation[i] = parent_rotation * ws.joint_rotation[i];
     parent_rotation = ws.rotation[i];
     parent_position = ws.position[i];
   }

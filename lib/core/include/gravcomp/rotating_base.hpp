@@ -51,11 +51,10 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
   Vec3 w = base.angular_velocity, alpha = base.angular_acceleration;
   const Vec3 base_origin_offset = -base.sensor_position;
   Vec3 origin_force = base.specific_force + alpha.cross(base_origin_offset) + w.cross(w.cross(base_origin_offset));
-  Mat3 rotation;
-  Vec3 position;
+  detail::cacheJoints(chain, ws, q);
   for (int i = 0; i < chain.size(); ++i) {
-    detail::cacheJoint(chain, ws, i, q[i]);
-    detail::jointPlacement(chain, ws, i, rotation, position);
+    const Mat3& rotation = ws.joint_rotation[i];
+    const Vec3& position = ws.joint_position[i];
     origin_force += alpha.cross(position) + w.cross(w.cross(position));
     origin_force = rotation.transpose() * origin_force;
     w = rotation.transpose() * w;
@@ -68,9 +67,8 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
   for (int i = chain.size() - 1; i >= 0; --i) {
     if (i + 1 < chain.size()) {
-      detail::jointPlacement(chain, ws, i + 1, rotation, position);
-      force = rotation * force;
-      moment = rotation * moment + position.cross(force);
+      force = ws.joint_rotation[i + 1] * force;
+      moment = ws.joint_rotation[i + 1] * moment + ws.joint_position[i + 1].cross(force);
     }
     const Vec3& wi = ws.angular_velocity[i];
     const Vec3& alphai = ws.angular_acceleration[i];

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "gravcomp/chain.hpp"
+#include "gravcomp/fast_trig.hpp"
 #include "gravcomp/types.hpp"
 
 namespace gravcomp {
@@ -24,7 +25,11 @@ struct Workspace {
     detail::sizePerJoint<Scalar, N>(cos_q, n);
     detail::sizePerJoint<Scalar, N>(sin_q, n);
     detail::sizePerJoint<Scalar, N>(q, n);
+    detail::sizePerJoint<Mat3, N>(joint_rotation, n);
+    detail::sizePerJoint<Vec3, N>(joint_position, n);
     detail::sizePerJoint<Vec3, N>(gravity, n);
+    detail::sizePerJoint<Vec3, N>(distal_moment, n);
+    detail::sizePerJoint<Scalar, N>(distal_mass, n);
     detail::sizePerJoint<Vec3, N>(specific_force, n);
     detail::sizePerJoint<Mat3, N>(rotation, n);
     detail::sizePerJoint<Vec3, N>(position, n);
@@ -35,7 +40,11 @@ struct Workspace {
 
   // Filled by the algorithms; readable by the caller afterwards.
   detail::PerJoint<Scalar, N> cos_q{}, sin_q{}, q{};   ///< per joint: cos, sin (revolute), value
+  detail::PerJoint<Mat3, N> joint_rotation{};           ///< R_{J_{i-1}}J_i: J_i in its parent at q_i
+  detail::PerJoint<Vec3, N> joint_position{};           ///< J_i's origin in its parent at q_i (m)
   detail::PerJoint<Vec3, N> gravity{};                  ///< apparent gravity in J_i, after compensation()
+  detail::PerJoint<Vec3, N> distal_moment{};            ///< first moment of links i..n-1 in J_i (kg m), after compensation()
+  detail::PerJoint<Scalar, N> distal_mass{};            ///< mass of links i..n-1 (kg), after compensation()
   detail::PerJoint<Vec3, N> specific_force{};           ///< J_i origin's specific force, after exactCompensation()
   detail::PerJoint<Mat3, N> rotation{};                 ///< R_B_Ji after forwardKinematics()
   detail::PerJoint<Vec3, N> position{};                 ///< p_B_Ji (m) after forwardKinematics()
@@ -60,34 +69,30 @@ bool sizesMatch(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws, E
   return ws.size() == chain.size() && a == chain.size() && b == chain.size();
 }
 
-// Caches joint i's value and, for a revolute joint, its cosine and sine.
+// Caches every joint's value, cosine and sine (revolute) and placement in its parent frame. No
+// joint depends on another here, so the sines run a vector of joints at a time and all of it
+// stays off the recursions' dependent chains.
 template <typename Scalar, int N>
-void cacheJoint(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws, int i, Scalar q) noexcept {
-  ws.q[i] = q;
-  if (chain.jointType(i) == JointType::Revolute) {
-    const Scalar c = std::cos(q), s = std::sin(q);  // side by side: the compiler fuses them to one sincos
-    ws.cos_q[i] = c;
-    ws.sin_q[i] = s;
-  } else {
-    ws.cos_q[i] = Scalar(1);
-    ws.sin_q[i] = Scalar(0);
-  }
-}
-
-// Placement of J_i in J_{i-1} for the joint values cached in the workspace.
-template <typename Scalar, int N>
-void jointPlacement(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws, int i,
-                    Matrix3<Scalar>& rotation, Vector3<Scalar>& position) noexcept {
-  const Matrix3<Scalar>& fixed = chain.fixedRotation(i);
-  if (chain.jointType(i) == JointType::Revolute) {
-    const Scalar c = ws.cos_q[i], s = ws.sin_q[i];
-    rotation.col(0) = c * fixed.col(0) + s * fixed.col(1);
-    rotation.col(1) = c * fixed.col(1) - s * fixed.col(0);
-    rotation.col(2) = fixed.col(2);
-    position = chain.fixedPosition(i);
-  } else {
-    rotation = fixed;
-    position = chain.fixedPosition(i) + fixed.col(2) * ws.q[i];
+void cacheJoints(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
+                 const Eigen::Ref<const JointVector<Scalar, N>>& q) noexcept {
+  const int n = chain.size();
+  fastSinCos(q.data(), n, ws.sin_q.data(), ws.cos_q.data());
+  for (int i = 0; i < n; ++i) {
+    ws.q[i] = q[i];
+    const Matrix3<Scalar>& fixed = chain.fixedRotation(i);
+    Matrix3<Scalar>& rotation = ws.joint_rotation[i];
+    if (chain.jointType(i) == JointType::Revolute) {
+      const Scalar c = ws.cos_q[i], s = ws.sin_q[i];
+      rotation.col(0) = c * fixed.col(0) + s * fixed.col(1);
+      rotation.col(1) = c * fixed.col(1) - s * fixed.col(0);
+      rotation.col(2) = fixed.col(2);
+      ws.joint_position[i] = chain.fixedPosition(i);
+    } else {
+      ws.cos_q[i] = Scalar(1);
+      ws.sin_q[i] = Scalar(0);
+      rotation = fixed;
+      ws.joint_position[i] = chain.fixedPosition(i) + fixed.col(2) * q[i];
+    }
   }
 }
 }  // namespace detail
