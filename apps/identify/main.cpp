@@ -57,10 +57,25 @@ Eigen::Vector3d gravityOf(const identification::Hold& h, const Eigen::Matrix3d& 
 identification::Result identifyHolds(Chain<double, Dynamic>& chain, const std::vector<identification::Hold>& holds,
                                      const std::vector<std::size_t>& which, const identification::Settings& settings,
                                      const Eigen::Matrix3d& rotation, const Eigen::Vector3d& bias) {
+  // Every hold's regressor in one batch, then each folded into the identifier in turn.
+  const int n = chain.size();
+  const Eigen::Index per_hold = kParametersPerLink * n, count = static_cast<Eigen::Index>(which.size());
+  Eigen::MatrixXd q(n, count), y(n, per_hold * count);
+  Eigen::Matrix3Xd g(3, count);
+  for (Eigen::Index c = 0; c < count; ++c) {
+    const identification::Hold& hold = holds[which[static_cast<std::size_t>(c)]];
+    if (hold.q.size() != n) throw UsageError("hold " + std::to_string(which[static_cast<std::size_t>(c)] + 1) + " has the wrong number of joints");
+    q.col(c) = hold.q;
+    g.col(c) = gravityOf(hold, rotation, bias);
+  }
+  BatchWorkspace<double> batch(chain);
+  [[maybe_unused]] const Status batch_status = regressorBatch(chain, batch, q, g, y);  // a bad hold: a zero block, refused below
   identification::MassIdentifier<Dynamic> identifier(chain, settings);
-  for (std::size_t k : which) {
+  for (Eigen::Index c = 0; c < count; ++c) {
+    const std::size_t k = which[static_cast<std::size_t>(c)];
     for (const auto& [index, value] : holds[k].folded) (void)chain.setFoldedJoint(index, value);
-    if (identifier.addHold(holds[k].q, gravityOf(holds[k], rotation, bias), holds[k].tau) != Status::Ok)
+    const bool finite = q.col(c).allFinite() && g.col(c).allFinite();
+    if (!finite || identifier.addHoldWithRegressor(y.middleCols(per_hold * c, per_hold), g.col(c), holds[k].tau) != Status::Ok)
       throw UsageError("hold " + std::to_string(k + 1) + " could not be used (a non-finite value)");
   }
   return identifier.solve();

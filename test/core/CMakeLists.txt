@@ -16,6 +16,7 @@ gravcomp_add_test(gravcomp_core_test
     potential_energy_test.cpp
     raven_arm_test.cpp
     raven_transmission_test.cpp
+    regressor_batch_test.cpp
     regressor_test.cpp
     thesis_reference_test.cpp
     sensor_test.cpp

@@ -7,6 +7,7 @@
 
 #include "gravcomp/batch.hpp"
 #include "gravcomp/gravcomp.hpp"
+#include "batch_paths.hpp"
 #include "random_chain.hpp"
 
 namespace {
@@ -14,12 +15,7 @@ namespace {
 using gravcomp::BatchPath;
 using MatX = Eigen::MatrixXd;
 
-std::vector<BatchPath> pathsHere() {
-  std::vector<BatchPath> out;
-  for (BatchPath p : {BatchPath::Portable, BatchPath::Sse2, BatchPath::Avx2, BatchPath::Avx512})
-    if (gravcomp::batchPathAvailable(p)) out.push_back(p);
-  return out;
-}
+std::vector<BatchPath> pathsHere() { return gravcomp_test::batchPathsHere(); }
 
 // Random configurations (angles up to several turns, some beyond the polynomial's range) and
 // apparent gravities.

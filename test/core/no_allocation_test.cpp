@@ -168,8 +168,8 @@ TEST(NoAllocation, FixedConvenienceOverload) {
 }  // namespace
 
 namespace {
-// compensationBatch on every path this CPU has, double and float: the workspace is the only
-// allocation.
+// compensationBatch and regressorBatch on every path this CPU has, double and float: the
+// workspace is the only allocation.
 template <typename Scalar>
 void batchAllocatesNothing() {
   gravcomp_test::RandomChainGenerator random(31);
@@ -178,18 +178,22 @@ void batchAllocatesNothing() {
   using Mat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   const Mat q = Mat::Constant(6, 37, Scalar(0.3));
   const Eigen::Matrix<Scalar, 3, Eigen::Dynamic> g = Eigen::Matrix<Scalar, 3, 1>(0, 0, Scalar(-9.81)).replicate(1, 37);
-  Mat tau(6, 37);
+  Mat tau(6, 37), y(6, 24 * 37);
   int failures = 0;
   for (gravcomp::BatchPath path : {gravcomp::BatchPath::Auto, gravcomp::BatchPath::Portable, gravcomp::BatchPath::Sse2, gravcomp::BatchPath::Avx2,
                                    gravcomp::BatchPath::Avx512}) {
     if (!gravcomp::batchPathAvailable(path)) continue;
     Armed armed;
-    for (int k = 0; k < 20; ++k) failures += gravcomp::compensationBatch(chain, ws, q, g, tau, path) != Status::Ok;
+    for (int k = 0; k < 20; ++k) {
+      failures += gravcomp::compensationBatch(chain, ws, q, g, tau, path) != Status::Ok;
+      failures += gravcomp::regressorBatch(chain, ws, q, g, y, path) != Status::Ok;
+    }
     const Counts counts = armed.stop();
     expectNone(counts, gravcomp::batchPathName(path));
   }
   EXPECT_EQ(failures, 0);
   EXPECT_TRUE(tau.allFinite());
+  EXPECT_TRUE(y.allFinite());
 }
 
 TEST(NoAllocation, BatchDouble) { batchAllocatesNothing<double>(); }

@@ -1,5 +1,5 @@
-// MassIdentifier::addHold allocates nothing after construction, fixed N and Dynamic, with and
-// without offsets and folded bodies moving between holds.
+// MassIdentifier::addHold and addHoldWithRegressor allocate nothing after construction, fixed N
+// and Dynamic, with and without offsets.
 #include <gtest/gtest.h>
 
 #include "allocation_counter.hpp"
@@ -18,15 +18,19 @@ void addHoldsWatched(const gravcomp::Chain<double, N>& chain, bool offsets) {
   gravcomp::JointVector<double, N> q = gravcomp::JointVector<double, N>::Constant(n, 0.3);
   gravcomp::JointVector<double, N> tau = gravcomp::JointVector<double, N>::Constant(n, 0.1);
   Eigen::Vector3d g(0.5, -0.2, -9.7);
+  gravcomp::Workspace<double, N> ws(chain);
+  Eigen::MatrixXd y(n, gravcomp::kParametersPerLink * n);
+  EXPECT_EQ(gravcomp::gravityRegressor(chain, ws, q, g, y), gravcomp::Status::Ok);
   int ok = 0;
   gravcomp::testing::AllocationWatch watch;
   for (int k = 0; k < 50; ++k) {
     q[k % n] += 0.1;
     g.x() = -g.x();
     ok += identifier.addHold(q, g, tau) == gravcomp::Status::Ok;
+    ok += identifier.addHoldWithRegressor(y, g, tau) == gravcomp::Status::Ok;
   }
   const gravcomp::testing::AllocationCounts counts = watch.stop();
-  EXPECT_EQ(ok, 50);
+  EXPECT_EQ(ok, 100);
   EXPECT_EQ(counts.total(), 0);
 }
 

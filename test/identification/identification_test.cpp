@@ -312,6 +312,42 @@ TEST(Identification, FixedSizeAndDynamicAgree) {
   EXPECT_TRUE(a.solve().theta.isApprox(b.solve().theta, 1e-12));
 }
 
+// Holds added with their regressors from one regressorBatch identify what addHold does, and the
+// new entry point refuses what addHold refuses.
+TEST(Identification, HoldsWithBatchRegressorsMatchAddHold) {
+  RandomChainGenerator random(72);
+  const Chain<double, Dynamic> chain(random.chain(6));
+  const auto holds = gravcomp_test::makeHolds(chain, random, 60, 25 * kDeg);
+  const int n = chain.size(), per_hold = gravcomp::kParametersPerLink * n;
+  const Eigen::Index count = static_cast<Eigen::Index>(holds.size());
+  Eigen::MatrixXd q(n, count), y(n, per_hold * count);
+  Eigen::Matrix3Xd g(3, count);
+  for (Eigen::Index k = 0; k < count; ++k) {
+    q.col(k) = holds[static_cast<std::size_t>(k)].q;
+    g.col(k) = -holds[static_cast<std::size_t>(k)].specific_force;
+  }
+  gravcomp::BatchWorkspace<double> batch(chain);
+  ASSERT_EQ(gravcomp::regressorBatch(chain, batch, q, g, y), Status::Ok);
+  MassIdentifier<Dynamic> single(chain), batched(chain);
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const Hold& h = holds[static_cast<std::size_t>(k)];
+    ASSERT_EQ(single.addHold(h.q, g.col(k), h.tau), Status::Ok);
+    ASSERT_EQ(batched.addHoldWithRegressor(y.middleCols(per_hold * k, per_hold), g.col(k), h.tau), Status::Ok);
+  }
+  EXPECT_EQ(batched.holdCount(), single.holdCount());
+  EXPECT_EQ(batched.tiltedHoldCount(), single.tiltedHoldCount());
+  EXPECT_TRUE(batched.solve().theta.isApprox(single.solve().theta, 1e-9));
+
+  const Eigen::VectorXd tau = holds[0].tau;
+  EXPECT_EQ(batched.addHoldWithRegressor(y.leftCols(per_hold - 1), g.col(0), tau), Status::SizeMismatch);
+  Eigen::MatrixXd bad = y.leftCols(per_hold);
+  bad(1, 2) = NAN;
+  EXPECT_EQ(batched.addHoldWithRegressor(bad, g.col(0), tau), Status::NonFiniteInput);
+  bad(1, 2) = 1e200;
+  EXPECT_EQ(batched.addHoldWithRegressor(bad, g.col(0), tau), Status::BadValue);
+  EXPECT_EQ(batched.holdCount(), single.holdCount());
+}
+
 TEST(Identification, ExcitingPosesAreWithinTheLimitsAndExcite) {
   const Chain<double, Dynamic> raven(gravcomp::raven::spec(gravcomp::raven::Arm::Left));
   const auto poses = gravcomp::identification::excitingPoses(raven, 4);

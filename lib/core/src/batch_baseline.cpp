@@ -1,36 +1,33 @@
-// The batch kernel at the baseline instruction set (SSE2 on x86-64; whatever the target has
+// The batch kernels at the baseline instruction set (SSE2 on x86-64; whatever the target has
 // elsewhere), and the dispatch.
 #include "gravcomp/batch.hpp"
 
 #include "batch_kernel.hpp"
+#include "regressor_kernel.hpp"
 
 namespace gravcomp {
 namespace detail {
 // Defined in batch_avx2.cpp and batch_avx512.cpp when the compiler can build them.
 template <typename Scalar>
-BatchKernel<Scalar> avx2Kernel() noexcept;
+BatchKernels<Scalar> avx2Kernels() noexcept;
 template <typename Scalar>
-BatchKernel<Scalar> avx512Kernel() noexcept;
-
-namespace {
-template <typename Scalar>
-void baseline(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scalar* tau, long count, Scalar* block) noexcept {
-  batch::kernel<Scalar, 16 / sizeof(Scalar)>(packed, n, q, g, tau, count, block);
-}
-}  // namespace
+BatchKernels<Scalar> avx512Kernels() noexcept;
 
 template <typename Scalar>
-BatchKernel<Scalar> batchKernel(BatchPath path) noexcept {
-  if (!batchPathAvailable(path)) return nullptr;
+BatchKernels<Scalar> batchKernels(BatchPath path) noexcept {
+  if (!batchPathAvailable(path)) return {};
   switch (path) {
-    case BatchPath::Avx512: return avx512Kernel<Scalar>();
-    case BatchPath::Avx2: return avx2Kernel<Scalar>();
-    case BatchPath::Auto: return batchKernel<Scalar>(bestBatchPath());
-    default: return &baseline<Scalar>;
+    case BatchPath::Avx512: return avx512Kernels<Scalar>();
+    case BatchPath::Avx2: return avx2Kernels<Scalar>();
+    case BatchPath::Auto: return batchKernels<Scalar>(bestBatchPath());
+    default: {
+      constexpr int kLanes = 16 / sizeof(Scalar);
+      return {&batch::kernel<Scalar, kLanes>, &batch::regressorKernel<Scalar, kLanes>};
+    }
   }
 }
-template BatchKernel<double> batchKernel<double>(BatchPath) noexcept;
-template BatchKernel<float> batchKernel<float>(BatchPath) noexcept;
+template BatchKernels<double> batchKernels<double>(BatchPath) noexcept;
+template BatchKernels<float> batchKernels<float>(BatchPath) noexcept;
 }  // namespace detail
 
 bool batchPathAvailable(BatchPath path) noexcept {

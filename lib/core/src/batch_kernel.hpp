@@ -5,42 +5,52 @@
 #include <cmath>
 #include <cstdint>
 
+#include "gravcomp/batch.hpp"
 #include "gravcomp/fast_trig.hpp"
 
 namespace gravcomp::detail::batch {
+
+// Values per joint in the packed chain (see BatchWorkspace).
+inline constexpr int kStride = BatchWorkspace<double>::kPackedPerJoint;
+
+// Lanes in: joint i of configuration start + l (zero in lanes past the last configuration).
+template <typename V, int W, typename Scalar>
+void loadLanes(V* out, int rows, const Scalar* columns, long start, int lanes) noexcept {
+  for (int i = 0; i < rows; ++i)
+    for (int l = 0; l < W; ++l) out[i][l] = l < lanes ? columns[(start + l) * rows + i] : Scalar(0);
+}
+
+// sin and cos of a vector of angles, with libm in the lanes beyond the polynomial's range (or NaN).
+template <typename V, typename VI, typename Scalar, int W>
+void sinCosLanes(const V& angle, V& s, V& c) noexcept {
+  detail::sinCos<V, VI, Scalar>(angle, s, c);
+  for (int l = 0; l < W; ++l)
+    if (!(std::abs(angle[l]) <= TrigConstants<Scalar>::kRange)) {
+      s[l] = std::sin(angle[l]);
+      c[l] = std::cos(angle[l]);
+    }
+}
 
 // `count` configurations (columns of q, g and tau, contiguous), W at a time through `block`.
 template <typename Scalar, int W>
 void kernel(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scalar* tau, long count, Scalar* block) noexcept {
   typedef Scalar V __attribute__((vector_size(W * sizeof(Scalar))));
   typedef typename detail::TrigConstants<Scalar>::Bits VI __attribute__((vector_size(W * sizeof(Scalar))));
-  using C = detail::TrigConstants<Scalar>;
   V* const angle = reinterpret_cast<V*>(block);  // n vectors: q, then (revolute joints) cos
   V* const sine = angle + n;                      // n vectors
   V* const gravity = sine + n;                    // 3n vectors: gravity in each joint frame
   for (long start = 0; start < count; start += W) {
     const int lanes = static_cast<int>(count - start < W ? count - start : W);
-    // Lanes in: joint i of configuration start + l.
-    for (int i = 0; i < n; ++i)
-      for (int l = 0; l < W; ++l) angle[i][l] = l < lanes ? q[(start + l) * n + i] : Scalar(0);
-    V gx, gy, gz;
-    for (int l = 0; l < W; ++l) {
-      const bool live = l < lanes;
-      gx[l] = live ? g[(start + l) * 3 + 0] : Scalar(0);
-      gy[l] = live ? g[(start + l) * 3 + 1] : Scalar(0);
-      gz[l] = live ? g[(start + l) * 3 + 2] : Scalar(0);
-    }
+    loadLanes<V, W>(angle, n, q, start, lanes);
+    V g_in[3] = {};
+    loadLanes<V, W>(g_in, 3, g, start, lanes);
+    V gx = g_in[0], gy = g_in[1], gz = g_in[2];
     // Forward: sines, then gravity into each joint frame.
     for (int i = 0; i < n; ++i) {
-      const Scalar* joint = packed + i * 17;
+      const Scalar* joint = packed + i * kStride;
       if (joint[16] != Scalar(0)) {
         V s, c;
-        detail::sinCos<V, VI, Scalar>(angle[i], s, c);
-        for (int l = 0; l < W; ++l)
-          if (!(std::abs(angle[i][l]) <= C::kRange)) {  // beyond the polynomial's range (or NaN): libm
-            s[l] = std::sin(angle[i][l]);
-            c[l] = std::cos(angle[i][l]);
-          }
+        sinCosLanes<V, VI, Scalar, W>(angle[i], s, c);
         sine[i] = s;
         angle[i] = c;  // from here on, a revolute joint's slot holds its cosine
       } else {
@@ -68,7 +78,7 @@ void kernel(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scala
     Scalar mass = 0;
     for (int i = n - 1; i >= 0; --i) {
       if (i + 1 < n) {
-        const Scalar* next = packed + (i + 1) * 17;
+        const Scalar* next = packed + (i + 1) * kStride;
         const Scalar* f = next;
         V ax, ay;
         if (next[16] != Scalar(0)) {
@@ -91,7 +101,7 @@ void kernel(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scala
         hy = f[1] * ax + f[4] * ay + f[7] * az + py;
         hz = f[2] * ax + f[5] * ay + f[8] * az + pz;
       }
-      const Scalar* joint = packed + i * 17;
+      const Scalar* joint = packed + i * kStride;
       hx += joint[12];
       hy += joint[13];
       hz += joint[14];

@@ -38,13 +38,23 @@ void sinCosArrayAvx2(const double* x, int n, double* sine, double* cosine) noexc
     sinCos<V4, V4I, double>(__builtin_bit_cast(V4, loadFirst(x + start, rest)), s, c);
     storeFirst(sine + start, __builtin_bit_cast(__m256d, s), rest);
     storeFirst(cosine + start, __builtin_bit_cast(__m256d, c), rest);
-    redoBeyondRange(x + start, rest, sine + start, cosine + start);
+    redoBeyondRange<V4>(x + start, rest, sine + start, cosine + start);
   }
 }
 
 void sinCosArrayAvx2(const float* x, int n, float* sine, float* cosine) noexcept {
   const int start = wholeVectors<V8, V8I>(x, n, sine, cosine);
-  if (start < n) sinCosArrayBaseline(x + start, n - start, sine + start, cosine + start);
+  if (start == n) return;
+  // 1 to 7 floats, padded in a vector (no baseline helper here: see fast_trig.hpp).
+  const int rest = n - start;
+  V8 angle{}, s, c;
+  for (int l = 0; l < rest; ++l) angle[l] = x[start + l];
+  sinCos<V8, V8I, float>(angle, s, c);
+  for (int l = 0; l < rest; ++l) {
+    sine[start + l] = s[l];
+    cosine[start + l] = c[l];
+  }
+  redoBeyondRange<V8>(x + start, rest, sine + start, cosine + start);
 }
 
 }  // namespace gravcomp::detail

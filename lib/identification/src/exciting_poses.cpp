@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
+#include "gravcomp/batch.hpp"
 #include "gravcomp/identification/mass_identifier.hpp"
 #include "gravcomp/regressor.hpp"
 
@@ -52,21 +53,33 @@ std::vector<Eigen::VectorXd> excitingPoses(const Chain<double, Dynamic>& chain, 
   const double length = lengthScale(chain);
   Eigen::VectorXd scale = Eigen::VectorXd::Ones(p);
   for (int j = 0; j < n; ++j) scale[kParametersPerLink * j] = 1.0 / length;
-  Workspace<double, Dynamic> ws(chain);
-  Eigen::MatrixXd y(n, p);
+  // The candidates' regressors under every tilt, a chunk of candidates per regressorBatch call.
+  const int tilt_count = static_cast<int>(tilts.size()), chunk = 32;
+  BatchWorkspace<double> batch(chain);
   std::vector<Eigen::VectorXd> pool;
   std::vector<Eigen::MatrixXd> information;
-  for (int k = 0; k < candidates; ++k) {
-    Eigen::VectorXd q(n);
-    for (int i = 0; i < n; ++i) q[i] = lower[i] + (upper[i] - lower[i]) * radicalInverse(k + 1, prime(i));
-    Eigen::MatrixXd info = Eigen::MatrixXd::Zero(p, p);
-    for (const Eigen::Vector3d& g : tilts) {
-      if (gravityRegressor(chain, ws, q, g, y) != Status::Ok) continue;
-      const Eigen::MatrixXd ys = y * scale.asDiagonal();
-      info.noalias() += ys.transpose() * ys;
+  for (int first = 0; first < candidates; first += chunk) {
+    const int in_chunk = std::min(chunk, candidates - first);
+    Eigen::MatrixXd q(n, in_chunk * tilt_count), y(n, p * in_chunk * tilt_count);
+    Eigen::Matrix3Xd g(3, in_chunk * tilt_count);
+    for (int c = 0; c < in_chunk; ++c) {
+      for (int i = 0; i < n; ++i) q(i, c * tilt_count) = lower[i] + (upper[i] - lower[i]) * radicalInverse(first + c + 1, prime(i));
+      for (int t = 0; t < tilt_count; ++t) {
+        q.col(c * tilt_count + t) = q.col(c * tilt_count);
+        g.col(c * tilt_count + t) = tilts[static_cast<std::size_t>(t)];
+      }
     }
-    pool.push_back(q);
-    information.push_back(info);
+    // A hold it cannot compute (a non-finite limit) is a zero block: it adds no information.
+    [[maybe_unused]] const Status status = regressorBatch(chain, batch, q, g, y);
+    for (int c = 0; c < in_chunk; ++c) {
+      Eigen::MatrixXd info = Eigen::MatrixXd::Zero(p, p);
+      for (int t = 0; t < tilt_count; ++t) {
+        const Eigen::MatrixXd ys = y.middleCols(static_cast<Eigen::Index>(p) * (c * tilt_count + t), p) * scale.asDiagonal();
+        info.noalias() += ys.transpose() * ys;
+      }
+      pool.push_back(q.col(c * tilt_count));
+      information.push_back(info);
+    }
   }
   // Regularized so that log det is finite while combinations no pose can load stay out of it.
   double largest = 0.0;

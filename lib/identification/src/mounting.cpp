@@ -1,6 +1,6 @@
 // Joint Gauss-Newton on masses, mounting rotation and bias (docs/design.md §8). The regressor is
-// linear in g, so each hold's three unit-gravity regressors are computed once; every iteration
-// after that is plain linear algebra.
+// linear in g, so each hold's three unit-gravity regressors are computed once, all holds in one
+// regressorBatch; every iteration after that is plain linear algebra.
 
 #include "gravcomp/identification/mounting.hpp"
 
@@ -13,6 +13,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include "gravcomp/batch.hpp"
 #include "gravcomp/identification/mass_identifier.hpp"
 #include "gravcomp/regressor.hpp"
 
@@ -44,7 +45,6 @@ class Problem {
  public:
   Problem(Chain<double, Dynamic>& chain, const std::vector<Hold>& holds, const Settings& settings, const MountingSettings& mounting)
       : n_(chain.size()), settings_(settings), mounting_(mounting) {
-    Workspace<double, Dynamic> ws(chain);
     const MassIdentifier<Dynamic> nominal_model(chain, settings);
     nominal_ = nominal_model.nominal();
     length_scale_ = lengthScale(chain);
@@ -52,16 +52,25 @@ class Problem {
     for (int j = 0; j < n_; ++j)
       moment_scale_ += std::abs(nominal_[kPerLink * j]) * length_scale_ + nominal_.segment<3>(kPerLink * j + 1).norm();
     if (!(moment_scale_ > 1e-9)) moment_scale_ = 1.0;
-    for (const Hold& hold : holds) {
-      if (hold.q.size() != n_ || hold.tau.size() != n_) throw std::invalid_argument("a hold has the wrong number of joints");
+    // Every hold's three unit-gravity regressors in one batch: column 3h + a is hold h under e_a.
+    const Eigen::Index count = 3 * static_cast<Eigen::Index>(holds.size()), per_hold = kPerLink * n_;
+    Eigen::MatrixXd q(n_, count), units(n_, per_hold * count);
+    Eigen::Matrix3Xd g(3, count);
+    for (std::size_t h = 0; h < holds.size(); ++h) {
+      if (holds[h].q.size() != n_ || holds[h].tau.size() != n_) throw std::invalid_argument("a hold has the wrong number of joints");
+      for (int a = 0; a < 3; ++a) {
+        q.col(3 * static_cast<Eigen::Index>(h) + a) = holds[h].q;
+        g.col(3 * static_cast<Eigen::Index>(h) + a) = Eigen::Vector3d::Unit(a);
+      }
+    }
+    BatchWorkspace<double> batch(chain);
+    if (regressorBatch(chain, batch, q, g, units) != Status::Ok) throw std::invalid_argument("a hold has a non-finite joint position");
+    for (std::size_t h = 0; h < holds.size(); ++h) {
+      const Hold& hold = holds[h];
       for (const auto& [index, value] : hold.folded)
         if (chain.setFoldedJoint(index, value) != Status::Ok) throw std::invalid_argument("a hold sets a folded joint it cannot");
       PreparedHold prepared;
-      for (int a = 0; a < 3; ++a) {
-        prepared.unit[a].resize(n_, kPerLink * n_);
-        if (gravityRegressor(chain, ws, hold.q, Eigen::Vector3d::Unit(a), prepared.unit[a]) != Status::Ok)
-          throw std::invalid_argument("a hold has a non-finite joint position");
-      }
+      for (int a = 0; a < 3; ++a) prepared.unit[a] = units.middleCols(per_hold * (3 * static_cast<Eigen::Index>(h) + a), per_hold);
       prepared.folded = massParameters(chain) - nominal_.head(kPerLink * n_);
       prepared.tau = hold.tau;
       prepared.force = hold.specific_force;

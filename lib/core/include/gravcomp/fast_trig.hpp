@@ -95,8 +95,12 @@ void fastSinCos(const double* x, int n, double* sine, double* cosine) noexcept;
 void fastSinCos(const float* x, int n, float* sine, float* cosine) noexcept;
 
 namespace detail {
+// The helpers below are templates on the vector type V even where they do not use it, so that
+// each instruction set's file (compiled with its own flags) instantiates its own copies: a shared
+// copy of the AVX2 file's build could otherwise be the one the linker keeps for every caller.
+
 /// libm for those of the m angles at x that the polynomial does not cover (beyond its range, NaN).
-template <typename Scalar>
+template <typename V, typename Scalar>
 inline void redoBeyondRange(const Scalar* x, int m, Scalar* sine, Scalar* cosine) noexcept {
   for (int l = 0; l < m; ++l) {
     if (!(std::abs(x[l]) <= TrigConstants<Scalar>::kRange)) {
@@ -117,7 +121,7 @@ inline void storeSinCos(V angle, V s, V c, const Scalar* x, int lanes, Scalar* s
   for (int l = 1; l < static_cast<int>(sizeof(V) / sizeof(Scalar)); ++l) all &= inside[l];
   std::memcpy(sine, &s, lanes * sizeof(Scalar));
   std::memcpy(cosine, &c, lanes * sizeof(Scalar));
-  if (!all) redoBeyondRange(x, lanes, sine, cosine);
+  if (!all) redoBeyondRange<V>(x, lanes, sine, cosine);
 }
 
 /// Every whole vector V of the n angles at x; returns where the tail starts.

@@ -1,5 +1,6 @@
 #pragma once
 // The whole core of libgravcomp: Eigen and the standard library only.
+#include "gravcomp/batch.hpp"
 #include "gravcomp/chain.hpp"
 #include "gravcomp/chain_spec.hpp"
 #include "gravcomp/compensation.hpp"

@@ -70,6 +70,49 @@ class MassIdentifier {
     if (!tau.allFinite()) return Status::NonFiniteInput;
     const Status status = gravityRegressor(chain_, ws_, q, gravity_base, regressor_);
     if (status != Status::Ok) return status;
+    return accumulate(gravity_base, tau);
+  }
+
+  /// The same with the hold's regressor Y(q, g_B) already computed (n x 4n), e.g. many holds'
+  /// at once by regressorBatch(); the chain's folded joints must be where they were for the hold.
+  Status addHoldWithRegressor(const Eigen::Ref<const Eigen::MatrixXd>& regressor, const Vector3<double>& gravity_base,
+                              const ConstJointRef& tau) noexcept {
+    const int n = chain_.size();
+    if (regressor.rows() != n || regressor.cols() != kParametersPerLink * n || tau.size() != n) return Status::SizeMismatch;
+    if (!tau.allFinite() || !regressor.allFinite() || !gravity_base.allFinite()) return Status::NonFiniteInput;
+    regressor_ = regressor;
+    return accumulate(gravity_base, tau);
+  }
+
+  /// Forgets every hold (after a tool change, say); the nominal model stays.
+  void reset() noexcept {
+    for (Part* part : {&level_, &tilted_}) {
+      part->a.setZero();
+      part->b.setZero();
+      part->c = 0.0;
+      part->holds = 0;
+    }
+  }
+
+  int holdCount() const noexcept { return level_.holds + tilted_.holds; }
+  int tiltedHoldCount() const noexcept { return tilted_.holds; }
+  const Vector& nominal() const noexcept { return nominal_; }
+
+  /// The identification from the holds so far. May allocate.
+  Result solve() const {
+    ProblemDescription problem;
+    problem.links = chain_.size();
+    problem.link_names = chain_.linkNames();
+    problem.joint_names = chain_.jointNames();
+    problem.nominal = nominal_;
+    problem.length_scale = lengthScale(chain_);
+    return identification::solve(dynamic(level_), dynamic(tilted_), problem, settings_);
+  }
+
+ private:
+  // Folds the hold whose regressor is in regressor_ into the normal equations.
+  Status accumulate(const Vector3<double>& gravity_base, const ConstJointRef& tau) noexcept {
+    const int n = chain_.size();
     if (!(tau.cwiseAbs().maxCoeff() <= kLargestValue) || !(regressor_.cwiseAbs().maxCoeff() <= kLargestValue)) return Status::BadValue;
     // The folded bodies are known: their load comes off the measured torque.
     for (int j = 0; j < n; ++j) {
@@ -103,32 +146,7 @@ class MassIdentifier {
     return Status::Ok;
   }
 
-  /// Forgets every hold (after a tool change, say); the nominal model stays.
-  void reset() noexcept {
-    for (Part* part : {&level_, &tilted_}) {
-      part->a.setZero();
-      part->b.setZero();
-      part->c = 0.0;
-      part->holds = 0;
-    }
-  }
 
-  int holdCount() const noexcept { return level_.holds + tilted_.holds; }
-  int tiltedHoldCount() const noexcept { return tilted_.holds; }
-  const Vector& nominal() const noexcept { return nominal_; }
-
-  /// The identification from the holds so far. May allocate.
-  Result solve() const {
-    ProblemDescription problem;
-    problem.links = chain_.size();
-    problem.link_names = chain_.linkNames();
-    problem.joint_names = chain_.jointNames();
-    problem.nominal = nominal_;
-    problem.length_scale = lengthScale(chain_);
-    return identification::solve(dynamic(level_), dynamic(tilted_), problem, settings_);
-  }
-
- private:
   struct Part {
     Matrix a;
     Vector b;
