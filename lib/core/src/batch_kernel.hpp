@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "gravcomp/batch.hpp"
 #include "gravcomp/fast_trig.hpp"
@@ -13,16 +14,34 @@ namespace gravcomp::detail::batch {
 // Values per joint in the packed chain (see BatchWorkspace).
 inline constexpr int kStride = BatchWorkspace<double>::kPackedPerJoint;
 
-// Lanes in: joint i of configuration start + l (zero in lanes past the last configuration).
+// Lane l of the vector is p[l * stride] (zero past `lanes`), built in registers: writing the lanes
+// to memory one by one and reading them back as a vector would stall on store forwarding.
+template <typename V, int W, typename Scalar, std::size_t... L>
+inline __attribute__((always_inline)) V gatherLanes(const Scalar* p, long stride, int lanes, std::index_sequence<L...>) noexcept {
+  if (lanes == W) return V{p[static_cast<long>(L) * stride]...};
+  return V{(static_cast<int>(L) < lanes ? p[static_cast<long>(L) * stride] : Scalar(0))...};
+}
+
+// Lanes in: out[i] holds row i of configurations start .. start + W - 1 (columns of `rows`).
+// `finite` gathers x - x of every value: zero while all are finite, NaN from the first that is not.
 template <typename V, int W, typename Scalar>
-void loadLanes(V* out, int rows, const Scalar* columns, long start, int lanes) noexcept {
-  for (int i = 0; i < rows; ++i)
-    for (int l = 0; l < W; ++l) out[i][l] = l < lanes ? columns[(start + l) * rows + i] : Scalar(0);
+inline __attribute__((always_inline)) void loadLanes(V* out, int rows, const Scalar* columns, long start, int lanes, V& finite) noexcept {
+  for (int i = 0; i < rows; ++i) {
+    out[i] = gatherLanes<V, W>(columns + start * rows + i, rows, lanes, std::make_index_sequence<W>{});
+    finite += out[i] - out[i];
+  }
+}
+
+template <typename V, int W>
+inline bool allLanesFinite(const V& finite) noexcept {
+  for (int l = 0; l < W; ++l)
+    if (finite[l] != finite[l]) return false;
+  return true;
 }
 
 // sin and cos of a vector of angles, with libm in the lanes beyond the polynomial's range (or NaN).
 template <typename V, typename VI, typename Scalar, int W>
-void sinCosLanes(const V& angle, V& s, V& c) noexcept {
+inline __attribute__((always_inline)) void sinCosLanes(const V& angle, V& s, V& c) noexcept {
   detail::sinCos<V, VI, Scalar>(angle, s, c);
   for (int l = 0; l < W; ++l)
     if (!(std::abs(angle[l]) <= TrigConstants<Scalar>::kRange)) {
@@ -32,18 +51,20 @@ void sinCosLanes(const V& angle, V& s, V& c) noexcept {
 }
 
 // `count` configurations (columns of q, g and tau, contiguous), W at a time through `block`.
+// True when every input and result was finite (the usual case, with no second pass over them).
 template <typename Scalar, int W>
-void kernel(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scalar* tau, long count, Scalar* block) noexcept {
+bool kernel(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scalar* tau, long count, Scalar* block) noexcept {
   typedef Scalar V __attribute__((vector_size(W * sizeof(Scalar))));
   typedef typename detail::TrigConstants<Scalar>::Bits VI __attribute__((vector_size(W * sizeof(Scalar))));
   V* const angle = reinterpret_cast<V*>(block);  // n vectors: q, then (revolute joints) cos
   V* const sine = angle + n;                      // n vectors
   V* const gravity = sine + n;                    // 3n vectors: gravity in each joint frame
+  V finite = V{} + Scalar(0);
   for (long start = 0; start < count; start += W) {
     const int lanes = static_cast<int>(count - start < W ? count - start : W);
-    loadLanes<V, W>(angle, n, q, start, lanes);
+    loadLanes<V, W>(angle, n, q, start, lanes, finite);
     V g_in[3] = {};
-    loadLanes<V, W>(g_in, 3, g, start, lanes);
+    loadLanes<V, W>(g_in, 3, g, start, lanes, finite);
     V gx = g_in[0], gy = g_in[1], gz = g_in[2];
     // Forward: sines, then gravity into each joint frame.
     for (int i = 0; i < n; ++i) {
@@ -110,9 +131,11 @@ void kernel(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scala
       const V& gy_i = gravity[3 * i + 1];
       const V& gz_i = gravity[3 * i + 2];
       const V load = joint[16] != Scalar(0) ? hx * gy_i - hy * gx_i : mass * gz_i;
+      finite += load - load;
       for (int l = 0; l < lanes; ++l) tau[(start + l) * n + i] = -load[l];
     }
   }
+  return allLanesFinite<V, W>(finite);
 }
 
 }  // namespace gravcomp::detail::batch

@@ -8,7 +8,7 @@
 namespace gravcomp::detail::batch {
 
 template <typename Scalar, int W>
-void regressorKernel(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scalar* y, long count, Scalar* block) noexcept {
+bool regressorKernel(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scalar* y, long count, Scalar* block) noexcept {
   typedef Scalar V __attribute__((vector_size(W * sizeof(Scalar))));
   typedef typename detail::TrigConstants<Scalar>::Bits VI __attribute__((vector_size(W * sizeof(Scalar))));
   // Per joint: q (then cos for a revolute joint), sin, then its link frame's rotation in B (9,
@@ -18,11 +18,12 @@ void regressorKernel(const Scalar* packed, int n, const Scalar* q, const Scalar*
   V* const frames = sine + n;
   constexpr int kFrame = 15;
   const long per_hold = 4L * n * n;
+  V finite = V{} + Scalar(0);  // see loadLanes
   for (long start = 0; start < count; start += W) {
     const int lanes = static_cast<int>(count - start < W ? count - start : W);
-    loadLanes<V, W>(angle, n, q, start, lanes);
+    loadLanes<V, W>(angle, n, q, start, lanes, finite);
     V gravity[3] = {};
-    loadLanes<V, W>(gravity, 3, g, start, lanes);
+    loadLanes<V, W>(gravity, 3, g, start, lanes, finite);
     // Forward kinematics: R (rotation of J_i in B, column-major) and p (its origin).
     V r[9], p[3];
     for (int k = 0; k < 9; ++k) r[k] = V{} + Scalar(k % 4 == 0 ? 1 : 0);
@@ -71,6 +72,7 @@ void regressorKernel(const Scalar* packed, int n, const Scalar* q, const Scalar*
       Scalar* row = y + start * per_hold + i;  // lane l's entry (i, c) is row[l * per_hold + c * n]
       if (packed[i * kStride + 16] == Scalar(0)) {  // prismatic: -axis . g per kilogram
         const V per_kg = -(zx * gx + zy * gy + zz * gz);
+        finite += per_kg - per_kg;
         for (int j = i; j < n; ++j)
           for (int l = 0; l < lanes; ++l) row[l * per_hold + 4L * j * n] = per_kg[l];
         continue;
@@ -81,11 +83,13 @@ void regressorKernel(const Scalar* packed, int n, const Scalar* q, const Scalar*
         V entry[4];
         entry[0] = -((at_j[9] - at_i[9]) * lx + (at_j[10] - at_i[10]) * ly + (at_j[11] - at_i[11]) * lz);
         for (int c = 0; c < 3; ++c) entry[1 + c] = -(at_j[3 * c] * lx + at_j[3 * c + 1] * ly + at_j[3 * c + 2] * lz);
+        finite += (entry[0] - entry[0]) + (entry[1] - entry[1]) + (entry[2] - entry[2]) + (entry[3] - entry[3]);
         for (int l = 0; l < lanes; ++l)
           for (int c = 0; c < 4; ++c) row[l * per_hold + (4L * j + c) * n] = entry[c][l];
       }
     }
   }
+  return allLanesFinite<V, W>(finite);
 }
 
 }  // namespace gravcomp::detail::batch

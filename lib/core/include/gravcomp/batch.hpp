@@ -80,9 +80,10 @@ Status regressorBatch(const Chain<Scalar, N>& chain, BatchWorkspace<Scalar>& ws,
 namespace detail {
 // The kernels, one pair per instruction set (src/batch_*.cpp): `count` configurations, columns
 // of q (n each) and g (3 each), contiguous; out is tau (n per configuration) or the regressors
-// (4n^2 per configuration, already zeroed).
+// (4n^2 per configuration, already zeroed). They return true when every input and result was
+// finite.
 template <typename Scalar>
-using BatchKernel = void (*)(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scalar* out, long count, Scalar* block) noexcept;
+using BatchKernel = bool (*)(const Scalar* packed, int n, const Scalar* q, const Scalar* g, Scalar* out, long count, Scalar* block) noexcept;
 template <typename Scalar>
 struct BatchKernels {
   BatchKernel<Scalar> compensation = nullptr, regressor = nullptr;
@@ -117,10 +118,10 @@ Scalar* alignedBlock(BatchWorkspace<Scalar>& ws) noexcept {
 }
 
 // Zeroes the outputs of configurations with a non-finite input or result; the status says which.
+// Only called when the kernel saw one.
 template <typename Scalar, typename Out>
 Status clearBadColumns(const typename BatchWorkspace<Scalar>::ConstMatrixRef& q,
                        const typename BatchWorkspace<Scalar>::ConstGravityRef& gravity, Out&& out, Eigen::Index per_column) noexcept {
-  if (q.allFinite() && gravity.allFinite() && out.allFinite()) return Status::Ok;  // the usual case: one pass each
   Status status = Status::Ok;
   for (Eigen::Index k = 0; k < q.cols(); ++k) {
     auto block = out.middleCols(k * per_column, per_column);
@@ -162,7 +163,7 @@ Status runBatch(const Chain<Scalar, N>& chain, BatchWorkspace<Scalar>& ws, const
   }
   if (per_column > 1) out.setZero();  // the regressor kernel writes only the entries that can be nonzero
   packChain(chain, ws);
-  kernel(ws.packed_.data(), n, q.data(), gravity.data(), out.data(), static_cast<long>(count), alignedBlock(ws));
+  if (kernel(ws.packed_.data(), n, q.data(), gravity.data(), out.data(), static_cast<long>(count), alignedBlock(ws))) return Status::Ok;
   return clearBadColumns<Scalar>(q, gravity, out, per_column);
 }
 }  // namespace detail
