@@ -447,6 +447,67 @@ void registerBatchFor(const Prepared& p, gravcomp::BatchPath path) {
                                });
 }
 
+// regressorBatch over the pool on one path, checked first against gravityRegressor on every
+// hold; and the single calls over the same pool, for the ratio.
+void registerRegressorFor(const Prepared& p, gravcomp::BatchPath path) {
+  const int n = p.robot.n, per_hold = gravcomp::kParametersPerLink * n;
+  auto chain = std::make_shared<gravcomp::Chain<double, Dynamic>>(p.spec);
+  auto ws = std::make_shared<gravcomp::BatchWorkspace<double>>(*chain);
+  auto q = std::make_shared<Eigen::MatrixXd>(n, kPoolSize);
+  auto g = std::make_shared<Eigen::Matrix3Xd>(3, kPoolSize);
+  auto y = std::make_shared<Eigen::MatrixXd>(n, per_hold * kPoolSize);
+  for (int k = 0; k < kPoolSize; ++k) {
+    q->col(k) = p.pool[static_cast<std::size_t>(k)];
+    g->col(k) = kGravity;
+  }
+  const std::string label = std::string(gravcomp::batchPathName(path)) + "_double";
+  checkStatus(gravcomp::regressorBatch(*chain, *ws, *q, *g, *y, path), ("regressorBatch " + label).c_str(), p.robot);
+  gravcomp::Workspace<double, Dynamic> single_ws(*chain);
+  Eigen::MatrixXd expected(n, per_hold);
+  for (int k = 0; k < kPoolSize; ++k) {
+    checkStatus(gravcomp::gravityRegressor(*chain, single_ws, Eigen::VectorXd(q->col(k)), kGravity, expected), "gravityRegressor", p.robot);
+    const double scale = std::max(1.0, expected.cwiseAbs().maxCoeff());
+    const double error = (y->middleCols(per_hold * k, per_hold) - expected).cwiseAbs().maxCoeff() / scale;
+    if (!(error <= 1e-12))
+      abortBench("regressorBatch (" + label + ") and gravityRegressor disagree by " + num(error) + " on " + p.robot.label + " N=" +
+                 std::to_string(n) + ", hold " + std::to_string(k));
+  }
+  benchmark::RegisterBenchmark(("regressor/" + p.robot.label + "/N:" + std::to_string(n) + "/" + label).c_str(),
+                               [chain, ws, q, g, y, path](benchmark::State& state) {
+                                 for (auto _ : state) {
+                                   Status status = gravcomp::regressorBatch(*chain, *ws, *q, *g, *y, path);
+                                   benchmark::DoNotOptimize(status);
+                                   benchmark::DoNotOptimize(y->data());
+                                   benchmark::ClobberMemory();
+                                 }
+                                 state.counters["configs"] = kPoolSize;
+                               });
+}
+
+void registerRegressor(const Prepared& p) {
+  const int n = p.robot.n, per_hold = gravcomp::kParametersPerLink * n;
+  auto chain = std::make_shared<gravcomp::Chain<double, Dynamic>>(p.spec);
+  auto ws = std::make_shared<gravcomp::Workspace<double, Dynamic>>(*chain);
+  auto y = std::make_shared<Eigen::MatrixXd>(n, per_hold);
+  benchmark::RegisterBenchmark(("regressor/" + p.robot.label + "/N:" + std::to_string(n) + "/single_double").c_str(),
+                               [&p, chain, ws, y](benchmark::State& state) {
+                                 for (auto _ : state) {
+                                   for (int k = 0; k < kPoolSize; ++k) {
+                                     Status status = gravcomp::gravityRegressor(*chain, *ws, p.pool[static_cast<std::size_t>(k)], kGravity, *y);
+                                     benchmark::DoNotOptimize(status);
+                                     benchmark::DoNotOptimize(y->data());
+                                     benchmark::ClobberMemory();
+                                   }
+                                 }
+                                 state.counters["configs"] = kPoolSize;
+                               });
+  for (gravcomp::BatchPath path : {gravcomp::BatchPath::Sse2, gravcomp::BatchPath::Avx2, gravcomp::BatchPath::Avx512, gravcomp::BatchPath::Portable}) {
+    if (!gravcomp::batchPathAvailable(path)) continue;
+    if (path == gravcomp::BatchPath::Portable && gravcomp::batchPathAvailable(gravcomp::BatchPath::Sse2)) continue;  // the same kernel
+    registerRegressorFor(p, path);
+  }
+}
+
 void registerBatch(const Prepared& p) {
   for (gravcomp::BatchPath path : {gravcomp::BatchPath::Sse2, gravcomp::BatchPath::Avx2, gravcomp::BatchPath::Avx512, gravcomp::BatchPath::Portable}) {
     if (!gravcomp::batchPathAvailable(path)) continue;
@@ -472,6 +533,8 @@ void registerRobot(const Robot& robot) {
   }
   registerCommon(p);
   if (robot.label == "raven" || robot.n == 3 || robot.n == 7 || robot.n == 50) registerBatch(p);
+  if (robot.label == "raven" || robot.n == 3 || robot.n == 7) registerRegressor(p);
+  if (robot.label == "raven") registerTrigFloor(p);  // the floor of the N = 3 goal on the RAVEN's own configurations
   if (robot.label == "random" && (robot.n == 3 || robot.n == 7 || robot.n == 50)) {
     registerTrigFloor(p);
     registerTrigSeparate(p);
@@ -505,6 +568,12 @@ int main(int argc, char** argv) {
                                   " configurations: " + compared + " agree to 1e-9 relative (worst " +
                                   num(worstRelativeError()) + ")";
     std::fprintf(stderr, "gravcomp bench: %s\n", agreement.c_str());
+    std::string paths;
+    for (gravcomp::BatchPath path : {gravcomp::BatchPath::Sse2, gravcomp::BatchPath::Avx2, gravcomp::BatchPath::Avx512, gravcomp::BatchPath::Portable})
+      if (gravcomp::batchPathAvailable(path) && !(path == gravcomp::BatchPath::Portable && !paths.empty()))
+        paths += (paths.empty() ? "" : ", ") + std::string(gravcomp::batchPathName(path));
+    std::fprintf(stderr, "gravcomp bench: compensationBatch (double, float) and regressorBatch agree with the single calls on every "
+                 "pool configuration, on every path here: %s\n", paths.c_str());
     benchmark::AddCustomContext("gravcomp_agreement", agreement);
     benchmark::AddCustomContext("gravcomp_batch_path", gravcomp::batchPathName(gravcomp::bestBatchPath()));
   } catch (const std::exception& e) {

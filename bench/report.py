@@ -173,10 +173,12 @@ def report(runs, context, repetitions_hint):
     diag = {}
     revolute = {}  # (robot, n) -> joints that need sin/cos
     batch = {}  # (robot, n) -> "<path>_<scalar>" -> median ns per configuration
+    regressor = {}  # (robot, n) -> "single_double" or "<path>_double" -> median ns per hold
     for name, entry in runs.items():
         parts = name.split("/")
-        if len(parts) == 4 and parts[0] == "batch" and parts[2].startswith("N:") and entry["counters"].get("configs"):
-            batch.setdefault((parts[1], int(parts[2][2:])), {})[parts[3]] = stats(entry["cpu"])[0] / entry["counters"]["configs"]
+        if len(parts) == 4 and parts[0] in ("batch", "regressor") and parts[2].startswith("N:") and entry["counters"].get("configs"):
+            target = batch if parts[0] == "batch" else regressor
+            target.setdefault((parts[1], int(parts[2][2:])), {})[parts[3]] = stats(entry["cpu"])[0] / entry["counters"]["configs"]
             continue
         parsed = parse_comp(name)
         if not parsed:
@@ -313,9 +315,38 @@ def report(runs, context, repetitions_hint):
             if d and f:
                 batch_goals.append((f"float batch >= 1.6x the double throughput at {key[0]} N={key[1]}: {d / f:.2f}x", d / f >= 1.6))
 
+    if regressor:
+        add("## regressorBatch, per hold")
+        add("")
+        add("The identification's n x 4n regressor Y(q, g) of every configuration of the pool: `single` is one "
+            "gravityRegressor call per hold, the paths one regressorBatch call over the pool (checked first against "
+            "gravityRegressor on every hold, 1e-12 relative). Median ns per hold.")
+        add("")
+        add("| robot | N | single ns | path | batch ns | single / batch |")
+        add("|---|---:|---:|---|---:|---:|")
+        for key in sorted(regressor, key=lambda k: (k[1], k[0] != "raven")):
+            single = regressor[key].get("single_double")
+            for label in sorted(l for l in regressor[key] if l != "single_double"):
+                b = regressor[key][label]
+                add(f"| {key[0]} | {key[1]} | {fmt_ns(single) if single else '-'} | {label.rsplit('_', 1)[0]} | {fmt_ns(b)} | "
+                    f"{f'{single / b:.1f}x' if single else '-'} |")
+        add("")
+
     # --- goals ------------------------------------------------------------------------------------
     add("## Goals (from this run)")
     add("")
+    # The single call against the trigonometric floor and per joint.
+    for robot in ("raven", "random"):
+        single, floor = comp.get((robot, 3), {}).get("gravcomp_fixed"), diag.get((robot, 3), {}).get("sincos_only")
+        if single and floor:
+            add(f"- single call at {robot} N=3 <= 1.5x the fused-sincos floor of the same configurations: {fmt_ns(single[0])} ns vs "
+                f"1.5 x {fmt_ns(floor[0])} = {fmt_ns(1.5 * floor[0])} ns — {mark(single[0] <= 1.5 * floor[0])}")
+    per_joint = [(n, comp[("random", n)]["gravcomp_fixed"][0] / n) for (r, n) in sorted(comp) if r == "random" and 7 <= n <= 50
+                 and "gravcomp_fixed" in comp[(r, n)]]
+    if per_joint:
+        worst = max(per_joint, key=lambda p: p[1])
+        add(f"- single call <= 15 ns per joint at N = 7-50 (random): " + ", ".join(f"N={n} {t:.1f}" for n, t in per_joint) +
+            f" ns per joint; worst N={worst[0]} — {mark(worst[1] <= 15)}")
     goal_keys = [k for k in [("raven", 3), ("random", 3), ("random", 7)] if k in comp]
     for target, factor in (("kdl", 10), ("simbody", 50)):
         for key in goal_keys:

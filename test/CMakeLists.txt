@@ -43,3 +43,11 @@ if(TARGET gravcomp_lcmtypes)
   add_subdirectory(apps)
 endif()
 add_subdirectory(fuzz)
+
+# The benchmark's checks, run as a test but timing nothing (no benchmark matches the filter):
+# every implementation against Simbody and KDL, and the batch functions against the single calls
+# on every pool configuration and every path this CPU has. Built only with the benchmarks.
+if(TARGET compensation_bench)
+  add_test(NAME bench_pools_agree COMMAND compensation_bench --benchmark_filter=^$)
+  set_tests_properties(bench_pools_agree PROPERTIES PASS_REGULAR_EXPRESSION "regressorBatch agree with the single calls")
+endif()
