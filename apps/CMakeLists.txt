@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 add_subdirectory(common)
 if(TARGET gravcomp_urdf)
+  add_subdirectory(envelope)
   add_subdirectory(eval)
   add_subdirectory(identify)
 endif()

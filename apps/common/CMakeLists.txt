@@ -1,5 +1,5 @@
 # Command-line parsing shared by every app (no LCM).
-add_library(gravcomp_cli STATIC command_line.cpp realtime.cpp)
+add_library(gravcomp_cli STATIC command_line.cpp python_plot.cpp realtime.cpp)
 target_include_directories(gravcomp_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gravcomp_cli PUBLIC gravcomp::gravcomp)
 target_compile_options(gravcomp_cli PRIVATE -Wall -Wextra)

@@ -1,6 +1,7 @@
 #include "command_line.hpp"
 
 #include <algorithm>
+#include <iostream>
 
 #include "gravcomp/number_list.hpp"
 
@@ -81,6 +82,15 @@ std::string oneLine(const std::string& message) {
   }
   while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
+}
+
+int runReportingErrors(const char* program, int (*run)(int, char**), int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << program << ": " << oneLine(e.what()) << "\n";
+  }
+  return 2;
 }
 
 }  // namespace gravcomp::cli

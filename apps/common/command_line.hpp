@@ -45,6 +45,10 @@ std::vector<double> parseNumbers(const std::string& option, const std::string& t
 /// `positive` is asked for.
 double numberOption(const CommandLine& options, const std::string& name, double fallback, bool positive);
 
+/// main() for a program whose errors are all one line and exit 2: runs `run`, and for an
+/// exception prints "program: message" on stderr and returns 2.
+int runReportingErrors(const char* program, int (*run)(int, char**), int argc, char** argv);
+
 /// An error message as one line: line breaks and tabs become spaces, runs of spaces one (some
 /// libraries, Simbody among them, write messages over several lines).
 std::string oneLine(const std::string& message);

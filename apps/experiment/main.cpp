@@ -406,11 +406,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "gravcomp-experiment: " << cli::oneLine(e.what()) << "\n";
-  }
-  return 2;
-}
+int main(int argc, char** argv) { return cli::runReportingErrors("gravcomp-experiment", &run, argc, argv); }

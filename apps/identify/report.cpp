@@ -1,8 +1,5 @@
 #include "report.hpp"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +8,7 @@
 #include <stdexcept>
 
 #include "gravcomp/urdf.hpp"
+#include "python_plot.hpp"
 
 extern char** environ;
 
@@ -66,27 +64,8 @@ ax[1].set_ylabel("identified - nominal (kg, kg m, N m)"); ax[1].set_title("param
 fig.tight_layout(); fig.savefig(sys.argv[2], dpi=110)
 )PY";
 
-// Runs python3 on the script without a shell (Debian's first: its matplotlib is the one setup.sh
-// installs); true when it exited 0.
-bool runPython(const char* python, const std::string& json_path, const std::string& png_path) {
-  const pid_t pid = fork();
-  if (pid < 0) return false;
-  if (pid == 0) {
-    const std::string devnull = "/dev/null";
-    std::freopen(devnull.c_str(), "w", stdout);
-    std::freopen(devnull.c_str(), "w", stderr);
-    const char* argv[] = {python, "-c", kPlotScript, json_path.c_str(), png_path.c_str(), nullptr};
-    execvp(python, const_cast<char* const*>(argv));
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-  }
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
-
 bool runPlot(const std::string& json_path, const std::string& png_path) {
-  return runPython("/usr/bin/python3", json_path, png_path) || runPython("python3", json_path, png_path);
+  return cli::runPythonScript(kPlotScript, {json_path, png_path});
 }
 
 std::string jointTable(const ReportData& d) {

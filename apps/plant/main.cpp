@@ -358,11 +358,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "gravcomp-plant: " << cli::oneLine(e.what()) << "\n";
-  }
-  return 2;
-}
+int main(int argc, char** argv) { return cli::runReportingErrors("gravcomp-plant", &run, argc, argv); }

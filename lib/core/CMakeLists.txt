@@ -2,6 +2,7 @@
 add_library(gravcomp
   src/chain_spec.cpp
   src/dh.cpp
+  src/envelope.cpp
   src/instantiations.cpp
   src/number_list.cpp
   src/raven.cpp

@@ -11,6 +11,11 @@ if(TARGET gravcomp-eval)
   add_dependencies(urdf_eval_cli_test gravcomp-eval)
   target_compile_definitions(urdf_eval_cli_test PRIVATE GRAVCOMP_EVAL_EXE="$<TARGET_FILE:gravcomp-eval>")
 endif()
+if(TARGET gravcomp-envelope)
+  gravcomp_add_test(urdf_envelope_tool_test SOURCES envelope_tool_test.cpp LIBS gravcomp::gravcomp gravcomp::urdf gravcomp_testing_support)
+  add_dependencies(urdf_envelope_tool_test gravcomp-envelope)
+  target_compile_definitions(urdf_envelope_tool_test PRIVATE GRAVCOMP_ENVELOPE_EXE="$<TARGET_FILE:gravcomp-envelope>")
+endif()
 
 # --- cross-check against Orocos KDL (optional) ---------------------------------------------------
 include(${PROJECT_SOURCE_DIR}/cmake/GravcompKDL.cmake)

@@ -1,0 +1,393 @@
+// actuatorEnvelope(): the closed-form worst case over base motions, a batch sweep over the joint
+// ranges, and a pattern search from the sweep's best points (docs/design.md §11).
+#include "gravcomp/envelope.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "gravcomp/batch.hpp"
+#include "gravcomp/compensation.hpp"
+
+namespace gravcomp {
+namespace {
+
+// The vertical component w of the apparent gravity (world frame) ranges over [low, high].
+struct VerticalRange {
+  double low, high;
+};
+VerticalRange verticalRange(const BaseMotionBounds& b) { return {-b.gravity - b.vertical_max, -b.gravity - b.vertical_min}; }
+
+// With u the world's up direction seen in B (within tilt_max of B's z), g_B = w u + h, h ⊥ u,
+// |h| <= horizontal_max. So max a.g = max over c = a.u of F(c) = max(w_low c, w_high c) +
+// horizontal_max sqrt(|a|^2 - c^2), c in the interval the cone allows. F is concave on c <= 0 and
+// on c >= 0: the best c is an end of the interval, 0, or a stationary point of either piece.
+struct BestLean {
+  double value, c;
+};
+BestLean bestLean(const Eigen::Vector3d& a, const BaseMotionBounds& b) {
+  const double length = a.norm();
+  const VerticalRange w = verticalRange(b);
+  const double h = b.horizontal_max;
+  if (!(length > 0.0)) return {0.0, 0.0};
+  const double cos_tilt = std::cos(b.tilt_max), sin_tilt = std::sin(b.tilt_max);
+  const double cos_a = a.z() / length, sin_a = std::hypot(a.x(), a.y()) / length;  // a's angle from z
+  const double c_high = cos_a > cos_tilt ? length : length * (cos_a * cos_tilt + sin_a * sin_tilt);
+  const double c_low = cos_a < -cos_tilt ? -length : length * (cos_a * cos_tilt - sin_a * sin_tilt);
+  const auto f = [&](double c) {
+    return (c >= 0.0 ? w.high * c : w.low * c) + h * std::sqrt(std::max(0.0, length * length - c * c));
+  };
+  BestLean best{f(c_low), c_low};
+  const auto consider = [&](double c) {
+    c = std::clamp(c, c_low, c_high);
+    const double value = f(c);
+    if (value > best.value) best = {value, c};
+  };
+  consider(c_high);
+  consider(0.0);
+  for (double slope : {w.high, w.low}) {
+    const double stationary = h > 0.0 ? slope * length / std::hypot(slope, h) : (slope >= 0.0 ? length : -length);
+    // Only on its own piece: the w_high piece is c >= 0, the w_low piece c <= 0.
+    if (slope == w.high) consider(std::max(stationary, 0.0));
+    if (slope == w.low) consider(std::min(stationary, 0.0));
+  }
+  return best;
+}
+
+WorstBaseState stateFor(const Eigen::Vector3d& a, const BaseMotionBounds& b, double c) {
+  WorstBaseState s;
+  const VerticalRange w = verticalRange(b);
+  const double length = a.norm();
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d u = z;
+  if (length > 0.0) {
+    const double alpha = std::atan2(std::hypot(a.x(), a.y()), a.z());
+    const double beta = std::acos(std::clamp(c / length, -1.0, 1.0));
+    const double psi = std::clamp(alpha - beta, -b.tilt_max, b.tilt_max);
+    const double xy = std::hypot(a.x(), a.y());
+    const Eigen::Vector3d e = xy > 1e-300 ? Eigen::Vector3d(a.x() / xy, a.y() / xy, 0.0) : Eigen::Vector3d::UnitX();
+    u = std::cos(psi) * z + std::sin(psi) * e;
+  }
+  const double along = a.dot(u);
+  const double vertical_component = along >= 0.0 ? w.high : w.low;
+  const Eigen::Vector3d across = a - along * u;
+  const Eigen::Vector3d lateral = across.norm() > 1e-12 * std::max(length, 1e-300) ? Eigen::Vector3d(b.horizontal_max * across.normalized())
+                                                                                     : Eigen::Vector3d::Zero();
+  s.gravity_base = vertical_component * u + lateral;
+  s.value = a.dot(s.gravity_base);
+  s.tilt = std::acos(std::clamp(u.z(), -1.0, 1.0));
+  const Eigen::Vector3d axis = u.cross(z);
+  s.tilt_axis = axis.norm() > 1e-12 ? Eigen::Vector3d(axis.normalized()) : Eigen::Vector3d::UnitX();
+  s.vertical = -b.gravity - vertical_component;
+  s.horizontal = -lateral;
+  return s;
+}
+
+// The first n primes, Halton's bases.
+std::vector<int> primes(int n) {
+  std::vector<int> out;
+  for (int candidate = 2; static_cast<int>(out.size()) < n; ++candidate) {
+    bool prime = true;
+    for (int p : out) {
+      if (p * p > candidate) break;
+      if (candidate % p == 0) prime = false;
+    }
+    if (prime) out.push_back(candidate);
+  }
+  return out;
+}
+
+double radicalInverse(long k, int base) {
+  double result = 0.0, scale = 1.0 / base;
+  for (; k > 0; k /= base, scale /= base) result += static_cast<double>(k % base) * scale;
+  return result;
+}
+
+// The torque vectors a_o(q) (3 x outputs) of the chain and of 1 kg of payload.
+class Evaluator {
+ public:
+  Evaluator(const Chain<double, Dynamic>& chain, const EnvelopeOptions& options, const Eigen::MatrixXd& map)
+      : chain_(chain), loaded_(chain), ws_(chain), map_(map), payload_(options.payload_link >= 0 && options.payload_mass_max > 0.0),
+        mass_max_(payload_ ? options.payload_mass_max : 0.0) {
+    if (payload_) {
+      const Status status = loaded_.setPayload(options.payload_link, chain.payloadMass(options.payload_link) + 1.0,
+                                               Eigen::Vector3d::Zero());
+      if (status != Status::Ok) throw std::invalid_argument("--payload: the link cannot take a payload");
+    }
+  }
+  bool payload() const { return payload_; }
+  double massMax() const { return mass_max_; }
+  const Eigen::MatrixXd& map() const { return map_; }
+  const Chain<double, Dynamic>& chain() const { return chain_; }
+  const Chain<double, Dynamic>& loaded() const { return loaded_; }
+
+  // a (3 x outputs) for the arm, and per kg of payload.
+  void vectors(const Eigen::VectorXd& q, Eigen::Matrix3Xd& arm, Eigen::Matrix3Xd& per_kg) {
+    const int n = chain_.size();
+    Eigen::MatrixXd joint(3, n), joint_loaded(3, n);
+    Eigen::VectorXd tau(n);
+    for (int axis = 0; axis < 3; ++axis) {
+      (void)compensation(chain_, ws_, q, Eigen::Vector3d::Unit(axis), tau);
+      joint.row(axis) = tau.transpose();
+      if (payload_) {
+        (void)compensation(loaded_, ws_, q, Eigen::Vector3d::Unit(axis), tau);
+        joint_loaded.row(axis) = tau.transpose();
+      }
+    }
+    arm = joint * map_.transpose();
+    per_kg = payload_ ? Eigen::Matrix3Xd((joint_loaded - joint) * map_.transpose()) : Eigen::Matrix3Xd::Zero(3, map_.rows());
+  }
+
+ private:
+  const Chain<double, Dynamic>& chain_;
+  Chain<double, Dynamic> loaded_;
+  Workspace<double, Dynamic> ws_;
+  Eigen::MatrixXd map_;
+  bool payload_;
+  double mass_max_;
+};
+
+// What is searched for one output: the worst |a . g| over the bounds (or, level, g0 |a_z|), the
+// payload at 0 or its maximum (the torque is linear in it).
+struct Objective {
+  const BaseMotionBounds* bounds;  // null: level and still
+  double value(const Eigen::Vector3d& arm, const Eigen::Vector3d& per_kg, double mass_max, bool payload, double* mass) const {
+    double best = -1.0;
+    for (double m : {0.0, mass_max}) {
+      if (m > 0.0 && !payload) continue;
+      const Eigen::Vector3d a = arm + m * per_kg;
+      const double v = bounds ? worstMagnitude(a, *bounds) : std::abs(a.z()) * level_gravity;
+      if (v > best) {
+        best = v;
+        if (mass) *mass = m;
+      }
+    }
+    return best;
+  }
+  double level_gravity = kStandardGravity;
+};
+
+struct Candidate {
+  double value;
+  long index;
+};
+
+void keepBest(std::vector<Candidate>& best, std::size_t size, Candidate c) {
+  if (best.size() < size) {
+    best.push_back(c);
+  } else if (c.value > best.back().value) {
+    best.back() = c;
+  } else {
+    return;
+  }
+  std::sort(best.begin(), best.end(), [](const Candidate& x, const Candidate& y) { return x.value > y.value; });
+}
+
+}  // namespace
+
+std::string checkBounds(const BaseMotionBounds& b) {
+  if (!std::isfinite(b.tilt_max) || !std::isfinite(b.vertical_min) || !std::isfinite(b.vertical_max) || !std::isfinite(b.horizontal_max) ||
+      !std::isfinite(b.gravity))
+    return "the base motion bounds must be finite numbers";
+  if (b.tilt_max < 0.0) return "the tilt limit must be 0 or more";
+  if (b.tilt_max > M_PI / 2 + 1e-12) return "the tilt limit must be at most 90 degrees";
+  if (b.horizontal_max < 0.0) return "the horizontal acceleration limit must be 0 or more";
+  if (b.vertical_min > b.vertical_max) return "the vertical acceleration's minimum is above its maximum";
+  if (!(b.gravity > 0.0)) return "gravity must be positive";
+  const double largest = 1e6;  // m/s^2: beyond this the numbers are not a base motion
+  if (std::abs(b.vertical_min) > largest || std::abs(b.vertical_max) > largest || b.horizontal_max > largest)
+    return "accelerations beyond 1e6 m/s^2 are not a base motion";
+  return "";
+}
+
+double worstMagnitude(const Eigen::Vector3d& a, const BaseMotionBounds& bounds) noexcept {
+  return std::max(bestLean(a, bounds).value, bestLean(-a, bounds).value);
+}
+
+WorstBaseState maximizeOverBaseMotion(const Eigen::Vector3d& a, const BaseMotionBounds& bounds) noexcept {
+  return stateFor(a, bounds, bestLean(a, bounds).c);
+}
+
+Envelope actuatorEnvelope(const Chain<double, Dynamic>& chain, const BaseMotionBounds& bounds, const EnvelopeOptions& options) {
+  if (const std::string problem = checkBounds(bounds); !problem.empty()) throw std::invalid_argument(problem);
+  const int n = chain.size();
+  if (options.grid < 2 || options.grid > 10000) throw std::invalid_argument("the grid needs 2 to 10000 points per joint");
+  if (options.max_sweep < 1 || options.refine_starts < 0 || options.curve_points < 2)
+    throw std::invalid_argument("the sweep, refinement and curve sizes must be positive");
+  if (options.payload_link >= n || (options.payload_link >= 0 && !(options.payload_mass_max >= 0.0 && std::isfinite(options.payload_mass_max))))
+    throw std::invalid_argument("the payload needs a link of the chain and a finite mass of 0 or more");
+  if (options.motor_map.size() && (options.motor_map.rows() != n || options.motor_map.cols() != n || !options.motor_map.allFinite()))
+    throw std::invalid_argument("the motor map must be a finite " + std::to_string(n) + " x " + std::to_string(n) + " matrix");
+  Eigen::VectorXd lower(n), upper(n);
+  for (int i = 0; i < n; ++i) {
+    lower[i] = chain.lowerLimits()[i];
+    upper[i] = chain.upperLimits()[i];
+    if (!std::isfinite(lower[i]) || !std::isfinite(upper[i])) {
+      if (chain.jointType(i) == JointType::Prismatic)
+        throw std::invalid_argument("joint '" + chain.jointNames()[static_cast<std::size_t>(i)] + "' is prismatic without limits: no range to search");
+      lower[i] = -M_PI;
+      upper[i] = M_PI;
+    }
+  }
+
+  Envelope out;
+  // The outputs: the joints, then the motors if a map is given.
+  const int motors = options.motor_map.size() ? n : 0;
+  Eigen::MatrixXd map(n + motors, n);
+  map.topRows(n).setIdentity();
+  if (motors) map.bottomRows(n) = options.motor_map;
+  const int outputs = n + motors;
+  Evaluator evaluator(chain, options, map);
+
+  // The sweep: the grid, or Halton points when the grid is too large.
+  double grid_size = 1.0;
+  for (int i = 0; i < n; ++i) grid_size *= options.grid;
+  out.full_grid = grid_size <= static_cast<double>(options.max_sweep);
+  out.swept = out.full_grid ? static_cast<long>(grid_size) : options.max_sweep;
+  const std::vector<int> bases = primes(n);
+  const auto configuration = [&](long k) {
+    Eigen::VectorXd q(n);
+    long rest = k;
+    for (int i = 0; i < n; ++i) {
+      double t;
+      if (out.full_grid) {
+        t = static_cast<double>(rest % options.grid) / (options.grid - 1);
+        rest /= options.grid;
+      } else {
+        t = radicalInverse(k + 1, bases[static_cast<std::size_t>(i)]);
+      }
+      q[i] = lower[i] + (upper[i] - lower[i]) * t;
+    }
+    return q;
+  };
+
+  // The tilt limits of the curve, the last one the bounds' own.
+  for (int k = 0; k < options.curve_points; ++k) out.curve_tilts.push_back(bounds.tilt_max * k / (options.curve_points - 1));
+  std::vector<BaseMotionBounds> curve_bounds;
+  for (double tilt : out.curve_tilts) {
+    BaseMotionBounds b = bounds;
+    b.tilt_max = tilt;
+    curve_bounds.push_back(b);
+  }
+  const std::size_t curves = curve_bounds.size();
+  Objective worst{&bounds}, level{nullptr};
+  level.level_gravity = bounds.gravity;
+  std::vector<std::vector<Candidate>> best_worst(outputs), best_level(outputs);
+  std::vector<std::vector<Candidate>> best_curve(static_cast<std::size_t>(outputs) * curves);
+
+  // The sweep itself, a chunk of configurations per batch: each configuration under e_x, e_y, e_z.
+  const long chunk = 1024;
+  BatchWorkspace<double> batch(chain);
+  Eigen::MatrixXd q_batch, tau_batch, tau_loaded;
+  Eigen::Matrix3Xd g_batch;
+  for (long first = 0; first < out.swept; first += chunk) {
+    const long count = std::min(chunk, out.swept - first);
+    q_batch.resize(n, 3 * count);
+    g_batch.resize(3, 3 * count);
+    tau_batch.resize(n, 3 * count);
+    for (long c = 0; c < count; ++c) {
+      const Eigen::VectorXd q = configuration(first + c);
+      for (int axis = 0; axis < 3; ++axis) {
+        q_batch.col(3 * c + axis) = q;
+        g_batch.col(3 * c + axis) = Eigen::Vector3d::Unit(axis);
+      }
+    }
+    if (compensationBatch(chain, batch, q_batch, g_batch, tau_batch) != Status::Ok)
+      throw std::invalid_argument("the chain gives a non-finite compensation in its range");
+    if (evaluator.payload()) {
+      tau_loaded.resize(n, 3 * count);
+      if (compensationBatch(evaluator.loaded(), batch, q_batch, g_batch, tau_loaded) != Status::Ok)
+        throw std::invalid_argument("the chain gives a non-finite compensation in its range");
+      tau_loaded -= tau_batch;
+    }
+    for (long c = 0; c < count; ++c) {
+      const Eigen::Matrix3Xd arm = tau_batch.middleCols(3 * c, 3).transpose() * map.transpose();
+      const Eigen::Matrix3Xd per_kg = evaluator.payload() ? Eigen::Matrix3Xd(tau_loaded.middleCols(3 * c, 3).transpose() * map.transpose())
+                                                          : Eigen::Matrix3Xd::Zero(3, outputs);
+      for (int o = 0; o < outputs; ++o) {
+        const long index = first + c;
+        keepBest(best_worst[static_cast<std::size_t>(o)], static_cast<std::size_t>(std::max(options.refine_starts, 1)),
+                 {worst.value(arm.col(o), per_kg.col(o), evaluator.massMax(), evaluator.payload(), nullptr), index});
+        keepBest(best_level[static_cast<std::size_t>(o)], static_cast<std::size_t>(std::max(options.refine_starts, 1)),
+                 {level.value(arm.col(o), per_kg.col(o), evaluator.massMax(), evaluator.payload(), nullptr), index});
+        for (std::size_t t = 0; t < curves; ++t) {
+          const Objective at_tilt{&curve_bounds[t]};
+          keepBest(best_curve[static_cast<std::size_t>(o) * curves + t], 1,
+                   {at_tilt.value(arm.col(o), per_kg.col(o), evaluator.massMax(), evaluator.payload(), nullptr), index});
+        }
+      }
+    }
+  }
+
+  // Local refinement: a pattern search, each joint stepped both ways, the steps halved when no
+  // step improves, down to 1e-9 of the range.
+  Eigen::Matrix3Xd arm, per_kg;
+  const auto objectiveAt = [&](const Objective& objective, int o, const Eigen::VectorXd& q, double* mass) {
+    evaluator.vectors(q, arm, per_kg);
+    ++out.refine_evaluations;
+    return objective.value(arm.col(o), per_kg.col(o), evaluator.massMax(), evaluator.payload(), mass);
+  };
+  const auto refine = [&](const Objective& objective, int o, Eigen::VectorXd q, double& value) {
+    Eigen::VectorXd step = (upper - lower) / (options.grid - 1);
+    value = objectiveAt(objective, o, q, nullptr);
+    for (int round = 0; round < 200 && (step.array() > 1e-9 * (upper - lower).array().max(1e-12)).any(); ++round) {
+      bool improved = false;
+      for (int i = 0; i < n; ++i) {
+        for (double direction : {1.0, -1.0}) {
+          Eigen::VectorXd trial = q;
+          trial[i] = std::clamp(q[i] + direction * step[i], lower[i], upper[i]);
+          if (trial[i] == q[i]) continue;
+          const double v = objectiveAt(objective, o, trial, nullptr);
+          if (v > value) {
+            value = v;
+            q = trial;
+            improved = true;
+            break;
+          }
+        }
+      }
+      if (!improved) step *= 0.5;
+    }
+    return q;
+  };
+  const auto bestOf = [&](const Objective& objective, int o, const std::vector<Candidate>& starts, double& value) {
+    Eigen::VectorXd best_q = configuration(starts.front().index);
+    value = -1.0;
+    for (std::size_t s = 0; s < starts.size() && (s < static_cast<std::size_t>(options.refine_starts) || s == 0); ++s) {
+      double v = starts[s].value;
+      Eigen::VectorXd q = configuration(starts[s].index);
+      if (options.refine_starts > 0) q = refine(objective, o, q, v);
+      if (v > value) {
+        value = v;
+        best_q = q;
+      }
+    }
+    return best_q;
+  };
+
+  for (int o = 0; o < outputs; ++o) {
+    OutputWorstCase result;
+    double value = 0.0;
+    result.q = bestOf(worst, o, best_worst[static_cast<std::size_t>(o)], value);
+    double mass = 0.0;
+    (void)objectiveAt(worst, o, result.q, &mass);
+    const Eigen::Vector3d a = arm.col(o) + mass * per_kg.col(o);
+    const BestLean up = bestLean(a, bounds), down = bestLean(-a, bounds);
+    result.state = up.value >= down.value ? stateFor(a, bounds, up.c) : stateFor(-a, bounds, down.c);
+    result.signed_value = a.dot(result.state.gravity_base);
+    result.worst = std::abs(result.signed_value);
+    result.payload_mass = mass;
+    result.level_q = bestOf(level, o, best_level[static_cast<std::size_t>(o)], result.level);
+    for (std::size_t t = 0; t < curves; ++t) {
+      double v = 0.0;
+      const Objective at_tilt{&curve_bounds[t]};
+      (void)bestOf(at_tilt, o, best_curve[static_cast<std::size_t>(o) * curves + t], v);
+      result.curve.push_back(t + 1 == curves ? std::max(v, result.worst) : v);
+    }
+    (o < n ? out.joints : out.motors).push_back(std::move(result));
+  }
+  return out;
+}
+
+}  // namespace gravcomp
