@@ -121,7 +121,7 @@ std::string textReport(const std::string& model, const Chain<double, Dynamic>& c
     << fmt("%.3g", b.vertical_min) << " to " << fmt("%.3g", b.vertical_max) << " m/s^2 (up positive), horizontal up to "
     << fmt("%.3g", b.horizontal_max) << " m/s^2, g = " << fmt("%.4g", b.gravity) << " m/s^2\n";
   if (payload)
-    t << "payload: 0 to " << fmt("%.4g", options.payload_mass_max) << " kg at the origin of link '"
+    t << "payload: 0 to " << fmt("%.4g", options.payload_mass_max) << " kg at " << vec(options.payload_com) << " m in link '"
       << printable(chain.linkNames()[static_cast<std::size_t>(options.payload_link)]) << "'\n";
   t << "static holding only: the base's rotation rates and the arm's own motion are not included\n";
   t << "sweep: " << envelope.swept << " configurations ("
@@ -154,7 +154,7 @@ std::string jsonReport(const Chain<double, Dynamic>& chain, const BaseMotionBoun
     << ", \"gravity\": " << jsonNumber(b.gravity) << "}, \"payload\": ";
   if (options.payload_link >= 0)
     j << "{\"link\": " << jsonString(chain.linkNames()[static_cast<std::size_t>(options.payload_link)]) << ", \"kg_max\": "
-      << jsonNumber(options.payload_mass_max) << "}";
+      << jsonNumber(options.payload_mass_max) << ", \"position_in_link\": " << jsonArray(options.payload_com) << "}";
   else
     j << "null";
   j << ", \"sweep\": {\"configurations\": " << envelope.swept << ", \"full_grid\": " << (envelope.full_grid ? "true" : "false")

@@ -34,7 +34,7 @@ const char* kUsage =
     "  --tilt-max          the base tilts by up to DEG (0..90) about any horizontal axis\n"
     "  --accel-vertical    the base's vertical acceleration, up positive (m/s^2; default 0,0)\n"
     "  --accel-horizontal  the largest horizontal acceleration, any direction (m/s^2; default 0)\n"
-    "  --payload           a payload of 0..KG_MAX at the frame origin of chain link LINK\n"
+    "  --payload           a point payload of 0..KG_MAX at chain link LINK's origin, or at the tool point (LINK = tool)\n"
     "  --grid              sweep points per joint (default 16; beyond 131072 configurations, that many Halton points)\n"
     "  --plot              each joint's worst case against the tilt limit, 0..DEG (matplotlib)\n"
     "  --json              {\"joints\": [{\"name\", \"worst_torque\", \"q\", \"gravity_base\"}, ...], ...}\n"
@@ -85,7 +85,7 @@ gravcomp::BaseMotionBounds bounds(const gravcomp::cli::CommandLine& options) {
 }
 
 void payload(const gravcomp::cli::CommandLine& options, const gravcomp::Chain<double, gravcomp::Dynamic>& chain,
-             gravcomp::EnvelopeOptions& e) {
+             const Eigen::Vector3d& tool_point, gravcomp::EnvelopeOptions& e) {
   if (!options.count("payload")) return;
   const std::string& text = options.at("payload");
   const std::size_t comma = text.rfind(',');
@@ -94,6 +94,12 @@ void payload(const gravcomp::cli::CommandLine& options, const gravcomp::Chain<do
   const double mass = gravcomp::cli::parseNumbers("payload", text.substr(comma + 1), 1)[0];
   if (mass < 0.0 || mass > 1e6) throw UsageError("--payload: the mass must be 0 to 1e6 kg, got " + text.substr(comma + 1));
   const auto& names = chain.linkNames();
+  if (link == "tool") {  // the tool point, on the last link
+    e.payload_link = chain.size() - 1;
+    e.payload_mass_max = mass;
+    e.payload_com = tool_point;
+    return;
+  }
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] == link) {
       e.payload_link = static_cast<int>(i);
@@ -103,7 +109,7 @@ void payload(const gravcomp::cli::CommandLine& options, const gravcomp::Chain<do
   }
   std::string known;
   for (std::size_t i = 0; i < names.size(); ++i) known += (i ? ", " : "") + gravcomp::printable(names[i]);
-  throw UsageError("--payload: '" + gravcomp::printable(link) + "' is not a link of the chain (links: " + known + ")");
+  throw UsageError("--payload: '" + gravcomp::printable(link) + "' is not a link of the chain (links: " + known + ", or tool)");
 }
 
 // An output file must be writable: checked before the search, so a typo costs nothing.
@@ -144,7 +150,7 @@ int run(int argc, char** argv) {
   gravcomp::Chain<double, gravcomp::Dynamic> chain(model.spec);
   gravcomp::cli::applyFoldedPositions(chain, gravcomp::cli::foldedPositions(options));
   for (const std::string& warning : model.spec.warnings) std::cerr << "gravcomp-envelope: warning: " << warning << "\n";
-  payload(options, chain, e);
+  payload(options, chain, model.spec.tool_point, e);
   e.motor_map = model.motor_map;
   const gravcomp::Envelope envelope = gravcomp::actuatorEnvelope(chain, motion, e);
 

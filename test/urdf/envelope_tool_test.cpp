@@ -186,6 +186,20 @@ TEST(EnvelopeTool, APayloadRaisesTheWorstCaseAndIsReported) {
   ASSERT_EQ(chain.setPayload(2, 0.5, Eigen::Vector3d::Zero()), gravcomp::Status::Ok);
   const Eigen::VectorXd tau = gravcomp::compensation(chain, entries[1].array("q"), Eigen::Vector3d(entries[1].array("gravity_base")));
   EXPECT_NEAR(std::abs(tau[1]), entries[1].number("worst_torque"), 1e-9);
+
+  // At the tool point.
+  const auto at_tool = envelope("--model raven-left --tilt-max 10 --payload tool,0.5 --json " + json);
+  ASSERT_EQ(at_tool.code, 0) << at_tool.err;
+  const std::vector<Entry> tool = joints(readFile(json));
+  const gravcomp::ChainSpec spec = gravcomp::raven::spec(gravcomp::raven::Arm::Left);
+  Chain<double, Dynamic> with_tool(spec);
+  ASSERT_EQ(with_tool.setPayload(2, 0.5, spec.tool_point), gravcomp::Status::Ok);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::VectorXd t = gravcomp::compensation(with_tool, tool[i].array("q"), Eigen::Vector3d(tool[i].array("gravity_base")));
+    if (tool[i].number("payload_kg") > 0) {
+      EXPECT_NEAR(std::abs(t[i]), tool[i].number("worst_torque"), 1e-9) << i;
+    }
+  }
 }
 
 TEST(EnvelopeTool, BadArgumentsAreOneLineAndExitTwo) {

@@ -111,9 +111,11 @@ class Evaluator {
       : chain_(chain), loaded_(chain), ws_(chain), map_(map), payload_(options.payload_link >= 0 && options.payload_mass_max > 0.0),
         mass_max_(payload_ ? options.payload_mass_max : 0.0) {
     if (payload_) {
-      const Status status = loaded_.setPayload(options.payload_link, chain.payloadMass(options.payload_link) + 1.0,
-                                               Eigen::Vector3d::Zero());
-      if (status != Status::Ok) throw std::invalid_argument("--payload: the link cannot take a payload");
+      // setPayload replaces a payload: one already there would be lost, so refuse it.
+      if (chain.payloadMass(options.payload_link) > 0.0)
+        throw std::invalid_argument("the payload link already carries a payload; clear it first");
+      if (loaded_.setPayload(options.payload_link, 1.0, options.payload_com) != Status::Ok)
+        throw std::invalid_argument("the payload's position must be finite");
     }
   }
   bool payload() const { return payload_; }
