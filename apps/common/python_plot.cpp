@@ -1,5 +1,6 @@
 #include "python_plot.hpp"
 
+#include <cerrno>
 #include <cstdio>
 
 #include <sys/wait.h>
@@ -22,14 +23,15 @@ bool runWith(const char* python, const char* script, const std::vector<std::stri
     _exit(127);
   }
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-  }
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return false;
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 }  // namespace
 
 bool runPythonScript(const char* script, const std::vector<std::string>& args) {
+  if (!script) return false;
   return runWith("/usr/bin/python3", script, args) || runWith("python3", script, args);
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "gravcomp/urdf.hpp"
+#include "json_text.hpp"
 #include "python_plot.hpp"
 
 namespace gravcomp::envelope {
@@ -27,23 +28,6 @@ std::string vec(const Eigen::VectorXd& v, const char* format = "%.4g") {
 }
 
 std::string unit(const Chain<double, Dynamic>& chain, int i) { return chain.jointType(i) == JointType::Revolute ? "N m" : "N"; }
-
-// JSON string: quotes, backslashes and control bytes escaped; other bytes kept (names are UTF-8
-// or were made printable by the loader).
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt("\\u%04x", static_cast<unsigned char>(c));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 std::string jsonNumber(double v) { return std::isfinite(v) ? fmt("%.17g", v) : "null"; }  // fmt drops "-0"
 
@@ -79,8 +63,8 @@ std::string outputText(const std::string& title, const std::string& units, const
 
 std::string outputJson(const std::string& name, const std::string& units, const OutputWorstCase& o, const std::vector<double>& tilts) {
   std::ostringstream j;
-  j << "{\"name\": " << jsonString(name) << ", \"worst_torque\": " << jsonNumber(o.worst) << ", \"q\": " << jsonArray(o.q)
-    << ", \"gravity_base\": " << jsonArray(o.state.gravity_base) << ", \"unit\": " << jsonString(units)
+  j << "{\"name\": " << cli::jsonString(name) << ", \"worst_torque\": " << jsonNumber(o.worst) << ", \"q\": " << jsonArray(o.q)
+    << ", \"gravity_base\": " << jsonArray(o.state.gravity_base) << ", \"unit\": " << cli::jsonString(units)
     << ", \"signed_torque\": " << jsonNumber(o.signed_value) << ", \"payload_kg\": " << jsonNumber(o.payload_mass)
     << ", \"tilt_deg\": " << jsonNumber(o.state.tilt / kDeg) << ", \"tilt_axis\": " << jsonArray(o.state.tilt_axis)
     << ", \"vertical_acceleration\": " << jsonNumber(o.state.vertical) << ", \"horizontal_acceleration\": " << jsonArray(o.state.horizontal)
@@ -153,7 +137,7 @@ std::string jsonReport(const Chain<double, Dynamic>& chain, const BaseMotionBoun
     << ", \"vertical_max\": " << jsonNumber(b.vertical_max) << ", \"horizontal_max\": " << jsonNumber(b.horizontal_max)
     << ", \"gravity\": " << jsonNumber(b.gravity) << "}, \"payload\": ";
   if (options.payload_link >= 0)
-    j << "{\"link\": " << jsonString(chain.linkNames()[static_cast<std::size_t>(options.payload_link)]) << ", \"kg_max\": "
+    j << "{\"link\": " << cli::jsonString(chain.linkNames()[static_cast<std::size_t>(options.payload_link)]) << ", \"kg_max\": "
       << jsonNumber(options.payload_mass_max) << ", \"position_in_link\": " << jsonArray(options.payload_com) << "}";
   else
     j << "null";

@@ -14,11 +14,14 @@
 #include <iostream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "command_line.hpp"
 #include "envelope_output.hpp"
 #include "gravcomp/envelope.hpp"
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/urdf.hpp"
+#include "python_plot.hpp"
 #include "urdf_arguments.hpp"
 
 namespace {
@@ -112,16 +115,22 @@ void payload(const gravcomp::cli::CommandLine& options, const gravcomp::Chain<do
   throw UsageError("--payload: '" + gravcomp::printable(link) + "' is not a link of the chain (links: " + known + ", or tool)");
 }
 
-// An output file must be writable: checked before the search, so a typo costs nothing.
+// An output file must be writable: checked before the search, so a typo costs nothing and a
+// refused file never follows a printed report.
 void checkWritable(const gravcomp::cli::CommandLine& options, const std::string& name) {
   if (!options.count(name)) return;
-  const std::filesystem::path path(options.at(name));
+  const std::string& text = options.at(name);
+  if (text.empty()) throw UsageError("--" + name + " needs a file name");
+  const std::filesystem::path path(text);
   std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw UsageError("--" + name + ": '" + gravcomp::printable(path.string()) + "' is a directory");
+  if (std::filesystem::is_directory(path, error)) throw UsageError("--" + name + ": '" + gravcomp::printable(text) + "' is a directory");
+  if (name == "plot" && path.extension() != ".png") throw UsageError("--plot writes a PNG: give FILE.png");
   const std::filesystem::path parent = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   if (!std::filesystem::is_directory(parent, error))
     throw UsageError("--" + name + ": the directory '" + gravcomp::printable(parent.string()) + "' does not exist");
-  if (name == "plot" && path.extension() != ".png") throw UsageError("--plot writes a PNG: give FILE.png");
+  if (access(parent.c_str(), W_OK) != 0) throw UsageError("--" + name + ": cannot write in '" + gravcomp::printable(parent.string()) + "'");
+  if (std::filesystem::exists(path, error) && access(path.c_str(), W_OK) != 0)
+    throw UsageError("--" + name + ": cannot write '" + gravcomp::printable(text) + "'");
 }
 
 int run(int argc, char** argv) {
@@ -146,22 +155,25 @@ int run(int argc, char** argv) {
   if (options.count("json") && options.count("plot") &&
       std::filesystem::absolute(options.at("json")) == std::filesystem::absolute(options.at("plot")))
     throw UsageError("--json and --plot name the same file");
+  if (options.count("plot") && !gravcomp::cli::runPythonScript("import matplotlib", {}))
+    throw UsageError("--plot needs python3 with matplotlib (Debian: python3-matplotlib)");
   const Model model = loadModel(options);
   gravcomp::Chain<double, gravcomp::Dynamic> chain(model.spec);
   gravcomp::cli::applyFoldedPositions(chain, gravcomp::cli::foldedPositions(options));
-  for (const std::string& warning : model.spec.warnings) std::cerr << "gravcomp-envelope: warning: " << warning << "\n";
   payload(options, chain, model.spec.tool_point, e);
   e.motor_map = model.motor_map;
   const gravcomp::Envelope envelope = gravcomp::actuatorEnvelope(chain, motion, e);
 
-  std::cout << gravcomp::envelope::textReport(model.label, chain, motion, e, envelope);
+  // The files first, the report last: a failure leaves stdout empty.
   if (options.count("json")) {
     std::ofstream out(options.at("json"));
     out << gravcomp::envelope::jsonReport(chain, motion, e, envelope);
     if (!out) throw UsageError("--json: cannot write '" + gravcomp::printable(options.at("json")) + "'");
   }
   if (options.count("plot") && !gravcomp::envelope::plot(chain, envelope, options.at("plot")))
-    throw UsageError("--plot: no PNG written (python3 with matplotlib did not run)");
+    throw UsageError("--plot: no PNG written (matplotlib failed, or its temporary file could not be written)");
+  for (const std::string& warning : model.spec.warnings) std::cerr << "gravcomp-envelope: warning: " << warning << "\n";
+  std::cout << gravcomp::envelope::textReport(model.label, chain, motion, e, envelope);
   return 0;
 }
 

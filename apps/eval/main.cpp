@@ -13,6 +13,7 @@
 
 #include "command_line.hpp"
 #include "describe.hpp"
+#include "json_text.hpp"
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/urdf.hpp"
 #include "urdf_arguments.hpp"
@@ -84,52 +85,12 @@ gravcomp::BaseMotionState<double> baseMotion(const gravcomp::cli::CommandLine& o
   return base;
 }
 
-// The length of the well-formed UTF-8 sequence starting at text[i], or 0 if there is none.
-std::size_t utf8Length(const std::string& text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u; };
-  const unsigned lead = byte(i);
-  const std::size_t length = lead < 0x80 ? 1 : lead >= 0xc2 && lead <= 0xdf ? 2 : lead >= 0xe0 && lead <= 0xef ? 3
-                             : lead >= 0xf0 && lead <= 0xf4 ? 4 : 0;
-  for (std::size_t k = 1; k < length; ++k)
-    if ((byte(i + k) & 0xc0) != 0x80) return 0;
-  if (length == 3 && ((lead == 0xe0 && byte(i + 1) < 0xa0) || (lead == 0xed && byte(i + 1) >= 0xa0))) return 0;
-  if (length == 4 && ((lead == 0xf0 && byte(i + 1) < 0x90) || (lead == 0xf4 && byte(i + 1) >= 0x90))) return 0;
-  return length;
-}
-
-// A JSON string literal: quotes, backslashes and control characters escaped, bytes that are not
-// UTF-8 replaced by U+FFFD, so the output always parses.
-std::string jsonString(const std::string& text) {
-  std::string out = "\"";
-  for (std::size_t i = 0; i < text.size();) {
-    const auto byte = static_cast<unsigned char>(text[i]);
-    const std::size_t length = utf8Length(text, i);
-    if (length == 0) {
-      out += "\\ufffd";
-      ++i;
-      continue;
-    }
-    if (byte == '"' || byte == '\\') {
-      out += '\\';
-      out += text[i];
-    } else if (byte < 0x20 || byte == 0x7f) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", byte);
-      out += escaped;
-    } else {
-      out.append(text, i, length);
-    }
-    i += length;
-  }
-  return out + "\"";
-}
-
 void printJson(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const Eigen::VectorXd& tau) {
   std::printf("{\"tau\": [");
   for (int i = 0; i < chain.size(); ++i) std::printf("%s%.17g", i ? ", " : "", tau[i]);
   std::printf("], \"joints\": [");
   for (int i = 0; i < chain.size(); ++i)
-    std::printf("%s%s", i ? ", " : "", jsonString(chain.jointNames()[static_cast<std::size_t>(i)]).c_str());
+    std::printf("%s%s", i ? ", " : "", gravcomp::cli::jsonString(chain.jointNames()[static_cast<std::size_t>(i)]).c_str());
   std::printf("]}\n");
 }
 

@@ -69,14 +69,16 @@ identification::Result identifyHolds(Chain<double, Dynamic>& chain, const std::v
     g.col(c) = gravityOf(hold, rotation, bias);
   }
   BatchWorkspace<double> batch(chain);
-  [[maybe_unused]] const Status batch_status = regressorBatch(chain, batch, q, g, y);  // a bad hold: a zero block, refused below
+  // When the batch could not compute a hold (its block is zero), every hold goes through addHold
+  // instead, which computes its own regressor and refuses the bad one as before.
+  const bool all_computed = regressorBatch(chain, batch, q, g, y) == Status::Ok;
   identification::MassIdentifier<Dynamic> identifier(chain, settings);
   for (Eigen::Index c = 0; c < count; ++c) {
     const std::size_t k = which[static_cast<std::size_t>(c)];
     for (const auto& [index, value] : holds[k].folded) (void)chain.setFoldedJoint(index, value);
-    const bool finite = q.col(c).allFinite() && g.col(c).allFinite();
-    if (!finite || identifier.addHoldWithRegressor(y.middleCols(per_hold * c, per_hold), g.col(c), holds[k].tau) != Status::Ok)
-      throw UsageError("hold " + std::to_string(k + 1) + " could not be used (a non-finite value)");
+    const Status status = all_computed ? identifier.addHoldWithRegressor(y.middleCols(per_hold * c, per_hold), g.col(c), holds[k].tau)
+                                       : identifier.addHold(holds[k].q, g.col(c), holds[k].tau);
+    if (status != Status::Ok) throw UsageError("hold " + std::to_string(k + 1) + " could not be used (a non-finite value)");
   }
   return identifier.solve();
 }

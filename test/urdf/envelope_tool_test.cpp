@@ -215,7 +215,9 @@ TEST(EnvelopeTool, BadArgumentsAreOneLineAndExitTwo) {
         std::string("--model raven-left --tilt-max 10 --json /nonexistent-dir/x.json"), std::string("--model nobody --tilt-max 10"),
         std::string("--urdf /nonexistent.urdf --tilt-max 10"), std::string("--tilt-max 10"),
         std::string("--model raven-left --urdf x.urdf --tilt-max 10"), std::string("--model raven-left --tip x --tilt-max 10"),
-        std::string("--model raven-left --tilt-max 10 --bogus 1"), std::string("--model raven-left --tilt-max 1e999")}) {
+        std::string("--model raven-left --tilt-max 10 --bogus 1"), std::string("--model raven-left --tilt-max 1e999"),
+        std::string("--model raven-left --tilt-max 10 --json ''"), std::string("--model raven-left --tilt-max 10 --json /proc/gravcomp.json"),
+        std::string("--model raven-left --tilt-max 10 --plot " + dir)}) {
     const auto r = envelope(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.out << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;

@@ -44,9 +44,11 @@ template <typename V, typename VI, typename Scalar, int W>
 inline __attribute__((always_inline)) void sinCosLanes(const V& angle, V& s, V& c) noexcept {
   detail::sinCos<V, VI, Scalar>(angle, s, c);
   for (int l = 0; l < W; ++l)
-    if (!(std::abs(angle[l]) <= TrigConstants<Scalar>::kRange)) {
-      s[l] = std::sin(angle[l]);
-      c[l] = std::cos(angle[l]);
+    if (!withinRange<V>(angle[l])) {  // no std:: functions here: see fast_trig.hpp
+      Scalar sine_l, cosine_l;
+      libmSinCos<V>(angle[l], sine_l, cosine_l);
+      s[l] = sine_l;
+      c[l] = cosine_l;
     }
 }
 

@@ -29,8 +29,9 @@ struct BaseMotionBounds {
   double gravity = kStandardGravity;  ///< m/s^2, > 0
 };
 
-/// Empty when the bounds are physical; otherwise one line saying what is wrong (a NaN, a negative
-/// magnitude, a tilt beyond 90 degrees, min above max, a vertical acceleration that reaches free fall).
+/// Empty when the bounds are usable; otherwise one line saying what is wrong (a NaN or infinity, a
+/// negative magnitude, a tilt beyond 90 degrees, min above max). A vertical acceleration down to
+/// free fall and beyond is allowed: the apparent gravity then vanishes or points up.
 std::string checkBounds(const BaseMotionBounds& bounds);
 
 /// The largest value of a . g_B over the bounds' set of apparent gravities, and where it is.

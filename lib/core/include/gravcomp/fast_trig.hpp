@@ -97,17 +97,32 @@ void fastSinCos(const float* x, int n, float* sine, float* cosine) noexcept;
 namespace detail {
 // The helpers below are templates on the vector type V even where they do not use it, so that
 // each instruction set's file (compiled with its own flags) instantiates its own copies: a shared
-// copy of the AVX2 file's build could otherwise be the one the linker keeps for every caller.
+// copy of the AVX2 file's build could otherwise be the one the linker keeps for every caller. For
+// the same reason they call no inline library function (std::abs, std::sin(float)), only builtins.
+
+/// |x| <= the range (false for NaN), without std::abs.
+template <typename V, typename Scalar>
+inline bool withinRange(Scalar x) noexcept {
+  return x <= TrigConstants<Scalar>::kRange && x >= -TrigConstants<Scalar>::kRange;
+}
+
+/// libm's sin and cos through the builtins (std::sin(float) is an inline library function).
+template <typename V, typename Scalar>
+inline void libmSinCos(Scalar x, Scalar& sine, Scalar& cosine) noexcept {
+  if constexpr (sizeof(Scalar) == 8) {
+    sine = __builtin_sin(x);
+    cosine = __builtin_cos(x);
+  } else {
+    sine = __builtin_sinf(x);
+    cosine = __builtin_cosf(x);
+  }
+}
 
 /// libm for those of the m angles at x that the polynomial does not cover (beyond its range, NaN).
 template <typename V, typename Scalar>
 inline void redoBeyondRange(const Scalar* x, int m, Scalar* sine, Scalar* cosine) noexcept {
-  for (int l = 0; l < m; ++l) {
-    if (!(std::abs(x[l]) <= TrigConstants<Scalar>::kRange)) {
-      sine[l] = std::sin(x[l]);
-      cosine[l] = std::cos(x[l]);
-    }
-  }
+  for (int l = 0; l < m; ++l)
+    if (!withinRange<V>(x[l])) libmSinCos<V>(x[l], sine[l], cosine[l]);
 }
 
 /// sin and cos of the `lanes` angles at x (a vector's worth): the polynomial's results in s and
