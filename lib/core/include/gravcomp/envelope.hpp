@@ -51,7 +51,7 @@ double worstMagnitude(const Eigen::Vector3d& a, const BaseMotionBounds& bounds) 
 struct EnvelopeOptions {
   int grid = 16;                ///< sweep points per joint, endpoints included (>= 2)
   long max_sweep = 1L << 17;    ///< beyond grid^n configurations, this many Halton points instead
-  int refine_starts = 4;        ///< the best sweep points of each output refined locally
+  int refine_starts = 8;        ///< the best sweep points of each output refined locally
   int payload_link = -1;        ///< a point payload of 0 .. payload_mass_max (kg) on this link (none there yet)
   double payload_mass_max = 0.0;
   Eigen::Vector3d payload_com = Eigen::Vector3d::Zero();  ///< where, in the link's own frame (m)
