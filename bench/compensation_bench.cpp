@@ -409,6 +409,14 @@ void registerTrigSeparate(const Prepared& p) {
 // batch/<robot>/N:<n>/<path>_<scalar>, with the configurations per call as a counter. Before
 // timing, every configuration of every path is checked against the single call (1e-12 relative in
 // double, 2e-4 in float).
+// The batch paths this CPU has, each kernel once (Portable is SSE2's kernel on x86-64).
+std::vector<gravcomp::BatchPath> batchPathsToTime() {
+  std::vector<gravcomp::BatchPath> out;
+  for (gravcomp::BatchPath path : {gravcomp::BatchPath::Sse2, gravcomp::BatchPath::Avx2, gravcomp::BatchPath::Avx512, gravcomp::BatchPath::Portable})
+    if (gravcomp::batchPathAvailable(path) && !(path == gravcomp::BatchPath::Portable && !out.empty())) out.push_back(path);
+  return out;
+}
+
 template <typename Scalar>
 void registerBatchFor(const Prepared& p, gravcomp::BatchPath path) {
   const int n = p.robot.n;
@@ -501,17 +509,13 @@ void registerRegressor(const Prepared& p) {
                                  }
                                  state.counters["configs"] = kPoolSize;
                                });
-  for (gravcomp::BatchPath path : {gravcomp::BatchPath::Sse2, gravcomp::BatchPath::Avx2, gravcomp::BatchPath::Avx512, gravcomp::BatchPath::Portable}) {
-    if (!gravcomp::batchPathAvailable(path)) continue;
-    if (path == gravcomp::BatchPath::Portable && gravcomp::batchPathAvailable(gravcomp::BatchPath::Sse2)) continue;  // the same kernel
+  for (gravcomp::BatchPath path : batchPathsToTime()) {
     registerRegressorFor(p, path);
   }
 }
 
 void registerBatch(const Prepared& p) {
-  for (gravcomp::BatchPath path : {gravcomp::BatchPath::Sse2, gravcomp::BatchPath::Avx2, gravcomp::BatchPath::Avx512, gravcomp::BatchPath::Portable}) {
-    if (!gravcomp::batchPathAvailable(path)) continue;
-    if (path == gravcomp::BatchPath::Portable && gravcomp::batchPathAvailable(gravcomp::BatchPath::Sse2)) continue;  // the same kernel
+  for (gravcomp::BatchPath path : batchPathsToTime()) {
     registerBatchFor<double>(p, path);
     registerBatchFor<float>(p, path);
   }
@@ -569,9 +573,7 @@ int main(int argc, char** argv) {
                                   num(worstRelativeError()) + ")";
     std::fprintf(stderr, "gravcomp bench: %s\n", agreement.c_str());
     std::string paths;
-    for (gravcomp::BatchPath path : {gravcomp::BatchPath::Sse2, gravcomp::BatchPath::Avx2, gravcomp::BatchPath::Avx512, gravcomp::BatchPath::Portable})
-      if (gravcomp::batchPathAvailable(path) && !(path == gravcomp::BatchPath::Portable && !paths.empty()))
-        paths += (paths.empty() ? "" : ", ") + std::string(gravcomp::batchPathName(path));
+    for (gravcomp::BatchPath path : batchPathsToTime()) paths += (paths.empty() ? "" : ", ") + std::string(gravcomp::batchPathName(path));
     std::fprintf(stderr, "gravcomp bench: compensationBatch (double, float) and regressorBatch agree with the single calls on every "
                  "pool configuration, on every path here: %s\n", paths.c_str());
     benchmark::AddCustomContext("gravcomp_agreement", agreement);

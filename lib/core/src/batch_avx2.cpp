@@ -8,8 +8,7 @@
 namespace gravcomp::detail {
 template <typename Scalar>
 BatchKernels<Scalar> avx2Kernels() noexcept {
-  constexpr int kLanes = 32 / sizeof(Scalar);
-  return {&batch::kernel<Scalar, kLanes>, &batch::regressorKernel<Scalar, kLanes>};
+  return batch::kernelsOfWidth<Scalar, 32>();
 }
 template BatchKernels<double> avx2Kernels<double>() noexcept;
 template BatchKernels<float> avx2Kernels<float>() noexcept;

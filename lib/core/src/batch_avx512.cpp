@@ -8,8 +8,7 @@
 namespace gravcomp::detail {
 template <typename Scalar>
 BatchKernels<Scalar> avx512Kernels() noexcept {
-  constexpr int kLanes = 64 / sizeof(Scalar);
-  return {&batch::kernel<Scalar, kLanes>, &batch::regressorKernel<Scalar, kLanes>};
+  return batch::kernelsOfWidth<Scalar, 64>();
 }
 template BatchKernels<double> avx512Kernels<double>() noexcept;
 template BatchKernels<float> avx512Kernels<float>() noexcept;

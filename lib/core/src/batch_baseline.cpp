@@ -20,10 +20,7 @@ BatchKernels<Scalar> batchKernels(BatchPath path) noexcept {
     case BatchPath::Avx512: return avx512Kernels<Scalar>();
     case BatchPath::Avx2: return avx2Kernels<Scalar>();
     case BatchPath::Auto: return batchKernels<Scalar>(bestBatchPath());
-    default: {
-      constexpr int kLanes = 16 / sizeof(Scalar);
-      return {&batch::kernel<Scalar, kLanes>, &batch::regressorKernel<Scalar, kLanes>};
-    }
+    default: return batch::kernelsOfWidth<Scalar, 16>();
   }
 }
 template BatchKernels<double> batchKernels<double>(BatchPath) noexcept;

@@ -283,6 +283,7 @@ Envelope actuatorEnvelope(const Chain<double, Dynamic>& chain, const BaseMotionB
   BatchWorkspace<double> batch(chain);
   Eigen::MatrixXd q_batch, tau_batch, tau_loaded;
   Eigen::Matrix3Xd g_batch;
+  Eigen::Matrix3Xd sweep_arm(3, outputs), sweep_per_kg = Eigen::Matrix3Xd::Zero(3, outputs);  // reused per configuration
   for (long first = 0; first < out.swept; first += chunk) {
     const long count = std::min(chunk, out.swept - first);
     q_batch.resize(n, 3 * count);
@@ -304,9 +305,10 @@ Envelope actuatorEnvelope(const Chain<double, Dynamic>& chain, const BaseMotionB
       tau_loaded -= tau_batch;
     }
     for (long c = 0; c < count; ++c) {
-      const Eigen::Matrix3Xd arm = tau_batch.middleCols(3 * c, 3).transpose() * map.transpose();
-      const Eigen::Matrix3Xd per_kg = evaluator.payload() ? Eigen::Matrix3Xd(tau_loaded.middleCols(3 * c, 3).transpose() * map.transpose())
-                                                          : Eigen::Matrix3Xd::Zero(3, outputs);
+      sweep_arm.noalias() = tau_batch.middleCols(3 * c, 3).transpose() * map.transpose();
+      if (evaluator.payload()) sweep_per_kg.noalias() = tau_loaded.middleCols(3 * c, 3).transpose() * map.transpose();
+      const Eigen::Matrix3Xd& arm = sweep_arm;
+      const Eigen::Matrix3Xd& per_kg = sweep_per_kg;
       for (int o = 0; o < outputs; ++o) {
         const long index = first + c;
         keepBest(best_worst[static_cast<std::size_t>(o)], static_cast<std::size_t>(std::max(options.refine_starts, 1)),

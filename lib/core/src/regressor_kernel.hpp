@@ -92,4 +92,11 @@ bool regressorKernel(const Scalar* packed, int n, const Scalar* q, const Scalar*
   return allLanesFinite<V, W>(finite);
 }
 
+// Both kernels for vectors of `Bytes` bytes: what each instruction set's file returns.
+template <typename Scalar, int Bytes>
+BatchKernels<Scalar> kernelsOfWidth() noexcept {
+  constexpr int kLanes = Bytes / static_cast<int>(sizeof(Scalar));
+  return {&kernel<Scalar, kLanes>, &regressorKernel<Scalar, kLanes>};
+}
+
 }  // namespace gravcomp::detail::batch
