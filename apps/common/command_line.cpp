@@ -70,20 +70,6 @@ double numberOption(const CommandLine& options, const std::string& name, double 
   return v;
 }
 
-std::string oneLine(const std::string& message) {
-  std::string out;
-  for (const char c : message) {
-    const bool space = c == '\n' || c == '\r' || c == '\t' || c == ' ';
-    if (space) {
-      if (!out.empty() && out.back() != ' ') out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  while (!out.empty() && out.back() == ' ') out.pop_back();
-  return out;
-}
-
 int runReportingErrors(const char* program, int (*run)(int, char**), int argc, char** argv) {
   try {
     return run(argc, argv);

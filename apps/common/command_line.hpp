@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gravcomp/text.hpp"
 #include "gravcomp/types.hpp"
 
 namespace gravcomp::cli {
@@ -49,8 +50,8 @@ double numberOption(const CommandLine& options, const std::string& name, double 
 /// exception prints "program: message" on stderr and returns 2.
 int runReportingErrors(const char* program, int (*run)(int, char**), int argc, char** argv);
 
-/// An error message as one line: line breaks and tabs become spaces, runs of spaces one (some
-/// libraries, Simbody among them, write messages over several lines).
-std::string oneLine(const std::string& message);
+// oneLine(message): the core's (gravcomp/text.hpp), here for the mains that call cli::oneLine.
+// Some libraries, Simbody among them, write messages over several lines.
+using gravcomp::oneLine;
 
 }  // namespace gravcomp::cli

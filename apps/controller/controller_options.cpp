@@ -1,7 +1,6 @@
 #include "controller_options.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "command_line.hpp"
@@ -10,6 +9,7 @@
 #include "gravcomp/identification/exciting_poses.hpp"
 #include "gravcomp/raven.hpp"
 #include "gravcomp/sensor.hpp"
+#include "gravcomp/text.hpp"
 #include "gravcomp/urdf.hpp"
 #include "lcm_common.hpp"
 #include "urdf_arguments.hpp"
@@ -75,9 +75,18 @@ double bounded(const Options& o, const std::string& name, double fallback, doubl
   return v;
 }
 
-std::vector<std::string> readLines(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw UsageError("cannot read '" + path + "'");
+// Gains and waypoints files: an hour of waypoints at 100 Hz fits; /dev/zero and the like do not.
+constexpr std::size_t kMaxLinesFileBytes = std::size_t(64) << 20;
+
+// The lines of the file given to --`option` that hold something, comments (#) left out.
+std::vector<std::string> readLines(const std::string& option, const Options& o) {
+  const std::string& path = o.at(option);
+  std::istringstream file;
+  try {
+    file.str(readTextFile(path, kMaxLinesFileBytes, "--" + option + " file"));
+  } catch (const Error& e) {  // the core's plain Error, as a bad command line
+    throw UsageError(e.what());
+  }
   std::vector<std::string> lines;
   for (std::string line; std::getline(file, line);) {
     const auto first = line.find_first_not_of(" \t\r");
@@ -115,7 +124,7 @@ void readGains(const Options& o, bool raven, int n, ControllerConfig& c) {
     c.kd = Eigen::MatrixXd::Identity(n, n) * 5.0;
   }
   if (o.count("gains")) {
-    for (const std::string& line : readLines(o.at("gains"))) {
+    for (const std::string& line : readLines("gains", o)) {
       const std::string key = line.substr(0, line.find_first_of(" \t"));
       const std::string rest = spacesToCommas(line.substr(key.size()));
       if (key == "kp") c.kp = gainMatrix("kp", parseNumbers("kp", rest), n);
@@ -180,7 +189,7 @@ void readTarget(const Options& o, bool raven, const Chain<double, Dynamic>& chai
   }
   if (t.kind == TargetConfig::Kind::JointWaypoints) {
     if (!o.count("waypoints")) throw UsageError("--target waypoints needs --waypoints FILE");
-    for (const std::string& line : readLines(o.at("waypoints"))) {
+    for (const std::string& line : readLines("waypoints", o)) {
       const auto v = parseNumbers("waypoints", spacesToCommas(line));
       t.waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
     }

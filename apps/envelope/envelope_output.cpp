@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "gravcomp/urdf.hpp"
-#include "json_text.hpp"
+#include "gravcomp/text.hpp"
 #include "python_plot.hpp"
 
 namespace gravcomp::envelope {
@@ -63,8 +63,8 @@ std::string outputText(const std::string& title, const std::string& units, const
 
 std::string outputJson(const std::string& name, const std::string& units, const OutputWorstCase& o, const std::vector<double>& tilts) {
   std::ostringstream j;
-  j << "{\"name\": " << cli::jsonString(name) << ", \"worst_torque\": " << jsonNumber(o.worst) << ", \"q\": " << jsonArray(o.q)
-    << ", \"gravity_base\": " << jsonArray(o.state.gravity_base) << ", \"unit\": " << cli::jsonString(units)
+  j << "{\"name\": " << jsonString(name) << ", \"worst_torque\": " << jsonNumber(o.worst) << ", \"q\": " << jsonArray(o.q)
+    << ", \"gravity_base\": " << jsonArray(o.state.gravity_base) << ", \"unit\": " << jsonString(units)
     << ", \"signed_torque\": " << jsonNumber(o.signed_value) << ", \"payload_kg\": " << jsonNumber(o.payload_mass)
     << ", \"tilt_deg\": " << jsonNumber(o.state.tilt / kDeg) << ", \"tilt_axis\": " << jsonArray(o.state.tilt_axis)
     << ", \"vertical_acceleration\": " << jsonNumber(o.state.vertical) << ", \"horizontal_acceleration\": " << jsonArray(o.state.horizontal)
@@ -137,7 +137,7 @@ std::string jsonReport(const Chain<double, Dynamic>& chain, const BaseMotionBoun
     << ", \"vertical_max\": " << jsonNumber(b.vertical_max) << ", \"horizontal_max\": " << jsonNumber(b.horizontal_max)
     << ", \"gravity\": " << jsonNumber(b.gravity) << "}, \"payload\": ";
   if (options.payload_link >= 0)
-    j << "{\"link\": " << cli::jsonString(chain.linkNames()[static_cast<std::size_t>(options.payload_link)]) << ", \"kg_max\": "
+    j << "{\"link\": " << jsonString(chain.linkNames()[static_cast<std::size_t>(options.payload_link)]) << ", \"kg_max\": "
       << jsonNumber(options.payload_mass_max) << ", \"position_in_link\": " << jsonArray(options.payload_com) << "}";
   else
     j << "null";

@@ -13,7 +13,7 @@
 
 #include "command_line.hpp"
 #include "describe.hpp"
-#include "json_text.hpp"
+#include "gravcomp/text.hpp"
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/urdf.hpp"
 #include "urdf_arguments.hpp"
@@ -90,7 +90,7 @@ void printJson(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const Ei
   for (int i = 0; i < chain.size(); ++i) std::printf("%s%.17g", i ? ", " : "", tau[i]);
   std::printf("], \"joints\": [");
   for (int i = 0; i < chain.size(); ++i)
-    std::printf("%s%s", i ? ", " : "", gravcomp::cli::jsonString(chain.jointNames()[static_cast<std::size_t>(i)]).c_str());
+    std::printf("%s%s", i ? ", " : "", gravcomp::jsonString(chain.jointNames()[static_cast<std::size_t>(i)]).c_str());
   std::printf("]}\n");
 }
 

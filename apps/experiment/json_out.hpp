@@ -1,6 +1,6 @@
 #pragma once
 // A small JSON writer for gravcomp-experiment's results: numbers (non-finite ones as null),
-// strings, vectors and nested objects, written in order.
+// strings (text.hpp's jsonString), vectors and nested objects, written in order.
 
 #include <cmath>
 #include <cstdio>
@@ -8,26 +8,17 @@
 
 #include <Eigen/Core>
 
+#include "gravcomp/text.hpp"
+
 namespace gravcomp::experiment {
+
+using gravcomp::jsonString;  // the one JSON string writer (text.hpp)
 
 inline std::string jsonNumber(double v) {
   if (!std::isfinite(v)) return "null";
   char text[32];
   std::snprintf(text, sizeof text, "%.10g", v);
   return text;
-}
-
-inline std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += std::string("\\") + c;
-    else if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x80) {  // bytes, not UTF-8: kept ASCII
-      char e[8];
-      std::snprintf(e, sizeof e, "\\u%04x", static_cast<unsigned char>(c));
-      out += e;
-    } else out += c;
-  }
-  return out + "\"";
 }
 
 inline std::string jsonVector(const Eigen::VectorXd& v) {

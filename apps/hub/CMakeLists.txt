@@ -2,6 +2,7 @@
 # pattern matcher and the request parser are a library of their own, for the tests and fuzzers.
 add_library(gravcomp_hub_core STATIC channel_pattern.cpp requests.cpp hub.cpp)
 target_include_directories(gravcomp_hub_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gravcomp_hub_core PRIVATE gravcomp::gravcomp)  # text.hpp
 target_compile_options(gravcomp_hub_core PRIVATE -Wall -Wextra)
 
 add_executable(gravcomp-hub main.cpp)

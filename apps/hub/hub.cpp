@@ -20,6 +20,7 @@
 #include <unordered_map>
 
 #include "channel_pattern.hpp"
+#include "gravcomp/text.hpp"
 #include "requests.hpp"
 #include "tcpq_protocol.hpp"
 
@@ -39,22 +40,9 @@ void putWord(std::vector<std::uint8_t>& b, std::uint32_t v) {
   b.insert(b.end(), p, p + 4);
 }
 
-// Names and patterns come from the network: shown with anything unprintable escaped.
-std::string printable(std::string_view text) {
-  std::string out;
-  for (const char ch : text.substr(0, 200)) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c < 0x7f && c != '\\') {
-      out += ch;
-    } else {
-      char hex[5];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    }
-  }
-  if (text.size() > 200) out += "...";
-  return out;
-}
+// Names and patterns come from the network: shown escaped (text.hpp), and at most this long.
+constexpr std::size_t kShownPatternBytes = 200;
+std::string shown(std::string_view pattern) { return printable(std::string(pattern), kShownPatternBytes); }
 
 struct Subscription {
   std::string pattern;
@@ -300,9 +288,9 @@ void Hub::subscribe(Client& c, std::string_view pattern) {
   std::string why;
   s.compiled = ChannelPattern::compile(pattern, why);
   if (!s.compiled)
-    say("gravcomp-hub: client " + c.name + " subscribed to \"" + printable(pattern) + "\", which uses " + why + ": it matches nothing");
+    say("gravcomp-hub: client " + c.name + " subscribed to \"" + shown(pattern) + "\", which uses " + why + ": it matches nothing");
   else if (settings_.verbose)
-    say("gravcomp-hub: client " + c.name + " subscribed to \"" + printable(pattern) + "\"");
+    say("gravcomp-hub: client " + c.name + " subscribed to \"" + shown(pattern) + "\"");
   c.subs.push_back(std::move(s));
   c.matches.clear();
 }
@@ -314,7 +302,7 @@ void Hub::unsubscribe(Client& c, std::string_view pattern) {
       break;
     }
   }
-  if (settings_.verbose) say("gravcomp-hub: client " + c.name + " unsubscribed from \"" + printable(pattern) + "\"");
+  if (settings_.verbose) say("gravcomp-hub: client " + c.name + " unsubscribed from \"" + shown(pattern) + "\"");
   c.matches.clear();
 }
 

@@ -4,12 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
-#include "gravcomp/urdf.hpp"
+#include "gravcomp/text.hpp"
 
 namespace gravcomp::identify {
 namespace {
@@ -51,14 +50,17 @@ std::string shortNumber(double v) {
 
 constexpr std::size_t kMaxLineBytes = std::size_t(1) << 20;
 
-// One line (without its end), at most kMaxLineBytes; false at the end of the file.
-bool readLine(std::istream& in, std::string& line, bool& too_long) {
+enum class LineFault { None, TooLong, Nul };
+
+// One line (without its end), at most kMaxLineBytes and stopped at a NUL byte (a text file has
+// none: /dev/zero ends at its first byte); false at the end of the file.
+bool readLine(std::istream& in, std::string& line, LineFault& fault) {
   line.clear();
-  too_long = false;
+  fault = LineFault::None;
   for (int c; (c = in.get()) != EOF;) {
     if (c == '\n') return true;
-    if (line.size() >= kMaxLineBytes) {
-      too_long = true;
+    if (c == '\0' || line.size() >= kMaxLineBytes) {
+      fault = c == '\0' ? LineFault::Nul : LineFault::TooLong;
       return true;
     }
     line.push_back(static_cast<char>(c));
@@ -66,38 +68,34 @@ bool readLine(std::istream& in, std::string& line, bool& too_long) {
   return !line.empty();
 }
 
-// What a hold can be: joints within their limits but for a margin (1 rad, 0.2 m; 1000 rad or
-// 100 m where there are none), torques below 1e7 N m or N.
-constexpr double kLargestTorque = 1e7;
+[[noreturn]] void fail(const std::string& path, const std::string& why) { throw HoldsError("holds file '" + printable(path) + "': " + why); }
 
-}  // namespace
+// `which` ("the header", "line 7") has no fault, or the file is refused.
+void checkLine(const std::string& path, LineFault fault, const std::string& which) {
+  if (fault == LineFault::TooLong) fail(path, which + " is longer than 1 MiB");
+  if (fault == LineFault::Nul) fail(path, which + " holds a NUL byte: not a text file");
+}
 
-std::vector<identification::Hold> readHolds(const std::string& path, const Chain<double, Dynamic>& chain) {
-  const auto fail = [&](const std::string& why) -> void { throw HoldsError("holds file '" + printable(path) + "': " + why); };
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) fail("is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail("cannot be read");
-  std::string header;
-  bool too_long = false;
-  if (!readLine(in, header, too_long)) fail("is empty (it needs a header row and one row per hold)");
-  if (too_long) fail("has a header longer than 1 MiB");
-  if (header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);  // a UTF-8 byte order mark
-  const std::vector<std::string> names = fields(header);
+// Which column feeds what: q of chain joint i, tau of chain joint i, f axis a, folded joint k.
+struct Columns {
+  std::vector<int> q, tau;
+  int force[3] = {-1, -1, -1};
+  std::vector<std::pair<int, int>> folded;  // (column, folded index)
+};
 
-  // Which column feeds what: q of chain joint i, tau of chain joint i, f axis a, folded joint k.
+Columns columnsOf(const std::string& path, const std::vector<std::string>& names, const Chain<double, Dynamic>& chain) {
   const int n = chain.size();
-  std::vector<int> q_column(static_cast<std::size_t>(n), -1), tau_column(static_cast<std::size_t>(n), -1);
-  int force_column[3] = {-1, -1, -1};
-  std::vector<std::pair<int, int>> folded_columns;  // (column, folded index)
+  Columns columns;
+  columns.q.assign(static_cast<std::size_t>(n), -1);
+  columns.tau.assign(static_cast<std::size_t>(n), -1);
   std::map<std::string, int> used;
   for (std::size_t c = 0; c < names.size(); ++c) {
     const std::string& name = names[c];
-    if (used.count(name) && !name.empty()) fail("column '" + printable(name) + "' appears twice");
+    if (used.count(name) && !name.empty()) fail(path, "column '" + printable(name) + "' appears twice");
     used[name] = static_cast<int>(c);
     const int column = static_cast<int>(c);
     if (name == "f_x" || name == "f_y" || name == "f_z") {
-      force_column[name[2] - 'x'] = column;
+      columns.force[name[2] - 'x'] = column;
       continue;
     }
     const bool is_q = name.rfind("q_", 0) == 0, is_tau = name.rfind("tau_", 0) == 0;
@@ -107,32 +105,57 @@ std::vector<identification::Hold> readHolds(const std::string& path, const Chain
     for (int i = 0; i < n; ++i)
       if (chain.jointNames()[static_cast<std::size_t>(i)] == joint) index = i;
     if (index >= 0) {
-      (is_q ? q_column : tau_column)[static_cast<std::size_t>(index)] = column;
+      (is_q ? columns.q : columns.tau)[static_cast<std::size_t>(index)] = column;
       continue;
     }
     const int folded = chain.foldedIndex(joint);
     if (is_q && folded >= 0 && !chain.foldedIsMimic(folded)) {
-      folded_columns.emplace_back(column, folded);
+      columns.folded.emplace_back(column, folded);
       continue;
     }
     std::string known;
     for (const std::string& j : chain.jointNames()) known += (known.empty() ? "" : ", ") + printable(j);
-    fail("column '" + printable(name) + "' names no " + std::string(is_q ? "joint of the chain or folded joint" : "joint of the chain") +
-         " (chain joints: " + known + ")");
+    fail(path, "column '" + printable(name) + "' names no " + std::string(is_q ? "joint of the chain or folded joint" : "joint of the chain") +
+                   " (chain joints: " + known + ")");
   }
   for (int i = 0; i < n; ++i) {
     const std::string& joint = chain.jointNames()[static_cast<std::size_t>(i)];
-    if (q_column[static_cast<std::size_t>(i)] < 0) fail("no column q_" + printable(joint));
-    if (tau_column[static_cast<std::size_t>(i)] < 0) fail("no column tau_" + printable(joint));
+    if (columns.q[static_cast<std::size_t>(i)] < 0) fail(path, "no column q_" + printable(joint));
+    if (columns.tau[static_cast<std::size_t>(i)] < 0) fail(path, "no column tau_" + printable(joint));
   }
   for (int a = 0; a < 3; ++a)
-    if (force_column[a] < 0) fail(std::string("no column f_") + char('x' + a));
+    if (columns.force[a] < 0) fail(path, std::string("no column f_") + char('x' + a));
+  return columns;
+}
+
+// What a hold can be: joints within their limits but for a margin (1 rad, 0.2 m; 1000 rad or
+// 100 m where there are none), torques below 1e7 N m or N.
+constexpr double kLargestTorque = 1e7;
+
+}  // namespace
+
+std::vector<identification::Hold> readHolds(const std::string& path, const Chain<double, Dynamic>& chain) {
+  const auto fail = [&](const std::string& why) { identify::fail(path, why); };
+  std::ifstream in;
+  try {
+    in = openTextFile(path, "holds file");
+  } catch (const Error& e) {  // the core's plain Error, as this file's type
+    throw HoldsError(e.what());
+  }
+  std::string header;
+  LineFault fault = LineFault::None;
+  if (!readLine(in, header, fault)) fail("is empty (it needs a header row and one row per hold)");
+  checkLine(path, fault, "the header");
+  if (header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);  // a UTF-8 byte order mark
+  const std::vector<std::string> names = fields(header);
+  const Columns columns = columnsOf(path, names, chain);
+  const int n = chain.size();
 
   std::vector<identification::Hold> holds;
   std::string line;
   std::size_t bytes = header.size();
-  for (int number = 2; readLine(in, line, too_long); ++number) {
-    if (too_long) fail("line " + std::to_string(number) + " is longer than 1 MiB");
+  for (int number = 2; readLine(in, line, fault); ++number) {
+    checkLine(path, fault, "line " + std::to_string(number));
     bytes += line.size() + 1;
     if (bytes > kMaxFileBytes) fail("is larger than 1 GiB");
     if (trim(line).empty()) continue;
@@ -150,8 +173,8 @@ std::vector<identification::Hold> readHolds(const std::string& path, const Chain
     hold.q.resize(n);
     hold.tau.resize(n);
     for (int i = 0; i < n; ++i) {
-      hold.q[i] = value(q_column[static_cast<std::size_t>(i)]);
-      hold.tau[i] = value(tau_column[static_cast<std::size_t>(i)]);
+      hold.q[i] = value(columns.q[static_cast<std::size_t>(i)]);
+      hold.tau[i] = value(columns.tau[static_cast<std::size_t>(i)]);
       const bool revolute = chain.jointType(i) == JointType::Revolute;
       const double margin = revolute ? 1.0 : 0.2, unlimited = revolute ? 1000.0 : 100.0;
       const double lo = std::isfinite(chain.lowerLimits()[i]) ? chain.lowerLimits()[i] - margin : -unlimited;
@@ -164,13 +187,13 @@ std::vector<identification::Hold> readHolds(const std::string& path, const Chain
         fail("line " + std::to_string(number) + ": tau_" + printable(joint) + " = " + shortNumber(hold.tau[i]) +
              " is beyond any actuator (1e7 N m or N)");
     }
-    for (int a = 0; a < 3; ++a) hold.specific_force[a] = value(force_column[a]);
+    for (int a = 0; a < 3; ++a) hold.specific_force[a] = value(columns.force[a]);
     // A static hold feels about 1 g, a vehicle's a little more or less; nothing holds still at 3 g.
     const double magnitude = hold.specific_force.norm();
     if (magnitude < 0.2 * kStandardGravity || magnitude > 3.0 * kStandardGravity)
       fail("line " + std::to_string(number) + ": the accelerometer read |f| = " + shortNumber(magnitude) +
            " m/s^2, which is no static hold (expected about 9.81)");
-    for (const auto& [column, folded] : folded_columns) hold.folded.emplace_back(folded, value(column));
+    for (const auto& [column, folded] : columns.folded) hold.folded.emplace_back(folded, value(column));
     holds.push_back(std::move(hold));
   }
   if (holds.empty()) fail("has no row of holds after its header");

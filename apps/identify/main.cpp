@@ -124,11 +124,8 @@ int run(int argc, char** argv) {
   const std::string urdf_path = o.at("urdf");
   checkOutputs(urdf_path, o.at("out-urdf"), o.count("report") ? o.at("report") : std::string());
   const UrdfOptions urdf_options = cli::urdfOptions(o);
-  std::ifstream urdf_file(urdf_path, std::ios::binary);
-  if (!urdf_file) throw UrdfError("URDF '" + printable(urdf_path) + "' cannot be read");
-  std::stringstream urdf_text;
-  urdf_text << urdf_file.rdbuf();
-  const ChainSpec spec = specFromUrdfString(urdf_text.str(), urdf_options, urdf_path);
+  const std::string urdf_text = readUrdfText(urdf_path);  // bounded: a device such as /dev/zero is refused
+  const ChainSpec spec = specFromUrdfString(urdf_text, urdf_options, urdf_path);
   Chain<double, Dynamic> chain(spec);
   const int n = chain.size();
 
@@ -195,7 +192,7 @@ int run(int argc, char** argv) {
     report.held_out_rms = (report.held_out_rms / static_cast<double>(holds.size())).cwiseSqrt();
   }
 
-  const identify::WrittenModel written = identify::writeIdentifiedUrdf(urdf_text.str(), urdf_path, urdf_options, spec, result.theta,
+  const identify::WrittenModel written = identify::writeIdentifiedUrdf(urdf_text, urdf_path, urdf_options, spec, result.theta,
                                                                        result.length_scale, holds, rotation, bias);
   double scale = 1.0;
   for (const auto& h : holds) scale = std::max(scale, h.tau.cwiseAbs().maxCoeff());

@@ -24,12 +24,6 @@ std::string fmt(double v, const char* format = "%.4g") {
 
 std::string json(double v) { return std::isfinite(v) ? fmt(v, "%.17g") : "null"; }
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : printable(s)) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-  return out + "\"";
-}
-
 std::string withoutExtension(const std::string& path) { return std::filesystem::path(path).replace_extension().string(); }
 
 std::string baseName(const std::string& path) {

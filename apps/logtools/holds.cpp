@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "channels.hpp"
+#include "gravcomp/text.hpp"
 #include "log_reader.hpp"
 #include "messages.hpp"
 
@@ -22,20 +23,8 @@ namespace {
 
 namespace ch = gravcomp::channels;
 
-// Control characters as \xNN, so that every message stays on one line.
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (unsigned char c : text.substr(0, 200)) {
-    if (c >= 0x20 && c != 0x7f) {
-      out += static_cast<char>(c);
-      continue;
-    }
-    char hex[8];
-    std::snprintf(hex, sizeof hex, "\\x%02x", c);
-    out += hex;
-  }
-  return out;
-}
+// Names from a log and arguments, shown escaped and cut (text.hpp) so that a message stays on one line.
+std::string escaped(const std::string& text) { return printable(text, 200); }
 
 // Seconds and speeds: non-negative, and at most a million (a stretch of eleven days).
 double positiveNumber(const std::string& option, const std::string& text) {

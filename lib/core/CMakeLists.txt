@@ -6,6 +6,7 @@ add_library(gravcomp
   src/instantiations.cpp
   src/number_list.cpp
   src/raven.cpp
+  src/text.cpp
   src/batch_baseline.cpp
   src/trig_dispatch.cpp)
 add_library(gravcomp::gravcomp ALIAS gravcomp)

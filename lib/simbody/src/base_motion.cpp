@@ -3,14 +3,15 @@
 #include "gravcomp/simbody/base_motion.hpp"
 
 #include "gravcomp/number_list.hpp"
+#include "gravcomp/text.hpp"
 #include "gravcomp/types.hpp"
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace gravcomp::simbody {
 namespace {
@@ -18,6 +19,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kG = kStandardGravity;
 double radians(double degrees) { return degrees * kPi / 180.0; }
+
+// A scenario file holds a few lines of specs; the cap keeps /dev/zero and the like out.
+constexpr std::size_t kMaxScenarioBytes = std::size_t(16) << 20;
 
 // key=value pairs of one spec, with typed getters that check ranges and record what was used.
 class Parameters {
@@ -304,8 +308,12 @@ BaseMotion parseMotions(const std::vector<std::string>& specs) {
 }
 
 BaseMotion loadScenario(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw MotionError("scenario file '" + path + "' cannot be read");
+  std::istringstream file;
+  try {
+    file.str(readTextFile(path, kMaxScenarioBytes, "scenario file"));
+  } catch (const Error& e) {  // the core's plain Error, as this layer's type
+    throw MotionError(e.what());
+  }
   std::vector<std::string> specs;
   std::string line;
   while (std::getline(file, line)) {

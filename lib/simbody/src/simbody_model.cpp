@@ -23,11 +23,7 @@ Eigen::Matrix3d toEigen(const SimTK::Rotation& r) {
   return m;
 }
 
-std::string firstWords(const std::exception& e) {
-  std::string text = e.what();
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  return text.substr(0, 300);
-}
+std::string firstWords(const std::exception& e) { return printable(oneLine(e.what()), 300); }
 
 namespace {
 

@@ -3,10 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <exception>
-#include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
 
 #include <pthread.h>
 
@@ -28,12 +25,6 @@ class CapturingOutput : public console_bridge::OutputHandler {
   std::string first_error;
   int count = 0;
 };
-
-std::string oneLine(std::string text) {
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return printable(text);
-}
 
 // TinyXML recurses once per nested element: deeper XML is refused before it gets there. A URDF
 // nests five levels.
@@ -140,46 +131,14 @@ urdf::ModelInterfaceSharedPtr parseUrdfQuietly(const std::string& xml, const std
 }
 
 std::string readUrdfFile(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw UrdfError("URDF '" + printable(path) + "' is a directory, not a file");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw UrdfError("URDF '" + printable(path) + "' cannot be read (missing file or no permission)");
-  // Counted as read, not by the size the file system reports (a device or a pipe reports 0).
   std::string text;
-  char block[1 << 16];
-  while (file.read(block, sizeof block) || file.gcount() > 0) {
-    const std::size_t got = static_cast<std::size_t>(file.gcount());
-    if (const void* nul = std::memchr(block, '\0', got)) {
-      const std::size_t offset = text.size() + static_cast<std::size_t>(static_cast<const char*>(nul) - block);
-      throw UrdfError("URDF '" + printable(path) + "' holds a NUL byte at offset " + std::to_string(offset) + ": not an XML text file");
-    }
-    if (text.size() + got > kMaxUrdfBytes)
-      throw UrdfError("URDF '" + printable(path) + "' is larger than " + std::to_string(kMaxUrdfBytes >> 20) + " MiB: not read");
-    text.append(block, got);
+  try {
+    text = readTextFile(path, kMaxUrdfBytes, "URDF");
+  } catch (const Error& e) {  // the core's plain Error, as the URDF layer's type
+    throw UrdfError(e.what());
   }
   if (text.empty()) throw UrdfError("URDF '" + printable(path) + "' is empty");
   return text;
 }
 
 }  // namespace gravcomp::detail
-
-namespace gravcomp {
-
-std::string printable(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\n') out += "\\n";
-    else if (c == '\t') out += "\\t";
-    else if (byte < 0x20 || byte == 0x7f) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out += hex[byte >> 4];
-      out += hex[byte & 15];
-    } else out += c;
-  }
-  return out;
-}
-
-}  // namespace gravcomp

@@ -12,8 +12,9 @@ namespace gravcomp::detail {
 /// `source` names the document in the message.
 urdf::ModelInterfaceSharedPtr parseUrdfQuietly(const std::string& xml, const std::string& source);
 
-/// Reads a whole file; throws gravcomp::UrdfError when it is missing, empty, holds a NUL byte
-/// or is larger than kMaxUrdfBytes (counted as read).
+/// Reads a whole file with the core's readTextFile(), capped at kMaxUrdfBytes; throws
+/// gravcomp::UrdfError when it is refused (missing, a directory or a pipe, a NUL byte, too large)
+/// or empty.
 std::string readUrdfFile(const std::string& path);
 
 

@@ -26,6 +26,7 @@
 
 #include "gravcomp/chain.hpp"
 #include "gravcomp/chain_spec.hpp"
+#include "gravcomp/text.hpp"
 
 namespace gravcomp {
 
@@ -51,9 +52,9 @@ struct UrdfOptions {
   bool strict = false;
 };
 
-/// The text of a URDF file, read as the loader reads one: at most kMaxUrdfBytes (a device such as
-/// /dev/zero is refused, not read forever), a directory or an unreadable file refused. Throws
-/// UrdfError naming the file.
+/// The text of a URDF file, read as the loader reads one: through readTextFile() (text.hpp), at
+/// most kMaxUrdfBytes and no NUL byte (a device such as /dev/zero is refused, not read forever),
+/// a directory, a pipe, an unreadable or an empty file refused. Throws UrdfError naming the file.
 std::string readUrdfText(const std::string& path);
 
 /// Parses a URDF file into a ChainSpec. The tool point is the tip link's origin.
@@ -62,9 +63,9 @@ ChainSpec specFromUrdfFile(const std::string& path, const UrdfOptions& options =
 ChainSpec specFromUrdfString(const std::string& xml, const UrdfOptions& options = {},
                              const std::string& source = "<string>");
 
-/// `text` with control characters written as \n, \t or \xNN: URDF names in a message or a
-/// report stay on one line. The loader's errors and warnings are already written this way.
-std::string printable(const std::string& text);
+// printable(text): the core's (gravcomp/text.hpp), included here for the callers that have
+// always found it in this header. URDF names in a message or a report stay on one line; the
+// loader's errors and warnings are already written this way.
 
 /// Loads a chain; for a fixed N a URDF with another joint count fails with both counts named.
 template <typename Scalar, int N>

@@ -63,7 +63,8 @@ struct BaseMotion {
 BaseMotion parseMotion(const std::string& spec);
 /// Several specs combined (translations add, rotation stages chain).
 BaseMotion parseMotions(const std::vector<std::string>& specs);
-/// A scenario file: one spec per line; blank lines and lines starting with # are skipped.
+/// A scenario file: one spec per line; blank lines and lines starting with # are skipped. Read
+/// with readTextFile() (text.hpp): at most 16 MiB, no NUL byte. Throws MotionError naming the file.
 BaseMotion loadScenario(const std::string& path);
 /// The names parseMotion() knows.
 std::vector<std::string> motionNames();
