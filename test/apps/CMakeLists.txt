@@ -23,3 +23,23 @@ target_compile_definitions(test_urdf_tools PRIVATE
   GRAVCOMP_PLANT_EXE="$<TARGET_FILE:gravcomp-plant>"
   GRAVCOMP_CONTROLLER_EXE="$<TARGET_FILE:gravcomp-controller>")
 add_dependencies(test_urdf_tools gravcomp-eval gravcomp-validate gravcomp-plant gravcomp-controller)
+
+# Every tool given /dev/zero or a named pipe in each option that reads a text file, as processes.
+gravcomp_add_test(test_untrusted_files SOURCES untrusted_files_test.cpp LIBS)
+target_compile_definitions(test_untrusted_files PRIVATE
+  GRAVCOMP_IDENTIFY_EXE="$<TARGET_FILE:gravcomp-identify>"
+  GRAVCOMP_CONTROLLER_EXE="$<TARGET_FILE:gravcomp-controller>"
+  GRAVCOMP_PLANT_EXE="$<TARGET_FILE:gravcomp-plant>"
+  GRAVCOMP_VALIDATE_EXE="$<TARGET_FILE:gravcomp-validate>"
+  GRAVCOMP_EXPERIMENT_EXE="$<TARGET_FILE:gravcomp-experiment>"
+  GRAVCOMP_EVAL_EXE="$<TARGET_FILE:gravcomp-eval>"
+  GRAVCOMP_ENVELOPE_EXE="$<TARGET_FILE:gravcomp-envelope>")
+add_dependencies(test_untrusted_files gravcomp-identify gravcomp-controller gravcomp-plant gravcomp-validate gravcomp-experiment
+  gravcomp-eval gravcomp-envelope)
+
+# The JSON of gravcomp-experiment and gravcomp-identify for names that are UTF-8 and bytes that are not.
+gravcomp_add_test(test_json_outputs SOURCES json_outputs_test.cpp LIBS gravcomp::gravcomp gravcomp::urdf)
+target_compile_definitions(test_json_outputs PRIVATE
+  GRAVCOMP_IDENTIFY_EXE="$<TARGET_FILE:gravcomp-identify>"
+  GRAVCOMP_EXPERIMENT_EXE="$<TARGET_FILE:gravcomp-experiment>")
+add_dependencies(test_json_outputs gravcomp-identify gravcomp-experiment)

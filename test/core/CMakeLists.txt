@@ -20,6 +20,7 @@ gravcomp_add_test(gravcomp_core_test
     regressor_test.cpp
     thesis_reference_test.cpp
     sensor_test.cpp
+    text_test.cpp
     tick_errors_test.cpp
     transmission_test.cpp
   LIBS gravcomp::gravcomp)
