@@ -160,14 +160,7 @@ Prepared& prepare(const Robot& robot) {
 
 #ifdef GRAVCOMP_BENCH_HAVE_KDL
   {
-    std::string xml;
-    {
-      std::FILE* file = std::fopen(robot.urdf_path.c_str(), "rb");
-      if (!file) abortBench("cannot read " + robot.urdf_path);
-      char buffer[4096];
-      for (std::size_t got; (got = std::fread(buffer, 1, sizeof buffer, file)) > 0;) xml.append(buffer, got);
-      std::fclose(file);
-    }
+    const std::string xml = gravcomp::readUrdfText(robot.urdf_path);  // the file the loader read above, read as it reads one
     KDL::Tree tree;
     if (!kdl_parser::treeFromString(xml, tree)) abortBench("kdl_parser cannot read " + robot.urdf_path);
     if (!tree.getChain(p->spec.base_name, robot.tip, p->kdl_chain))
