@@ -48,15 +48,26 @@ std::vector<Reader> readers() {
   };
 }
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 class UntrustedFiles : public ::testing::Test {
  protected:
   // A tool that reads without a bound would take the machine's memory before the watchdog ends
   // it. Sanitizers reserve terabytes of address space, so they run without the limit.
   static void SetUpTestSuite() {
-#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+    if (kSanitized) return;
     const rlimit two_gib = {rlim_t(2) << 30, rlim_t(2) << 30};
     setrlimit(RLIMIT_AS, &two_gib);
-#endif
   }
 
   static void expectOneLineNamingTheFile(const std::string& file) {
