@@ -4,6 +4,7 @@
 #include <atomic>
 #include <random>
 #include <thread>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
@@ -59,6 +60,15 @@ bool answered(Controller& c, const State& s) { return tick(c, s) == TickVerdict:
 void accel(Controller& c, std::int64_t utime, const Eigen::Vector3d& f) { (void)c.offerAccelerometer(utime, f); }
 void gyro(Controller& c, std::int64_t utime, const Eigen::Vector3d& w) { (void)c.offerGyro(utime, w); }
 bool has(const Controller& c, std::uint32_t bit) { return (c.output().flags & bit) != 0; }
+
+// Both keep a reference to their chain: a temporary one (loadUrdf(path) passed straight in)
+// would dangle, so it must not compile, while a named chain must.
+static_assert(std::is_constructible_v<Controller, const DynChain&, const ControllerConfig&>);
+static_assert(!std::is_constructible_v<Controller, DynChain&&, const ControllerConfig&>);
+static_assert(!std::is_constructible_v<Controller, const DynChain&&, const ControllerConfig&>);
+static_assert(std::is_constructible_v<TargetGenerator, const DynChain&, const TargetConfig&>);
+static_assert(!std::is_constructible_v<TargetGenerator, DynChain&&, const TargetConfig&>);
+static_assert(!std::is_constructible_v<TargetGenerator, const DynChain&&, const TargetConfig&>);
 
 const Eigen::Vector3d kTilted(0.0, 9.81 * std::sin(0.35), 9.81 * std::cos(0.35));  // base tilted 0.35 rad about x
 const Eigen::Vector3d kQ(0.4, 1.4, 0.35);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -374,5 +375,13 @@ TEST(Identification, ExcitingPosesAreWithinTheLimitsAndExcite) {
   const Chain<double, Dynamic> seven(random.chain(7));
   for (const auto& q : gravcomp::identification::excitingPoses(seven, 10)) EXPECT_TRUE(q.allFinite());
 }
+
+// The identifier keeps a reference to its chain: a temporary one would dangle, so it must not
+// compile (with or without settings), while a named chain must.
+static_assert(std::is_constructible_v<MassIdentifier<Dynamic>, const Chain<double, Dynamic>&>);
+static_assert(std::is_constructible_v<MassIdentifier<3>, const Chain<double, 3>&, const Settings&>);
+static_assert(!std::is_constructible_v<MassIdentifier<Dynamic>, Chain<double, Dynamic>&&>);
+static_assert(!std::is_constructible_v<MassIdentifier<Dynamic>, Chain<double, Dynamic>&&, const Settings&>);
+static_assert(!std::is_constructible_v<MassIdentifier<3>, const Chain<double, 3>&&, const Settings&>);
 
 }  // namespace

@@ -100,9 +100,12 @@ struct Output {
   std::int64_t longest_gap_us = 0; ///< longest time without a joint state, since start
 };
 
+/// Keeps a reference to `chain` (callers change its payloads at run time): the chain must outlive
+/// the controller. A temporary chain is refused at compile time.
 class Controller {
  public:
   Controller(const Chain<double, Dynamic>& chain, const ControllerConfig& config);
+  Controller(const Chain<double, Dynamic>&& chain, const ControllerConfig& config) = delete;
   Controller(const Controller&) = delete;
   Controller& operator=(const Controller&) = delete;
 

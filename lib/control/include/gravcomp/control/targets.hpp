@@ -40,11 +40,14 @@ struct TargetConfig {
 /// sinusoid keeps the full amplitude); its derivative (1/s) in `slope` when given.
 double cartesianLegEnvelope(double tau, double leg, double period, double* slope = nullptr) noexcept;
 
+/// Keeps a reference to `chain`: the chain must outlive the generator. A temporary chain is
+/// refused at compile time.
 class TargetGenerator {
  public:
   /// May allocate; checks the Cartesian path against the joint limits and lowers the amplitude
   /// until it fits (see usedAmplitude()). Throws ConfigError on a bad configuration.
   TargetGenerator(const Chain<double, Dynamic>& chain, const TargetConfig& config);
+  TargetGenerator(const Chain<double, Dynamic>&& chain, const TargetConfig& config) = delete;
 
   /// Desired joint positions and velocities at t seconds into the run. Allocation-free.
   void at(double t, Eigen::Ref<Eigen::VectorXd> q_desired, Eigen::Ref<Eigen::VectorXd> qdot_desired) noexcept;

@@ -7,7 +7,8 @@
 // construction, so a controller can keep refining online (after a tool change, say). solve() may
 // allocate; call it off the control thread. The chain is held by reference: its folded joints
 // may move between holds (their bodies are known, and subtracted); its payloads belong to the
-// links being identified.
+// links being identified. The chain must outlive the identifier; a temporary chain is refused at
+// compile time.
 
 #include <cmath>
 
@@ -56,6 +57,7 @@ class MassIdentifier {
       nominal_.template segment<3>(kParametersPerLink * j + 1) = chain.linkRotation(j).transpose() * moment;
     }
   }
+  explicit MassIdentifier(const Chain<double, N>&& chain, const Settings& settings = {}) = delete;
 
   /// The largest torque and regressor entry a hold may have: their squares summed over many holds
   /// must not overflow.
