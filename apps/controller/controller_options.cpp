@@ -146,7 +146,7 @@ TargetConfig::Kind targetKind(const std::string& name) {
   if (name == "cartesian") return TargetConfig::Kind::Cartesian;
   if (name == "joint-sine") return TargetConfig::Kind::JointSine;
   if (name == "waypoints") return TargetConfig::Kind::JointWaypoints;
-  if (name == "identify") return TargetConfig::Kind::Holds;
+  if (name == "identify") return TargetConfig::Kind::HoldSequence;
   throw UsageError("unknown target '" + name + "' (hold, cartesian, joint-sine, waypoints, identify)");
 }
 
@@ -171,7 +171,7 @@ void readTarget(const Options& o, bool raven, const Chain<double, Dynamic>& chai
     const auto v = parseNumbers("sine-amp", o.count("sine-amp") ? o.at("sine-amp") : std::string(), static_cast<std::size_t>(n));
     t.sine_amplitude = Eigen::Map<const Eigen::VectorXd>(v.data(), n);
   }
-  if (t.kind == TargetConfig::Kind::Holds) {
+  if (t.kind == TargetConfig::Kind::HoldSequence) {
     const double poses = positive(o, "poses", 4.0);
     if (poses != std::floor(poses) || poses > 1000) throw UsageError("--poses must be a whole number from 1 to 1000");
     t.hold_poses = identification::excitingPoses(chain, static_cast<int>(poses));

@@ -10,12 +10,12 @@ constexpr int kMax = gravcomp_lcm::lcmt_joint_state::MAX_JOINTS;
 
 // The library's flags and modes are the message's, bit for bit.
 static_assert(control::flag::kNoSensor == Status::FLAG_NO_SENSOR && control::flag::kSensorStale == Status::FLAG_SENSOR_STALE &&
-              control::flag::kGravityRamp == Status::FLAG_GRAVITY_RAMP && control::flag::kRejectedNan == Status::FLAG_REJECTED_NAN &&
-              control::flag::kRejectedRange == Status::FLAG_REJECTED_RANGE && control::flag::kRejectedSize == Status::FLAG_REJECTED_SIZE &&
+              control::flag::kGravityRamp == Status::FLAG_GRAVITY_RAMP && control::flag::kNonFiniteInput == Status::FLAG_REJECTED_NAN &&
+              control::flag::kOutOfRange == Status::FLAG_REJECTED_RANGE && control::flag::kSizeMismatch == Status::FLAG_REJECTED_SIZE &&
               control::flag::kPlantGap == Status::FLAG_PLANT_GAP && control::flag::kNoGyro == Status::FLAG_NO_GYRO &&
               control::flag::kSaturated == Status::FLAG_SATURATED && control::flag::kIkLimited == Status::FLAG_IK_LIMITED &&
-              control::flag::kRejectedTime == Status::FLAG_REJECTED_TIME && control::flag::kTermFailed == Status::FLAG_TERM_FAILED &&
-              control::flag::kRejectedLimits == Status::FLAG_REJECTED_LIMITS);
+              control::flag::kBadTime == Status::FLAG_REJECTED_TIME && control::flag::kTermFailed == Status::FLAG_TERM_FAILED &&
+              control::flag::kBeyondLimits == Status::FLAG_REJECTED_LIMITS);
 static_assert(static_cast<int>(control::Mode::PD) == Status::MODE_PD && static_cast<int>(control::Mode::PD_SG) == Status::MODE_PD_SG &&
               static_cast<int>(control::Mode::PD_DG) == Status::MODE_PD_DG && static_cast<int>(control::Mode::DG) == Status::MODE_DG &&
               static_cast<int>(control::Mode::PD_EXACT) == Status::MODE_PD_EXACT && static_cast<int>(control::Mode::SG) == Status::MODE_SG);
@@ -64,11 +64,11 @@ void fillStatus(const control::Controller& controller, std::int64_t now_utime, S
   }
   status.sensor_age = out.sensor_age;
   status.flags = static_cast<std::int32_t>(out.flags);
-  status.rejected_nan = count32(out.counters.rejected_nan);
-  status.rejected_range = count32(out.counters.rejected_range);
-  status.rejected_size = count32(out.counters.rejected_size);
-  status.rejected_time = count32(out.counters.rejected_time);
-  status.rejected_limits = count32(out.counters.rejected_limits);
+  status.rejected_nan = count32(out.counters.non_finite_input);
+  status.rejected_range = count32(out.counters.out_of_range);
+  status.rejected_size = count32(out.counters.size_mismatch);
+  status.rejected_time = count32(out.counters.bad_time);
+  status.rejected_limits = count32(out.counters.beyond_limits);
   status.longest_plant_gap = out.longest_gap_us;
 }
 

@@ -20,8 +20,8 @@ void printSummary(const char* mode, const control::RunMetrics& metrics, const co
   printList(metrics.pdShare());
   const control::Counters& c = last.counters;
   std::printf(" rejected_nan=%lld rejected_range=%lld rejected_size=%lld rejected_time=%lld gaps=%ld longest_gap_ms=%.1f rejected_limits=%lld\n",
-              static_cast<long long>(c.rejected_nan), static_cast<long long>(c.rejected_range), static_cast<long long>(c.rejected_size),
-              static_cast<long long>(c.rejected_time), metrics.gaps(), metrics.longestGapUs() * 1e-3, static_cast<long long>(c.rejected_limits));
+              static_cast<long long>(c.non_finite_input), static_cast<long long>(c.out_of_range), static_cast<long long>(c.size_mismatch),
+              static_cast<long long>(c.bad_time), metrics.gaps(), metrics.longestGapUs() * 1e-3, static_cast<long long>(c.beyond_limits));
   std::fflush(stdout);
 }
 

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
     }
     const auto& out = controller.output();
     std::printf("%d joints, %d of %d states answered, rejected readings %lld\n", n, answered, ticks,
-                static_cast<long long>(out.counters.rejected_nan));
+                static_cast<long long>(out.counters.non_finite_input));
     std::printf("largest difference from the exact holding torque: %.3g N m (%s)\n", worst, worst < 1e-9 ? "exact" : "NOT EXACT");
     std::printf("torque limits from the URDF:");
     for (int i = 0; i < n; ++i) std::printf(" %g", controller.config().max_torque[i]);

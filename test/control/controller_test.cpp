@@ -172,7 +172,7 @@ TEST(Controller, TargetVelocitiesAreTheDerivativesOfTheTargets) {
 TEST(Controller, HoldsTargetApproachesEachPoseFromBothSidesAndHolds) {
   TargetConfig t;
   t.home = gravcomp::raven::home();
-  t.kind = TargetConfig::Kind::Holds;
+  t.kind = TargetConfig::Kind::HoldSequence;
   const Eigen::Vector3d home = gravcomp::raven::home();
   t.hold_poses = {home, home + Eigen::Vector3d(0.3, -0.2, 0.05), home + Eigen::Vector3d(-0.4, 0.3, -0.1)};
   t.move_time = 1.0;
@@ -244,22 +244,22 @@ TEST(Controller, StaleReadingHoldsThenRampsToLevel) {
 
 TEST(Controller, BadReadingsAreRejectedCountedAndNeverApplied) {
   Controller c(raven(), config(Mode::PD_DG));
-  EXPECT_EQ(c.offerAccelerometer(0, kTilted), Verdict::Accepted);
-  EXPECT_EQ(c.offerAccelerometer(1000, Eigen::Vector3d(std::nan(""), 0, 9.81)), Verdict::NonFinite);
-  EXPECT_EQ(c.offerAccelerometer(2000, Eigen::Vector3d(0, 0, std::numeric_limits<double>::infinity())), Verdict::NonFinite);
-  EXPECT_EQ(c.offerAccelerometer(3000, Eigen::Vector3d(0, 25.0, 9.81)), Verdict::OutOfRange);  // beyond the +-2 g range
-  EXPECT_EQ(c.offerAccelerometer(3500, Eigen::Vector3d(0, 1e300, 9.81)), Verdict::OutOfRange);
-  EXPECT_EQ(c.offerGyro(3500, Eigen::Vector3d(1e300, 0, 0)), Verdict::OutOfRange);
+  EXPECT_EQ(c.offerAccelerometer(0, kTilted), ReadingVerdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(1000, Eigen::Vector3d(std::nan(""), 0, 9.81)), ReadingVerdict::NonFiniteInput);
+  EXPECT_EQ(c.offerAccelerometer(2000, Eigen::Vector3d(0, 0, std::numeric_limits<double>::infinity())), ReadingVerdict::NonFiniteInput);
+  EXPECT_EQ(c.offerAccelerometer(3000, Eigen::Vector3d(0, 25.0, 9.81)), ReadingVerdict::OutOfRange);  // beyond the +-2 g range
+  EXPECT_EQ(c.offerAccelerometer(3500, Eigen::Vector3d(0, 1e300, 9.81)), ReadingVerdict::OutOfRange);
+  EXPECT_EQ(c.offerGyro(3500, Eigen::Vector3d(1e300, 0, 0)), ReadingVerdict::OutOfRange);
   ASSERT_TRUE(answered(c, State(4000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_nan, 2);
-  EXPECT_EQ(c.output().counters.rejected_range, 3);
-  EXPECT_TRUE(has(c, flag::kRejectedNan));
-  EXPECT_TRUE(has(c, flag::kRejectedRange));
+  EXPECT_EQ(c.output().counters.non_finite_input, 2);
+  EXPECT_EQ(c.output().counters.out_of_range, 3);
+  EXPECT_TRUE(has(c, flag::kNonFiniteInput));
+  EXPECT_TRUE(has(c, flag::kOutOfRange));
   EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));  // the last good reading
   EXPECT_NEAR(c.output().sensor_age, 0.004, 1e-12);
   ASSERT_TRUE(answered(c, State(5000, kQ)));
-  EXPECT_FALSE(has(c, flag::kRejectedNan | flag::kRejectedRange));  // flags are per tick
-  EXPECT_EQ(c.output().counters.rejected_nan, 2);                   // counters are not
+  EXPECT_FALSE(has(c, flag::kNonFiniteInput | flag::kOutOfRange));  // flags are per tick
+  EXPECT_EQ(c.output().counters.non_finite_input, 2);                   // counters are not
   EXPECT_TRUE(c.output().torque.allFinite());
 }
 
@@ -275,9 +275,9 @@ TEST(Controller, EveryRejectedReadingOfABurstIsCountedFromTheReceivingThread) {
   });
   receiver.join();
   ASSERT_TRUE(answered(c, State(2000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_nan, 34);
-  EXPECT_EQ(c.output().counters.rejected_size, 5);
-  EXPECT_TRUE(has(c, flag::kRejectedNan | flag::kRejectedSize));
+  EXPECT_EQ(c.output().counters.non_finite_input, 34);
+  EXPECT_EQ(c.output().counters.size_mismatch, 5);
+  EXPECT_TRUE(has(c, flag::kNonFiniteInput | flag::kSizeMismatch));
 }
 
 TEST(Controller, ReadingsArriveFromAnotherThreadWhileTheControlThreadTicks) {
@@ -304,35 +304,35 @@ TEST(Controller, ReadingsArriveFromAnotherThreadWhileTheControlThreadTicks) {
   done = true;
   receiver.join();
   EXPECT_EQ(tilted, 2000);
-  EXPECT_EQ(c.output().counters.rejected_time, 0);
+  EXPECT_EQ(c.output().counters.bad_time, 0);
 }
 
 TEST(Controller, WrongJointCountOrNonFiniteStateIsRejected) {
   Controller c(raven(), config(Mode::PD_DG));
   const Eigen::Vector2d two(0.1, 0.2);
-  EXPECT_EQ(c.tick(JointState{0, 0, two, two}, 0), TickVerdict::RejectedSize);
-  EXPECT_EQ(c.output().counters.rejected_size, 1);
-  EXPECT_TRUE(has(c, flag::kRejectedSize));
+  EXPECT_EQ(c.tick(JointState{0, 0, two, two}, 0), TickVerdict::SizeMismatch);
+  EXPECT_EQ(c.output().counters.size_mismatch, 1);
+  EXPECT_TRUE(has(c, flag::kSizeMismatch));
   EXPECT_EQ(c.lastRejectedJointCount(), 2);
-  EXPECT_EQ(tick(c, State(0, kQ, Eigen::Vector3d(0, std::nan(""), 0))), TickVerdict::RejectedNonFinite);
-  EXPECT_EQ(c.output().counters.rejected_size, 1);
-  EXPECT_EQ(c.output().counters.rejected_nan, 1);
-  EXPECT_TRUE(has(c, flag::kRejectedNan));
+  EXPECT_EQ(tick(c, State(0, kQ, Eigen::Vector3d(0, std::nan(""), 0))), TickVerdict::NonFiniteInput);
+  EXPECT_EQ(c.output().counters.size_mismatch, 1);
+  EXPECT_EQ(c.output().counters.non_finite_input, 1);
+  EXPECT_TRUE(has(c, flag::kNonFiniteInput));
   c.countUndecodable();
   ASSERT_TRUE(answered(c, State(1000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_size, 2);
-  EXPECT_TRUE(has(c, flag::kRejectedSize));
+  EXPECT_EQ(c.output().counters.size_mismatch, 2);
+  EXPECT_TRUE(has(c, flag::kSizeMismatch));
 }
 
 TEST(Controller, ReadingsStampedAheadOfTheStatesAreRejected) {
   // A reading from the future could never go stale: it is refused, counted and flagged.
   Controller c(raven(), config(Mode::PD_DG));
   ASSERT_TRUE(answered(c, State(1000000, kQ)));
-  EXPECT_EQ(c.offerAccelerometer(100000000000LL, kTilted), Verdict::BadTime);
-  EXPECT_EQ(c.offerGyro(100000000000LL, Eigen::Vector3d(0.1, 0, 0)), Verdict::BadTime);
+  EXPECT_EQ(c.offerAccelerometer(100000000000LL, kTilted), ReadingVerdict::BadTime);
+  EXPECT_EQ(c.offerGyro(100000000000LL, Eigen::Vector3d(0.1, 0, 0)), ReadingVerdict::BadTime);
   ASSERT_TRUE(answered(c, State(1001000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_time, 2);
-  EXPECT_TRUE(has(c, flag::kRejectedTime));
+  EXPECT_EQ(c.output().counters.bad_time, 2);
+  EXPECT_TRUE(has(c, flag::kBadTime));
   EXPECT_TRUE(has(c, flag::kNoSensor));
   EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity()));
 }
@@ -341,11 +341,11 @@ TEST(Controller, AReadingFromTheFutureBeforeAnyStateIsNotUsedNorHeldForEver) {
   // Before the first state nothing says what time it is; a reading stamped 2^62 is accepted, but
   // the first state shows it cannot be right: it is not used, and the next good reading replaces it.
   Controller c(raven(), config(Mode::PD_DG));
-  EXPECT_EQ(c.offerAccelerometer(std::int64_t{1} << 62, kTilted), Verdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(std::int64_t{1} << 62, kTilted), ReadingVerdict::Accepted);
   ASSERT_TRUE(answered(c, State(1000, kQ)));
   EXPECT_TRUE(has(c, flag::kNoSensor));
   EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity()));
-  EXPECT_EQ(c.offerAccelerometer(1500, Eigen::Vector3d(0, 0, 9.81)), Verdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(1500, Eigen::Vector3d(0, 0, 9.81)), ReadingVerdict::Accepted);
   ASSERT_TRUE(answered(c, State(2000, kQ)));
   EXPECT_FALSE(has(c, flag::kNoSensor));
 }
@@ -353,21 +353,21 @@ TEST(Controller, AReadingFromTheFutureBeforeAnyStateIsNotUsedNorHeldForEver) {
 TEST(Controller, AReadingFarAheadOfTheStatesCannotShutOutTheRealOnes) {
   Controller c(raven(), config(Mode::PD_DG));
   ASSERT_TRUE(answered(c, State(1000, kQ)));
-  EXPECT_EQ(c.offerAccelerometer(1000 + 98000, Eigen::Vector3d(3, 0, 9)), Verdict::BadTime) << "more than max_lead ahead";
-  EXPECT_EQ(c.offerAccelerometer(1500, kTilted), Verdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(1000 + 98000, Eigen::Vector3d(3, 0, 9)), ReadingVerdict::BadTime) << "more than max_lead ahead";
+  EXPECT_EQ(c.offerAccelerometer(1500, kTilted), ReadingVerdict::Accepted);
   ASSERT_TRUE(answered(c, State(2000, kQ)));
   EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
 }
 
 TEST(Controller, AReadingOlderThanTheLastAcceptedIsRejected) {
   Controller c(raven(), config(Mode::PD_DG));
-  EXPECT_EQ(c.offerAccelerometer(5000, kTilted), Verdict::Accepted);
-  EXPECT_EQ(c.offerAccelerometer(4000, Eigen::Vector3d(0, 0, 9.81)), Verdict::BadTime) << "late or replayed";
-  EXPECT_EQ(c.offerGyro(5000, Eigen::Vector3d(0.1, 0, 0)), Verdict::Accepted);
-  EXPECT_EQ(c.offerGyro(100, Eigen::Vector3d(5, 0, 0)), Verdict::BadTime);
+  EXPECT_EQ(c.offerAccelerometer(5000, kTilted), ReadingVerdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(4000, Eigen::Vector3d(0, 0, 9.81)), ReadingVerdict::BadTime) << "late or replayed";
+  EXPECT_EQ(c.offerGyro(5000, Eigen::Vector3d(0.1, 0, 0)), ReadingVerdict::Accepted);
+  EXPECT_EQ(c.offerGyro(100, Eigen::Vector3d(5, 0, 0)), ReadingVerdict::BadTime);
   ASSERT_TRUE(answered(c, State(6000, kQ)));
   EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
-  EXPECT_EQ(c.output().counters.rejected_time, 2);
+  EXPECT_EQ(c.output().counters.bad_time, 2);
 }
 
 TEST(Controller, APlantRestartForgetsTheOldReadings) {
@@ -384,7 +384,7 @@ TEST(Controller, APlantRestartForgetsTheOldReadings) {
   ASSERT_TRUE(answered(c, State(250000, kQ, Eigen::Vector3d::Zero(), 7).at(5550000)));
   EXPECT_EQ(c.output().run_id, 7) << "commands carry the run id of the state they answer";
   EXPECT_TRUE(has(c, flag::kNoSensor));
-  EXPECT_EQ(c.output().counters.rejected_time, 0) << "a confirmed restart rejects nothing";
+  EXPECT_EQ(c.output().counters.bad_time, 0) << "a confirmed restart rejects nothing";
   accel(c, 250500, Eigen::Vector3d(0, 0, 9.81));
   ASSERT_TRUE(answered(c, State(251000, kQ, Eigen::Vector3d::Zero(), 7).at(5551000)));
   EXPECT_FALSE(has(c, flag::kNoSensor));
@@ -612,17 +612,17 @@ TEST(Controller, StatesNoArmCouldBeInAreRejectedAndCounted) {
   ASSERT_TRUE(answered(c, State(1000, gravcomp::raven::home())));
   const Eigen::VectorXd before = c.output().torque;
   const auto rejected = [&](const State& s) {
-    return tick(c, s) == TickVerdict::RejectedLimits && has(c, flag::kRejectedLimits) && c.output().torque == before;
+    return tick(c, s) == TickVerdict::BeyondLimits && has(c, flag::kBeyondLimits) && c.output().torque == before;
   };
   EXPECT_TRUE(rejected(State(2000, Eigen::Vector3d(1e300, 1.5, 0.4)))) << "a finite but absurd position";
   EXPECT_TRUE(rejected(State(3000, Eigen::Vector3d(0.5, 1.5, 0.56 + 0.03)))) << "insertion 3 cm past its limit";
   EXPECT_TRUE(rejected(State(4000, gravcomp::raven::home(), Eigen::Vector3d(13.0, 0, 0))))
       << "faster than the bound (the shoulder's limit is 6 rad/s: twice that is the default bound)";
   EXPECT_TRUE(rejected(State(4000, gravcomp::raven::home(), Eigen::Vector3d(0, -1e200, 0))));
-  EXPECT_EQ(c.output().counters.rejected_limits, 4);
+  EXPECT_EQ(c.output().counters.beyond_limits, 4);
   // Within the margin (0.2 rad, 2 cm) and the bound: answered.
   ASSERT_TRUE(answered(c, State(5000, Eigen::Vector3d(-0.15, 1.5, 0.575), Eigen::Vector3d(11.0, 0, 0))));
-  EXPECT_EQ(c.output().counters.rejected_limits, 4);
+  EXPECT_EQ(c.output().counters.beyond_limits, 4);
 }
 
 TEST(Controller, NoCommandEverExceedsTheLimits) {
@@ -670,9 +670,9 @@ TEST(Controller, AStateFromThePastOfTheSameRunIsRejected) {
   accel(c, t - 5000, kTilted);
   ASSERT_TRUE(answered(c, State(t + 1000, gravcomp::raven::home())));
   const Eigen::Vector3d target_before = c.output().target, torque_before = c.output().torque;
-  EXPECT_EQ(tick(c, State(t + 1000 - 1000000, gravcomp::raven::home())), TickVerdict::RejectedTime) << "1 s in the past";
-  EXPECT_TRUE(has(c, flag::kRejectedTime));
-  EXPECT_EQ(c.output().counters.rejected_time, 1);
+  EXPECT_EQ(tick(c, State(t + 1000 - 1000000, gravcomp::raven::home())), TickVerdict::BadTime) << "1 s in the past";
+  EXPECT_TRUE(has(c, flag::kBadTime));
+  EXPECT_EQ(c.output().counters.bad_time, 1);
   EXPECT_EQ(c.output().torque, torque_before) << "no command for it";
   // The next state goes on where the run was: the same gravity estimate, no jump of the target.
   ASSERT_TRUE(answered(c, State(t + 2000, gravcomp::raven::home())));
@@ -692,7 +692,7 @@ TEST(Controller, OneStateFromTheFarFutureChangesNothing) {
   for (int k = 0; k < 3; ++k) EXPECT_EQ(tick(c, State(INT64_MAX, gravcomp::raven::home()).at(100300 + k)), TickVerdict::Unconfirmed);
   // The live stream goes on, answered, and the forged candidates are discarded and counted.
   ASSERT_TRUE(answered(c, State(101000, gravcomp::raven::home())));
-  EXPECT_EQ(c.output().counters.rejected_time, 4);
+  EXPECT_EQ(c.output().counters.bad_time, 4);
   EXPECT_LT((c.output().target - target_before).norm(), 2e-3);
   for (std::int64_t t = 102000; t <= 200000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home())));
 }
@@ -709,7 +709,7 @@ TEST(Controller, ABurstOfCopiesOfAnotherRunNeverTakesOverALiveRobot) {
   EXPECT_EQ(c.output().run_id, 42);
   EXPECT_FALSE(has(c, flag::kNoSensor)) << "nothing was reset";
   EXPECT_LT((c.output().target - target_before).norm(), 2e-3) << "the target did not jump";
-  EXPECT_EQ(c.output().counters.rejected_time, 10);
+  EXPECT_EQ(c.output().counters.bad_time, 10);
 }
 
 TEST(Controller, OneForgedStepForwardLocksTheRobotOutForAFewStatesAtMost) {
@@ -723,8 +723,8 @@ TEST(Controller, OneForgedStepForwardLocksTheRobotOutForAFewStatesAtMost) {
   const double fastest = Eigen::Vector3d(0.1, 0.1, 0.01).norm() * 2 * M_PI / cfg.target.period;  // rad/s
   EXPECT_LE((c.output().target - target_before).norm(), 1.01 * fastest * cfg.clock.max_trajectory_step)
       << "the trajectory moved by at most max_trajectory_step";
-  EXPECT_EQ(tick(c, State(101000, gravcomp::raven::home())), TickVerdict::RejectedTime);
-  EXPECT_EQ(tick(c, State(102000, gravcomp::raven::home())), TickVerdict::RejectedTime);
+  EXPECT_EQ(tick(c, State(101000, gravcomp::raven::home())), TickVerdict::BadTime);
+  EXPECT_EQ(tick(c, State(102000, gravcomp::raven::home())), TickVerdict::BadTime);
   ASSERT_TRUE(answered(c, State(103000, gravcomp::raven::home())));
   int answered_after = 0;
   for (std::int64_t t = 104000; t <= 1104000; t += 1000) answered_after += answered(c, State(t, gravcomp::raven::home()));
@@ -746,7 +746,7 @@ TEST(Controller, AReplayedOldRunInterleavedWithTheLiveOneNeverTakesOver) {
   EXPECT_EQ(answered_live, 100);
   EXPECT_EQ(c.output().run_id, 11);
   EXPECT_FALSE(has(c, flag::kNoSensor)) << "the estimators were never reset";
-  EXPECT_EQ(c.output().counters.rejected_time, 99) << "each interrupted candidate is counted (the last is still pending)";
+  EXPECT_EQ(c.output().counters.bad_time, 99) << "each interrupted candidate is counted (the last is still pending)";
 }
 
 TEST(Controller, ARobotThatPausedIsFollowedWhenItResumes) {
@@ -757,7 +757,7 @@ TEST(Controller, ARobotThatPausedIsFollowedWhenItResumes) {
   // Paused for 5 s on both clocks: the step is what the controller's clock allows.
   ASSERT_TRUE(answered(c, State(5001000, kQ)));
   ASSERT_TRUE(answered(c, State(5002000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_time, 0);
+  EXPECT_EQ(c.output().counters.bad_time, 0);
 }
 
 TEST(Controller, ARepeatedStateGetsTheSameAnswer) {
@@ -780,7 +780,7 @@ TEST(Controller, ScreeningOnTheReceivingThreadCountsEveryBadStateOfABurst) {
   Controller c(raven(), config(Mode::PD_DG));
   ASSERT_TRUE(answered(c, State(5000, kQ)));
   std::thread receiver([&] {
-    for (int k = 0; k < 30; ++k) EXPECT_EQ(c.screen(State(6000 + k, Eigen::Vector3d(1e300, 1.5, 0.4)).view()), TickVerdict::RejectedLimits);
+    for (int k = 0; k < 30; ++k) EXPECT_EQ(c.screen(State(6000 + k, Eigen::Vector3d(1e300, 1.5, 0.4)).view()), TickVerdict::BeyondLimits);
     // Stamps are tick()'s to judge: it knows the run it follows.
     EXPECT_EQ(c.screen(State(4000, kQ).view()), TickVerdict::Commanded);
     EXPECT_EQ(c.screen(State(4000, kQ, Eigen::Vector3d::Zero(), 9).view()), TickVerdict::Commanded);
@@ -788,8 +788,8 @@ TEST(Controller, ScreeningOnTheReceivingThreadCountsEveryBadStateOfABurst) {
   });
   receiver.join();
   ASSERT_TRUE(answered(c, State(7000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_limits, 30);
-  EXPECT_EQ(c.output().counters.rejected_time, 0);
-  EXPECT_TRUE(has(c, flag::kRejectedLimits));
+  EXPECT_EQ(c.output().counters.beyond_limits, 30);
+  EXPECT_EQ(c.output().counters.bad_time, 0);
+  EXPECT_TRUE(has(c, flag::kBeyondLimits));
 }
 }  // namespace

@@ -8,7 +8,7 @@
 namespace {
 using gravcomp::control::RunClock;
 using gravcomp::control::RunClockSettings;
-using V = RunClock::Verdict;
+using V = RunClock::Arrival;
 
 RunClockSettings settings(int confirm = 3) {
   RunClockSettings s;

@@ -76,10 +76,10 @@ TEST(ControlAllocation, EveryPathOfATickAllocatesNothing) {
       }
       EXPECT_EQ(counts.total(), 0) << counts.news << " new, " << counts.mallocs << " malloc";
       EXPECT_EQ(commanded, 53);
-      EXPECT_EQ(controller.output().counters.rejected_limits, 1);
-      EXPECT_EQ(controller.output().counters.rejected_nan, 61);
-      EXPECT_EQ(controller.output().counters.rejected_time, 1);
-      EXPECT_EQ(controller.output().counters.rejected_size, 1);
+      EXPECT_EQ(controller.output().counters.beyond_limits, 1);
+      EXPECT_EQ(controller.output().counters.non_finite_input, 61);
+      EXPECT_EQ(controller.output().counters.bad_time, 1);
+      EXPECT_EQ(controller.output().counters.size_mismatch, 1);
     }
   }
 }

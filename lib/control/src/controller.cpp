@@ -122,10 +122,10 @@ TickVerdict Controller::checkContent(const JointState& state) noexcept {
   const int n = chain_.size();
   if (state.position.size() != n || state.velocity.size() != n) {
     last_rejected_count_ = static_cast<long>(state.position.size());
-    return reject(Rejection::Size, TickVerdict::RejectedSize);
+    return reject(Rejection::SizeMismatch, TickVerdict::SizeMismatch);
   }
-  if (!state.position.allFinite() || !state.velocity.allFinite()) return reject(Rejection::NonFinite, TickVerdict::RejectedNonFinite);
-  if (!withinLimits(state)) return reject(Rejection::Limits, TickVerdict::RejectedLimits);
+  if (!state.position.allFinite() || !state.velocity.allFinite()) return reject(Rejection::NonFiniteInput, TickVerdict::NonFiniteInput);
+  if (!withinLimits(state)) return reject(Rejection::BeyondLimits, TickVerdict::BeyondLimits);
   return TickVerdict::Commanded;
 }
 
@@ -135,19 +135,19 @@ TickVerdict Controller::admit(const JointState& state, std::int64_t now_us) noex
   const TickVerdict content = checkContent(state);
   if (content != TickVerdict::Commanded) return content;
   const bool first = !clock_.started();
-  const RunClock::Verdict when = clock_.judge(state.utime, state.run_id, now_us);
-  log_.count(Rejection::Time, clock_.takeDiscarded());
+  const RunClock::Arrival when = clock_.judge(state.utime, state.run_id, now_us);
+  log_.count(Rejection::BadTime, clock_.takeDiscarded());
   switch (when) {
-    case RunClock::Verdict::Older: return reject(Rejection::Time, TickVerdict::RejectedTime);
-    case RunClock::Verdict::Pending: return TickVerdict::Unconfirmed;
-    case RunClock::Verdict::Repeat:
+    case RunClock::Arrival::Older: return reject(Rejection::BadTime, TickVerdict::BadTime);
+    case RunClock::Arrival::Pending: return TickVerdict::Unconfirmed;
+    case RunClock::Arrival::Repeat:
       if (answered_) return TickVerdict::Repeated;
       break;
-    case RunClock::Verdict::Restart:
+    case RunClock::Arrival::Restart:
       if (!first) restart();
       break;
-    case RunClock::Verdict::Continue:
-    case RunClock::Verdict::Resync: break;
+    case RunClock::Arrival::Continue:
+    case RunClock::Arrival::Resync: break;
   }
   gravity_.noteState(state.utime);
   gyro_.noteState(state.utime);

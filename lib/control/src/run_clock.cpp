@@ -65,19 +65,19 @@ bool RunClock::challenge(Track& c, std::int64_t utime, std::int64_t run_id, std:
   return c.count >= confirm_;
 }
 
-RunClock::Verdict RunClock::judge(std::int64_t utime, std::int64_t run_id, std::int64_t now_us) noexcept {
+RunClock::Arrival RunClock::judge(std::int64_t utime, std::int64_t run_id, std::int64_t now_us) noexcept {
   if (!started_) {
     started_ = true;
     track_ = Track{run_id, utime, now_us, now_us};
     run_micros_ = 0;
-    return Verdict::Restart;
+    return Arrival::Restart;
   }
   if (run_id == track_.run) {
     // Any state of the track's run, even one not followed (a lockstep robot repeating itself), is
     // that run talking: no other run may take over across it.
     track_.heard = now_us;
     discard(restart_);
-    if (utime == track_.last) return Verdict::Repeat;
+    if (utime == track_.last) return Arrival::Repeat;
     if (continues(track_, utime, now_us)) {
       const std::int64_t advance = std::min(stepBetween(track_.last, utime), max_trajectory_step_);
       run_micros_ = run_micros_ > INT64_MAX - advance ? INT64_MAX : run_micros_ + advance;
@@ -85,7 +85,7 @@ RunClock::Verdict RunClock::judge(std::int64_t utime, std::int64_t run_id, std::
       track_.last_now = now_us;
       discard(resync_);
       discard(restart_);
-      return Verdict::Continue;
+      return Arrival::Continue;
     }
   }
   const bool older = run_id == track_.run && utime < track_.last;
@@ -99,9 +99,9 @@ RunClock::Verdict RunClock::judge(std::int64_t utime, std::int64_t run_id, std::
     if (restart) discard(resync_);  // those were of the run that ended
     track_ = Track{run_id, utime, now_us, now_us};
     if (restart) run_micros_ = 0;
-    return restart ? Verdict::Restart : Verdict::Resync;
+    return restart ? Arrival::Restart : Arrival::Resync;
   }
-  return older ? Verdict::Older : Verdict::Pending;
+  return older ? Arrival::Older : Arrival::Pending;
 }
 
 }  // namespace gravcomp::control

@@ -13,38 +13,38 @@ double secondsBetween(std::int64_t then, std::int64_t now) noexcept {
 }
 
 // Counts a refusal in `log` (if any) and returns it.
-Verdict counted(RejectionLog* log, Verdict why) noexcept {
+ReadingVerdict counted(RejectionLog* log, ReadingVerdict why) noexcept {
   if (!log) return why;
   switch (why) {
-    case Verdict::NonFinite: log->count(Rejection::NonFinite); break;
-    case Verdict::OutOfRange: log->count(Rejection::OutOfRange); break;
-    case Verdict::BadTime: log->count(Rejection::Time); break;
-    case Verdict::Accepted: break;
+    case ReadingVerdict::NonFiniteInput: log->count(Rejection::NonFiniteInput); break;
+    case ReadingVerdict::OutOfRange: log->count(Rejection::OutOfRange); break;
+    case ReadingVerdict::BadTime: log->count(Rejection::BadTime); break;
+    case ReadingVerdict::Accepted: break;
   }
   return why;
 }
 }  // namespace
 
 
-Verdict GravityEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading) noexcept {
-  if (!reading.allFinite()) return counted(log_, Verdict::NonFinite);
-  if (!plausibleSpecificForce(reading, config_.range)) return counted(log_, Verdict::OutOfRange);
+ReadingVerdict GravityEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading) noexcept {
+  if (!reading.allFinite()) return counted(log_, ReadingVerdict::NonFiniteInput);
+  if (!plausibleSpecificForce(reading, config_.range)) return counted(log_, ReadingVerdict::OutOfRange);
   bool forgot = false;
   const bool in_time = handoff_.admit(utime, config_.max_lead, forgot);
   if (forgot) have_ = false;
-  if (!in_time) return counted(log_, Verdict::BadTime);
+  if (!in_time) return counted(log_, ReadingVerdict::BadTime);
   const Eigen::Vector3d in_base = config_.rotation_base_sensor * reading;
   if (!have_ || config_.lowpass_hz <= 0.0) {
     last_.specific_force_base = in_base;
   } else {
     const double dt = std::max(0.0, secondsBetween(last_.utime, utime));
-    const double tau = 1.0 / (2.0 * M_PI * config_.lowpass_hz);
-    if (dt > 0) last_.specific_force_base += (dt / (tau + dt)) * (in_base - last_.specific_force_base);
+    const double time_constant = 1.0 / (2.0 * M_PI * config_.lowpass_hz);  // s
+    if (dt > 0) last_.specific_force_base += (dt / (time_constant + dt)) * (in_base - last_.specific_force_base);
   }
   have_ = true;
   last_.utime = utime;
   handoff_.publish(last_);
-  return Verdict::Accepted;
+  return ReadingVerdict::Accepted;
 }
 
 GravityEstimator::Estimate GravityEstimator::at(std::int64_t now_utime) noexcept {
@@ -67,13 +67,13 @@ GravityEstimator::Estimate GravityEstimator::at(std::int64_t now_utime) noexcept
   return e;
 }
 
-Verdict GyroEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading) noexcept {
-  if (!reading.allFinite()) return counted(log_, Verdict::NonFinite);
-  if (!(reading.array().abs() < config_.range).all()) return counted(log_, Verdict::OutOfRange);
+ReadingVerdict GyroEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading) noexcept {
+  if (!reading.allFinite()) return counted(log_, ReadingVerdict::NonFiniteInput);
+  if (!(reading.array().abs() < config_.range).all()) return counted(log_, ReadingVerdict::OutOfRange);
   bool forgot = false;
   const bool in_time = handoff_.admit(utime, config_.max_lead, forgot);
   if (forgot) have_ = false;
-  if (!in_time) return counted(log_, Verdict::BadTime);
+  if (!in_time) return counted(log_, ReadingVerdict::BadTime);
   const Eigen::Vector3d in_base = config_.rotation_base_sensor * reading;
   const double dt = have_ ? secondsBetween(last_.utime, utime) : 0.0;
   if (have_ && dt > 0 && dt <= config_.stale_after) last_.acceleration = (in_base - last_.rate) / dt;
@@ -84,7 +84,7 @@ Verdict GyroEstimator::offer(std::int64_t utime, const Eigen::Vector3d& reading)
   last_.utime = utime;
   have_ = true;
   handoff_.publish(last_);
-  return Verdict::Accepted;
+  return ReadingVerdict::Accepted;
 }
 
 GyroEstimator::Estimate GyroEstimator::at(std::int64_t now_utime) noexcept {

@@ -27,7 +27,7 @@ TargetGenerator::TargetGenerator(const Chain<double, Dynamic>& chain, const Targ
       if (k > 0 && !(config_.waypoints[k][0] > config_.waypoints[k - 1][0])) throw ConfigError("waypoint times must increase");
     }
   }
-  if (config_.kind == TargetConfig::Kind::Holds) {
+  if (config_.kind == TargetConfig::Kind::HoldSequence) {
     if (config_.hold_poses.empty()) throw ConfigError("the holds target needs at least one pose");
     if (!(config_.move_time > 0) || !(config_.hold_time > 0) || !std::isfinite(config_.move_time + config_.hold_time))
       throw ConfigError("the holds target needs positive move and hold times");
@@ -63,30 +63,30 @@ TargetGenerator::TargetGenerator(const Chain<double, Dynamic>& chain, const Targ
   }
 }
 
-double cartesianLegEnvelope(double tau, double leg, double period, double* slope) noexcept {
+double cartesianLegEnvelope(double t_leg, double leg, double period, double* slope) noexcept {
   const double ramp = 0.25 * period;
   double e = 1.0, de = 0.0;
-  const double from_edge = std::min(tau, leg - tau);
+  const double from_edge = std::min(t_leg, leg - t_leg);
   if (from_edge <= 0.0) {
     e = 0.0;
   } else if (from_edge < ramp) {
     const double s = from_edge / ramp;
     e = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
-    de = 30.0 * s * s * (1.0 - s) * (1.0 - s) / ramp * (tau < leg - tau ? 1.0 : -1.0);
+    de = 30.0 * s * s * (1.0 - s) * (1.0 - s) / ramp * (t_leg < leg - t_leg ? 1.0 : -1.0);
   }
   if (slope) *slope = de;
   return e;
 }
 
-// Along axis k during leg k: A sin(w tau) times cartesianLegEnvelope, so each leg starts and
+// Along axis k during leg k: A sin(w t_leg) times cartesianLegEnvelope, so each leg starts and
 // ends at home at rest and the path has no velocity or acceleration step between legs.
 Eigen::Vector3d TargetGenerator::cartesianPoint(double t, double amplitude) const noexcept {
   const double leg = config_.cycles * config_.period;
   Eigen::Vector3d point = home_tool_;
   if (t < 0 || t >= 3 * leg) return point;
   const int axis = std::min(2, static_cast<int>(t / leg));  // rounding can give 3 just below 3 legs
-  const double tau = t - axis * leg;
-  point[axis] += amplitude * std::sin(2.0 * M_PI * tau / config_.period) * cartesianLegEnvelope(tau, leg, config_.period);
+  const double t_leg = t - axis * leg;
+  point[axis] += amplitude * std::sin(2.0 * M_PI * t_leg / config_.period) * cartesianLegEnvelope(t_leg, leg, config_.period);
   return point;
 }
 
@@ -95,10 +95,10 @@ Eigen::Vector3d TargetGenerator::cartesianVelocity(double t, double amplitude) c
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   if (t < 0 || t >= 3 * leg) return velocity;
   const int axis = std::min(2, static_cast<int>(t / leg));  // rounding can give 3 just below 3 legs
-  const double tau = t - axis * leg, w = 2.0 * M_PI / config_.period;
+  const double t_leg = t - axis * leg, w = 2.0 * M_PI / config_.period;
   double slope = 0.0;
-  const double e = cartesianLegEnvelope(tau, leg, config_.period, &slope);
-  velocity[axis] = amplitude * (w * std::cos(w * tau) * e + std::sin(w * tau) * slope);
+  const double e = cartesianLegEnvelope(t_leg, leg, config_.period, &slope);
+  velocity[axis] = amplitude * (w * std::cos(w * t_leg) * e + std::sin(w * t_leg) * slope);
   return velocity;
 }
 
@@ -143,7 +143,7 @@ bool TargetGenerator::pathFits(double amplitude) {
 
 // Visit v (pose v / 2, from below for even v): from the previous pose (home at first) to the
 // approach point and on to the pose, each half of move_time on a cosine profile, then still.
-void TargetGenerator::holdsAt(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
+void TargetGenerator::holdSequenceAt(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
   const auto& poses = config_.hold_poses;
   const double visit_time = config_.move_time + config_.hold_time, half = 0.5 * config_.move_time;
   const long visits = static_cast<long>(2 * poses.size());
@@ -200,8 +200,8 @@ void TargetGenerator::at(double t, Eigen::Ref<Eigen::VectorXd> q_desired, Eigen:
       q_desired = w.back().tail(n);
       return;
     }
-    case TargetConfig::Kind::Holds:
-      holdsAt(t, q_desired, qdot_desired);
+    case TargetConfig::Kind::HoldSequence:
+      holdSequenceAt(t, q_desired, qdot_desired);
       return;
     case TargetConfig::Kind::Cartesian:
       tool_target_ = cartesianPoint(t, amplitude_);

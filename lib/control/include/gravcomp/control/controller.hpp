@@ -70,14 +70,19 @@ struct JointState {
 };
 
 /// What tick() did with a joint state.
+/// A refusal has the name of its Rejection (and of its flag:: bit and Counters field).
 enum class [[nodiscard]] TickVerdict {
-  Commanded,          ///< output().torque answers this state
-  Repeated,           ///< the state the last command answered, again: output() is unchanged
-  RejectedSize,       ///< wrong joint count
-  RejectedNonFinite,  ///< a NaN or infinity
-  RejectedLimits,     ///< beyond the joint limits plus the margin, or too fast
-  RejectedTime,       ///< older than the last state of its run
-  Unconfirmed,        ///< not (yet) continuing the run the controller follows (RunClock)
+  Commanded,       ///< output().torque answers this state
+  Repeated,        ///< the state the last command answered, again: output() is unchanged
+  SizeMismatch,    ///< wrong joint count
+  NonFiniteInput,  ///< a NaN or infinity
+  BeyondLimits,    ///< beyond the joint limits plus the margin, or too fast
+  BadTime,         ///< older than the last state of its run
+  Unconfirmed,     ///< not (yet) continuing the run the controller follows (RunClock)
+  RejectedSize [[deprecated("use SizeMismatch")]] = SizeMismatch,
+  RejectedNonFinite [[deprecated("use NonFiniteInput")]] = NonFiniteInput,
+  RejectedLimits [[deprecated("use BeyondLimits")]] = BeyondLimits,
+  RejectedTime [[deprecated("use BadTime")]] = BadTime,
 };
 /// True when the verdict comes with a command to send.
 inline bool commands(TickVerdict verdict) noexcept { return verdict == TickVerdict::Commanded || verdict == TickVerdict::Repeated; }
@@ -110,12 +115,12 @@ class Controller {
   Controller& operator=(const Controller&) = delete;
 
   /// Any one thread: a reading in the sensor frame (m/s^2, rad/s), checked and counted here.
-  Verdict offerAccelerometer(std::int64_t utime, const Eigen::Vector3d& specific_force) noexcept {
+  ReadingVerdict offerAccelerometer(std::int64_t utime, const Eigen::Vector3d& specific_force) noexcept {
     return gravity_.offer(utime, specific_force);
   }
-  Verdict offerGyro(std::int64_t utime, const Eigen::Vector3d& angular_velocity) noexcept { return gyro_.offer(utime, angular_velocity); }
+  ReadingVerdict offerGyro(std::int64_t utime, const Eigen::Vector3d& angular_velocity) noexcept { return gyro_.offer(utime, angular_velocity); }
   /// Any thread: a message that did not decode (counted with the wrong-size states).
-  void countUndecodable() noexcept { log_.count(Rejection::Size); }
+  void countUndecodable() noexcept { log_.count(Rejection::SizeMismatch); }
   /// Any one receiving thread, optional: the checks that need no history (size, finite, limits),
   /// counted here. Commanded means "pass it on to tick()" (which checks again and judges the
   /// stamps); anything else: drop it, it is counted.

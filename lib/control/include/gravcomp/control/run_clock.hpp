@@ -37,12 +37,14 @@ struct RunClockSettings {
 
 class RunClock {
  public:
-  enum class Verdict { Continue, Restart, Resync, Repeat, Older, Pending };
+  /// What a state's arrival means for the track.
+  enum class Arrival { Continue, Restart, Resync, Repeat, Older, Pending };
+  using Verdict [[deprecated("use Arrival")]] = Arrival;
 
   /// The settings must be valid (positive, finite; the Controller checks them).
   explicit RunClock(const RunClockSettings& settings) noexcept;
   /// utime: the state's stamp; now_us: the controller's monotonic clock when it arrived.
-  Verdict judge(std::int64_t utime, std::int64_t run_id, std::int64_t now_us) noexcept;
+  Arrival judge(std::int64_t utime, std::int64_t run_id, std::int64_t now_us) noexcept;
 
   /// Microseconds of the current run on the trajectory clock (0 at its first state).
   std::int64_t runMicros() const noexcept { return run_micros_; }

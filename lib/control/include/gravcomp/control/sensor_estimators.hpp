@@ -48,7 +48,15 @@ struct GyroConfig {
   double max_angular_acceleration = 500.0;
 };
 
-enum class [[nodiscard]] Verdict { Accepted, NonFinite, OutOfRange, BadTime };
+/// What offer() did with a reading: a refusal has the name of its Rejection.
+enum class [[nodiscard]] ReadingVerdict {
+  Accepted,
+  NonFiniteInput,  ///< a NaN or infinity
+  OutOfRange,      ///< at or beyond the sensor's range
+  BadTime,         ///< stamped too far ahead of the joint states, or older than the last accepted reading
+  NonFinite [[deprecated("use NonFiniteInput")]] = NonFiniteInput,
+};
+using Verdict [[deprecated("use ReadingVerdict")]] = ReadingVerdict;
 
 namespace detail {
 // The stamp rules and the hand-off shared by both estimators. Receiving side: admit() a stamp
@@ -116,7 +124,7 @@ class GravityEstimator {
   explicit GravityEstimator(const AccelerometerConfig& config = {}, RejectionLog* log = nullptr) : config_(config), log_(log) {}
 
   /// Receiving side: a specific-force reading in the sensor frame (m/s^2).
-  Verdict offer(std::int64_t utime, const Eigen::Vector3d& specific_force) noexcept;
+  ReadingVerdict offer(std::int64_t utime, const Eigen::Vector3d& specific_force) noexcept;
 
   struct Estimate {
     Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< apparent gravity in the base frame, m/s^2
@@ -150,7 +158,7 @@ class GyroEstimator {
  public:
   explicit GyroEstimator(const GyroConfig& config = {}, RejectionLog* log = nullptr) : config_(config), log_(log) {}
   /// Receiving side: an angular-rate reading in the sensor frame (rad/s).
-  Verdict offer(std::int64_t utime, const Eigen::Vector3d& angular_velocity) noexcept;
+  ReadingVerdict offer(std::int64_t utime, const Eigen::Vector3d& angular_velocity) noexcept;
 
   struct Estimate {
     Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();      ///< rad/s, base frame

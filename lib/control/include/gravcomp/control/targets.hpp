@@ -20,14 +20,21 @@
 namespace gravcomp::control {
 
 struct TargetConfig {
-  enum class Kind { Hold, JointWaypoints, JointSine, Cartesian, Holds } kind = Kind::Hold;
+  enum class Kind {
+    Hold,          ///< hold `home`
+    JointWaypoints,
+    JointSine,
+    Cartesian,
+    HoldSequence,  ///< visit `hold_poses` in turn and hold each still (for identification)
+    Holds [[deprecated("use HoldSequence")]] = HoldSequence,
+  } kind = Kind::Hold;
   Eigen::VectorXd home;                  ///< rad / m: held pose, start of every trajectory
   std::vector<Eigen::VectorXd> waypoints;  ///< JointWaypoints: rows of (t, q...), linear in between
   Eigen::VectorXd sine_amplitude;        ///< JointSine: per joint
   double period = 4.0;                   ///< s (JointSine, Cartesian)
   int cycles = 2;                        ///< Cartesian: cycles along each axis
   double amplitude = 0.078;              ///< m, Cartesian: wanted; reduced to stay inside the limits
-  /// Holds: the poses, visited in turn and then again from the first, each twice (from below, then
+  /// HoldSequence: the poses, visited in turn and then again from the first, each twice (from below, then
   /// from above, by `approach` per joint: default 0.05 rad or 0.01 m), each visit `move_time` s of
   /// smooth motion (half to the approach point, half from it) and `hold_time` s still.
   std::vector<Eigen::VectorXd> hold_poses;
@@ -35,10 +42,11 @@ struct TargetConfig {
   double move_time = 1.0, hold_time = 1.5;
 };
 
-/// The Cartesian path's easing at `tau` s into a leg of `leg` s: a quintic smoothstep from 0 to 1
-/// over the first quarter period and back to 0 over the last, 1 in between (so every peak of the
-/// sinusoid keeps the full amplitude); its derivative (1/s) in `slope` when given.
-double cartesianLegEnvelope(double tau, double leg, double period, double* slope = nullptr) noexcept;
+/// The Cartesian path's easing at `t_leg` s into a leg of `leg` s (`period` s too): a quintic
+/// smoothstep from 0 to 1 over the first quarter period and back to 0 over the last, 1 in between
+/// (so every peak of the sinusoid keeps the full amplitude); its derivative d/dt_leg (1/s) in
+/// `slope` when given.
+double cartesianLegEnvelope(double t_leg, double leg, double period, double* slope = nullptr) noexcept;
 
 /// Keeps a reference to `chain`: the chain must outlive the generator. A temporary chain is
 /// refused at compile time.
@@ -65,14 +73,14 @@ class TargetGenerator {
   /// Damped least-squares steps from `q` toward `point`; returns the remaining distance (m).
   double solveIk(const Eigen::Vector3d& point, Eigen::Ref<Eigen::VectorXd> q, int iterations) noexcept;
   bool pathFits(double amplitude);
-  void holdsAt(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept;
+  void holdSequenceAt(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept;
 
   const Chain<double, Dynamic>& chain_;
   TargetConfig config_;
   Workspace<double, Dynamic> workspace_;
   Chain<double, Dynamic>::Jacobian jacobian_;
   Eigen::VectorXd ik_q_, step_;
-  std::vector<Eigen::VectorXd> approach_points_;  // Holds: per visit (pose, side)
+  std::vector<Eigen::VectorXd> approach_points_;  // HoldSequence: per visit (pose, side)
   Eigen::Vector3d home_tool_ = Eigen::Vector3d::Zero(), tool_target_ = Eigen::Vector3d::Zero();
   double amplitude_ = 0.0;
   bool ik_limited_ = false;
