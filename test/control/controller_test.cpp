@@ -6,6 +6,7 @@
 #include <thread>
 #include <type_traits>
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include "gravcomp/control.hpp"
@@ -145,27 +146,89 @@ TEST(Controller, DampingActsOnTheVelocityErrorUnlessAbsoluteIsAsked) {
   }
 }
 
-TEST(Controller, TargetVelocitiesAreTheDerivativesOfTheTargets) {
-  // For every target kind the reported velocity matches a central difference of the positions.
-  for (auto kind : {TargetConfig::Kind::JointSine, TargetConfig::Kind::JointWaypoints, TargetConfig::Kind::Cartesian}) {
-    TargetConfig t;
-    t.home = gravcomp::raven::home();
-    t.kind = kind;
-    t.sine_amplitude = Eigen::Vector3d(0.1, 0.05, 0.01);
-    t.waypoints = {Eigen::Vector4d(0, 0.5, 1.5, 0.4), Eigen::Vector4d(2, 0.6, 1.4, 0.42), Eigen::Vector4d(3, 0.5, 1.5, 0.4)};
-    TargetGenerator g(raven(), t);
-    Eigen::VectorXd q0(3), q1(3), q(3), v(3), ignored(3);
-    for (double time : {0.3, 1.1, 2.5, 9.3, 17.7}) {
-      SCOPED_TRACE(time);
-      const double h = 1e-4;
-      // The Cartesian target's IK needs a few ticks to converge: run up to the point first.
-      for (double s = time - 0.05; s < time - h; s += 0.001) g.at(s, ignored, ignored);
-      g.at(time - h, q0, ignored);
-      g.at(time, q, v);
-      g.at(time + h, q1, ignored);
-      const Eigen::VectorXd difference = (q1 - q0) / (2 * h);
-      EXPECT_LT((v - difference).norm(), 2e-3 * std::max(1.0, difference.norm())) << v.transpose() << " vs " << difference.transpose();
-    }
+// A joint target's velocity is the derivative of its position at the same instant t: the
+// generator is asked for both at once, and the controller asks at the state's trajectory time
+// (DampingActsOnTheVelocityErrorUnlessAbsoluteIsAsked). So it must match the closed form at t,
+// and a central difference of the positions around t (step h: truncation A w^3 h^2 / 6, about
+// 1e-11 rad/s, and rounding eps |q| / h, about 3e-11 rad/s). A velocity one 1 ms tick late is
+// off by A w^2 x 1 ms, about 2e-4 rad/s on the sine, and by a whole segment's slope just after a
+// waypoint.
+TEST(Controller, JointTargetVelocitiesAreTheExactDerivativesAtTheSameInstant) {
+  const double h = 1e-5, tolerance = 1e-9;
+  const Eigen::Vector3d amplitude(0.1, 0.05, 0.01);
+  const double period = 4.0, w = 2.0 * M_PI / period;
+  TargetConfig sine;
+  sine.home = gravcomp::raven::home();
+  sine.kind = TargetConfig::Kind::JointSine;
+  sine.sine_amplitude = amplitude;
+  sine.period = period;
+  TargetConfig waypoints = sine;
+  waypoints.kind = TargetConfig::Kind::JointWaypoints;
+  const Eigen::Vector3d p0(0.5, 1.5, 0.4), p1(0.6, 1.4, 0.42), p2(0.5, 1.5, 0.4);
+  waypoints.waypoints = {(Eigen::Vector4d() << 0, p0).finished(), (Eigen::Vector4d() << 2, p1).finished(),
+                         (Eigen::Vector4d() << 3, p2).finished()};
+  // Piecewise linear: the slope of the segment t lies in, zero before the first and after the last.
+  const auto waypointSlope = [&](double t) -> Eigen::Vector3d {
+    if (t <= 0.0 || t > 3.0) return Eigen::Vector3d::Zero();
+    return t <= 2.0 ? Eigen::Vector3d((p1 - p0) / 2.0) : Eigen::Vector3d(p2 - p1);
+  };
+  TargetGenerator sine_target(raven(), sine), waypoint_target(raven(), waypoints);
+  Eigen::VectorXd q0(3), q1(3), q(3), v(3), ignored(3);
+  for (double time : {0.3, 1.1, 2.0005, 2.5, 3.0005, 9.3, 17.7}) {
+    SCOPED_TRACE(time);
+    sine_target.at(time, q, v);
+    const Eigen::Vector3d exact = amplitude * w * std::cos(w * time);
+    EXPECT_LT((v - exact).cwiseAbs().maxCoeff(), 1e-12) << v.transpose() << " vs " << exact.transpose();
+    sine_target.at(time - h, q0, ignored);
+    sine_target.at(time + h, q1, ignored);
+    EXPECT_LT((v - (q1 - q0) / (2 * h)).cwiseAbs().maxCoeff(), tolerance);
+
+    waypoint_target.at(time, q, v);
+    EXPECT_LT((v - waypointSlope(time)).cwiseAbs().maxCoeff(), 1e-12) << v.transpose();
+    waypoint_target.at(time - h, q0, ignored);
+    waypoint_target.at(time + h, q1, ignored);
+    EXPECT_LT((v - (q1 - q0) / (2 * h)).cwiseAbs().maxCoeff(), tolerance);
+  }
+}
+
+// The Cartesian target's joint velocity is J+ xdot at the IK's joint positions, with the damped
+// pseudo-inverse J+ = J^T (J J^T + lambda^2 I)^-1, lambda^2 = 1e-6. So the tool moves at the
+// path's velocity xdot except for lambda^2 (J J^T + lambda^2 I)^-1 xdot: a relative error of at
+// most lambda^2 / (sigma_min^2 + lambda^2), sigma_min J's smallest singular value (about 3e-4
+// on this path, where sigma_min is about 0.06 m; not a lag: it is there at every instant). The
+// IK's joint positions themselves move the tool along the path, to the IK's 1e-9 m.
+TEST(Controller, CartesianTargetVelocityMovesTheToolAlongThePath) {
+  TargetConfig t;
+  t.home = gravcomp::raven::home();
+  t.kind = TargetConfig::Kind::Cartesian;
+  TargetGenerator g(raven(), t);
+  gravcomp::Workspace<double, gravcomp::Dynamic> ws(raven());
+  gravcomp::Chain<double, gravcomp::Dynamic>::Jacobian jacobian(6, 3);
+  const double lambda_squared = 1e-6, h = 1e-4;
+  Eigen::VectorXd q0(3), q1(3), q(3), v(3), ignored(3);
+  for (double time : {0.3, 1.1, 2.5, 9.3, 17.7}) {
+    SCOPED_TRACE(time);
+    // The IK needs a few ticks to converge: run up to the point first.
+    for (double s = time - 0.05; s < time - h; s += 0.001) g.at(s, ignored, ignored);
+    g.at(time - h, q0, ignored);
+    const Eigen::Vector3d tool0 = g.toolTarget();
+    g.at(time, q, v);
+    g.at(time + h, q1, ignored);
+    const Eigen::Vector3d path_velocity = (g.toolTarget() - tool0) / (2 * h);  // truncation ~1e-9 m/s
+    ASSERT_GT(path_velocity.norm(), 1e-3);
+    ASSERT_EQ(gravcomp::forwardKinematics(raven(), ws, q), gravcomp::Status::Ok);
+    ASSERT_EQ(gravcomp::toolJacobian(raven(), ws, jacobian), gravcomp::Status::Ok);
+    const Eigen::Matrix3d jjt = jacobian.topRows<3>() * jacobian.topRows<3>().transpose();
+    const double sigma_min_squared = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(jjt).eigenvalues()[0];
+    const double damping_bound = lambda_squared / (sigma_min_squared + lambda_squared);
+    const double tool_error = (jacobian.topRows<3>() * v - path_velocity).norm() / path_velocity.norm();
+    EXPECT_LT(tool_error, damping_bound + 1e-7) << "damping bound " << damping_bound;
+    // The IK stops within 1e-9 m of the path, at both ends of the difference.
+    const double ik_error = (jacobian.topRows<3>() * (q1 - q0) / (2 * h) - path_velocity).norm();
+    EXPECT_LT(ik_error, 2 * 1e-9 / (2 * h) + 1e-7) << "m/s";
+    // In joint space, the two through J^-1 (|J^-1| up to 1 / sigma_min).
+    const Eigen::VectorXd difference = (q1 - q0) / (2 * h);
+    EXPECT_LT((v - difference).norm(), 2e-3 * std::max(1.0, difference.norm())) << v.transpose() << " vs " << difference.transpose();
   }
 }
 

@@ -225,27 +225,29 @@ void Controller::applyModeAndLimits() noexcept {
     out_.torque[i] = std::clamp(unclipped_[i], -config_.max_torque[i], config_.max_torque[i]);
     clipped = clipped || out_.torque[i] != unclipped_[i];
   }
-  if (out_.motor_torque.size() > 0) {
-    out_.motor_torque.noalias() = motor_from_joint_torque_ * out_.torque;
-    if (!out_.motor_torque.allFinite()) {  // cannot happen with a checked transmission; never send it
-      out_.torque.setZero();
-      out_.motor_torque.setZero();
-      tick_flags_ |= flag::kTermFailed;
-    }
-    if (config_.max_motor_torque.size() > 0) {
-      double scale = 1.0;
-      for (Eigen::Index i = 0; i < out_.motor_torque.size(); ++i)
-        if (std::abs(out_.motor_torque[i]) > config_.max_motor_torque[i])
-          scale = std::min(scale, config_.max_motor_torque[i] / std::abs(out_.motor_torque[i]));
-      if (scale < 1.0) {
-        scale *= 1.0 - 4 * std::numeric_limits<double>::epsilon();  // the product must not round past a limit
-        out_.torque *= scale;
-        out_.motor_torque *= scale;
-        clipped = true;
-      }
-    }
-  }
+  if (out_.motor_torque.size() > 0 && mapToMotors()) clipped = true;
   if (clipped) tick_flags_ |= flag::kSaturated;
+}
+
+// The motor torques of the clipped joint torques, the whole command scaled down to the motor
+// limits if there are any; true when it was.
+bool Controller::mapToMotors() noexcept {
+  out_.motor_torque.noalias() = motor_from_joint_torque_ * out_.torque;
+  if (!out_.motor_torque.allFinite()) {  // cannot happen with a checked transmission; never send it
+    out_.torque.setZero();
+    out_.motor_torque.setZero();
+    tick_flags_ |= flag::kTermFailed;
+  }
+  if (config_.max_motor_torque.size() == 0) return false;
+  double scale = 1.0;
+  for (Eigen::Index i = 0; i < out_.motor_torque.size(); ++i)
+    if (std::abs(out_.motor_torque[i]) > config_.max_motor_torque[i])
+      scale = std::min(scale, config_.max_motor_torque[i] / std::abs(out_.motor_torque[i]));
+  if (scale >= 1.0) return false;
+  scale *= 1.0 - 4 * std::numeric_limits<double>::epsilon();  // the product must not round past a limit
+  out_.torque *= scale;
+  out_.motor_torque *= scale;
+  return true;
 }
 
 void Controller::describe() noexcept {

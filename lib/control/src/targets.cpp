@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <Eigen/LU>
 
@@ -10,57 +11,70 @@
 
 namespace gravcomp::control {
 
+namespace {
+// The configuration of the joint-space targets and of the Cartesian path's cycles.
+void checkPaths(int n, const TargetConfig& config) {
+  if (config.home.size() != n || !config.home.allFinite())
+    throw ConfigError("the home pose needs " + std::to_string(n) + " finite joint positions");
+  if (!(config.period > 0)) throw ConfigError("the trajectory period must be positive");
+  if (config.kind == TargetConfig::Kind::Cartesian && (config.cycles < 1 || config.cycles > 1000))
+    throw ConfigError("the Cartesian path needs 1 to 1000 cycles per axis");
+  if (config.kind == TargetConfig::Kind::JointSine && config.sine_amplitude.size() != n)
+    throw ConfigError("the joint sine needs " + std::to_string(n) + " amplitudes");
+  if (config.kind == TargetConfig::Kind::JointWaypoints) {
+    if (config.waypoints.size() < 2) throw ConfigError("a joint trajectory needs at least two waypoints");
+    for (std::size_t k = 0; k < config.waypoints.size(); ++k) {
+      if (config.waypoints[k].size() != n + 1) throw ConfigError("each waypoint needs a time and " + std::to_string(n) + " joint positions");
+      if (k > 0 && !(config.waypoints[k][0] > config.waypoints[k - 1][0])) throw ConfigError("waypoint times must increase");
+    }
+  }
+}
+}  // namespace
+
 TargetGenerator::TargetGenerator(const Chain<double, Dynamic>& chain, const TargetConfig& config)
     : chain_(chain), config_(config), workspace_(chain), jacobian_(6, chain.size()), ik_q_(config.home), step_(chain.size()) {
-  const int n = chain.size();
-  if (config_.home.size() != n || !config_.home.allFinite())
-    throw ConfigError("the home pose needs " + std::to_string(n) + " finite joint positions");
-  if (!(config_.period > 0)) throw ConfigError("the trajectory period must be positive");
-  if (config_.kind == TargetConfig::Kind::Cartesian && (config_.cycles < 1 || config_.cycles > 1000))
-    throw ConfigError("the Cartesian path needs 1 to 1000 cycles per axis");
-  if (config_.kind == TargetConfig::Kind::JointSine && config_.sine_amplitude.size() != n)
-    throw ConfigError("the joint sine needs " + std::to_string(n) + " amplitudes");
-  if (config_.kind == TargetConfig::Kind::JointWaypoints) {
-    if (config_.waypoints.size() < 2) throw ConfigError("a joint trajectory needs at least two waypoints");
-    for (std::size_t k = 0; k < config_.waypoints.size(); ++k) {
-      if (config_.waypoints[k].size() != n + 1) throw ConfigError("each waypoint needs a time and " + std::to_string(n) + " joint positions");
-      if (k > 0 && !(config_.waypoints[k][0] > config_.waypoints[k - 1][0])) throw ConfigError("waypoint times must increase");
-    }
-  }
-  if (config_.kind == TargetConfig::Kind::HoldSequence) {
-    if (config_.hold_poses.empty()) throw ConfigError("the holds target needs at least one pose");
-    if (!(config_.move_time > 0) || !(config_.hold_time > 0) || !std::isfinite(config_.move_time + config_.hold_time))
-      throw ConfigError("the holds target needs positive move and hold times");
-    if (config_.approach.size() == 0) {
-      config_.approach.resize(n);
-      for (int i = 0; i < n; ++i) config_.approach[i] = chain.jointType(i) == JointType::Revolute ? 0.05 : 0.01;
-    }
-    if (config_.approach.size() != n || !config_.approach.allFinite() || (config_.approach.array() < 0).any())
-      throw ConfigError("the approach offsets need " + std::to_string(n) + " non-negative numbers");
-    for (const Eigen::VectorXd& pose : config_.hold_poses) {
-      if (pose.size() != n || !pose.allFinite()) throw ConfigError("each hold pose needs " + std::to_string(n) + " finite joint positions");
-      if ((pose.array() < chain.lowerLimits().array()).any() || (pose.array() > chain.upperLimits().array()).any())
-        throw ConfigError("a hold pose lies outside the joint limits");
-      for (double side : {-1.0, 1.0})
-        approach_points_.push_back((pose + side * config_.approach).cwiseMax(chain.lowerLimits()).cwiseMin(chain.upperLimits()));
-    }
-  }
+  checkPaths(chain.size(), config_);
+  if (config_.kind == TargetConfig::Kind::HoldSequence) prepareHoldSequence();
   if (forwardKinematics(chain_, workspace_, config_.home) != Status::Ok)
     throw ConfigError("the home pose is not a finite pose of this chain");
   home_tool_ = toolPosition(chain_, workspace_);
   tool_target_ = home_tool_;
-  if (config_.kind == TargetConfig::Kind::Cartesian) {
-    // The largest amplitude up to the wanted one whose whole path stays inside the limits.
-    double lo = 0.0, hi = config_.amplitude;
-    if (pathFits(hi)) lo = hi;
-    else
-      for (int k = 0; k < 20; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (pathFits(mid) ? lo : hi) = mid;
-      }
-    amplitude_ = lo;
-    ik_q_ = config_.home;
+  if (config_.kind == TargetConfig::Kind::Cartesian) fitCartesianAmplitude();
+}
+
+// Checks the poses and the times, and places the approach points: each pose offset by
+// `approach` below and above, within the joint limits.
+void TargetGenerator::prepareHoldSequence() {
+  const int n = chain_.size();
+  if (config_.hold_poses.empty()) throw ConfigError("the holds target needs at least one pose");
+  if (!(config_.move_time > 0) || !(config_.hold_time > 0) || !std::isfinite(config_.move_time + config_.hold_time))
+    throw ConfigError("the holds target needs positive move and hold times");
+  if (config_.approach.size() == 0) {
+    config_.approach.resize(n);
+    for (int i = 0; i < n; ++i) config_.approach[i] = chain_.jointType(i) == JointType::Revolute ? 0.05 : 0.01;
   }
+  if (config_.approach.size() != n || !config_.approach.allFinite() || (config_.approach.array() < 0).any())
+    throw ConfigError("the approach offsets need " + std::to_string(n) + " non-negative numbers");
+  for (const Eigen::VectorXd& pose : config_.hold_poses) {
+    if (pose.size() != n || !pose.allFinite()) throw ConfigError("each hold pose needs " + std::to_string(n) + " finite joint positions");
+    if ((pose.array() < chain_.lowerLimits().array()).any() || (pose.array() > chain_.upperLimits().array()).any())
+      throw ConfigError("a hold pose lies outside the joint limits");
+    for (double side : {-1.0, 1.0})
+      approach_points_.push_back((pose + side * config_.approach).cwiseMax(chain_.lowerLimits()).cwiseMin(chain_.upperLimits()));
+  }
+}
+
+// The largest amplitude up to the wanted one whose whole path stays inside the limits.
+void TargetGenerator::fitCartesianAmplitude() {
+  double lo = 0.0, hi = config_.amplitude;
+  if (pathFits(hi)) lo = hi;
+  else
+    for (int k = 0; k < 20; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (pathFits(mid) ? lo : hi) = mid;
+    }
+  amplitude_ = lo;
+  ik_q_ = config_.home;
 }
 
 double cartesianLegEnvelope(double t_leg, double leg, double period, double* slope) noexcept {
@@ -166,6 +180,28 @@ void TargetGenerator::holdSequenceAt(double t, Eigen::Ref<Eigen::VectorXd> q, Ei
   }
 }
 
+// Linear between waypoints (the segment's slope as the velocity, the earlier segment at a
+// waypoint's own time); before the first and after the last, that waypoint at rest. qdot must
+// be zero on entry.
+void TargetGenerator::waypointsAt(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
+  const auto& w = config_.waypoints;
+  const Eigen::Index n = q.size();
+  if (t <= w.front()[0]) {
+    q = w.front().tail(n);
+    return;
+  }
+  for (std::size_t k = 1; k < w.size(); ++k) {
+    if (t <= w[k][0]) {
+      const double span = w[k][0] - w[k - 1][0];
+      const double s = (t - w[k - 1][0]) / span;
+      q = (1.0 - s) * w[k - 1].tail(n) + s * w[k].tail(n);
+      qdot = (w[k].tail(n) - w[k - 1].tail(n)) / span;
+      return;
+    }
+  }
+  q = w.back().tail(n);
+}
+
 void TargetGenerator::at(double t, Eigen::Ref<Eigen::VectorXd> q_desired, Eigen::Ref<Eigen::VectorXd> qdot_desired) noexcept {
   ik_limited_ = false;
   qdot_desired.setZero();
@@ -181,25 +217,9 @@ void TargetGenerator::at(double t, Eigen::Ref<Eigen::VectorXd> q_desired, Eigen:
       }
       return;
     }
-    case TargetConfig::Kind::JointWaypoints: {
-      const auto& w = config_.waypoints;
-      const Eigen::Index n = q_desired.size();
-      if (t <= w.front()[0]) {
-        q_desired = w.front().tail(n);
-        return;
-      }
-      for (std::size_t k = 1; k < w.size(); ++k) {
-        if (t <= w[k][0]) {
-          const double span = w[k][0] - w[k - 1][0];
-          const double s = (t - w[k - 1][0]) / span;
-          q_desired = (1.0 - s) * w[k - 1].tail(n) + s * w[k].tail(n);
-          qdot_desired = (w[k].tail(n) - w[k - 1].tail(n)) / span;
-          return;
-        }
-      }
-      q_desired = w.back().tail(n);
+    case TargetConfig::Kind::JointWaypoints:
+      waypointsAt(t, q_desired, qdot_desired);
       return;
-    }
     case TargetConfig::Kind::HoldSequence:
       holdSequenceAt(t, q_desired, qdot_desired);
       return;

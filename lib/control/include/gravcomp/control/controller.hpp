@@ -150,6 +150,7 @@ class Controller {
   void restart() noexcept;
   void computeTerms(const JointState& state) noexcept;
   void applyModeAndLimits() noexcept;
+  bool mapToMotors() noexcept;
   void describe() noexcept;
   void finishFlags() noexcept;
 

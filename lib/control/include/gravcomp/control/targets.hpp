@@ -73,6 +73,9 @@ class TargetGenerator {
   /// Damped least-squares steps from `q` toward `point`; returns the remaining distance (m).
   double solveIk(const Eigen::Vector3d& point, Eigen::Ref<Eigen::VectorXd> q, int iterations) noexcept;
   bool pathFits(double amplitude);
+  void prepareHoldSequence();
+  void fitCartesianAmplitude();
+  void waypointsAt(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept;
   void holdSequenceAt(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept;
 
   const Chain<double, Dynamic>& chain_;
