@@ -4,7 +4,9 @@
 #include <atomic>
 #include <random>
 #include <thread>
+#include <type_traits>
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include "gravcomp/control.hpp"
@@ -59,6 +61,15 @@ bool answered(Controller& c, const State& s) { return tick(c, s) == TickVerdict:
 void accel(Controller& c, std::int64_t utime, const Eigen::Vector3d& f) { (void)c.offerAccelerometer(utime, f); }
 void gyro(Controller& c, std::int64_t utime, const Eigen::Vector3d& w) { (void)c.offerGyro(utime, w); }
 bool has(const Controller& c, std::uint32_t bit) { return (c.output().flags & bit) != 0; }
+
+// Both keep a reference to their chain: a temporary one (loadUrdf(path) passed straight in)
+// would dangle, so it must not compile, while a named chain must.
+static_assert(std::is_constructible_v<Controller, const DynChain&, const ControllerConfig&>);
+static_assert(!std::is_constructible_v<Controller, DynChain&&, const ControllerConfig&>);
+static_assert(!std::is_constructible_v<Controller, const DynChain&&, const ControllerConfig&>);
+static_assert(std::is_constructible_v<TargetGenerator, const DynChain&, const TargetConfig&>);
+static_assert(!std::is_constructible_v<TargetGenerator, DynChain&&, const TargetConfig&>);
+static_assert(!std::is_constructible_v<TargetGenerator, const DynChain&&, const TargetConfig&>);
 
 const Eigen::Vector3d kTilted(0.0, 9.81 * std::sin(0.35), 9.81 * std::cos(0.35));  // base tilted 0.35 rad about x
 const Eigen::Vector3d kQ(0.4, 1.4, 0.35);
@@ -135,34 +146,96 @@ TEST(Controller, DampingActsOnTheVelocityErrorUnlessAbsoluteIsAsked) {
   }
 }
 
-TEST(Controller, TargetVelocitiesAreTheDerivativesOfTheTargets) {
-  // For every target kind the reported velocity matches a central difference of the positions.
-  for (auto kind : {TargetConfig::Kind::JointSine, TargetConfig::Kind::JointWaypoints, TargetConfig::Kind::Cartesian}) {
-    TargetConfig t;
-    t.home = gravcomp::raven::home();
-    t.kind = kind;
-    t.sine_amplitude = Eigen::Vector3d(0.1, 0.05, 0.01);
-    t.waypoints = {Eigen::Vector4d(0, 0.5, 1.5, 0.4), Eigen::Vector4d(2, 0.6, 1.4, 0.42), Eigen::Vector4d(3, 0.5, 1.5, 0.4)};
-    TargetGenerator g(raven(), t);
-    Eigen::VectorXd q0(3), q1(3), q(3), v(3), ignored(3);
-    for (double time : {0.3, 1.1, 2.5, 9.3, 17.7}) {
-      SCOPED_TRACE(time);
-      const double h = 1e-4;
-      // The Cartesian target's IK needs a few ticks to converge: run up to the point first.
-      for (double s = time - 0.05; s < time - h; s += 0.001) g.at(s, ignored, ignored);
-      g.at(time - h, q0, ignored);
-      g.at(time, q, v);
-      g.at(time + h, q1, ignored);
-      const Eigen::VectorXd difference = (q1 - q0) / (2 * h);
-      EXPECT_LT((v - difference).norm(), 2e-3 * std::max(1.0, difference.norm())) << v.transpose() << " vs " << difference.transpose();
-    }
+// A joint target's velocity is the derivative of its position at the same instant t: the
+// generator is asked for both at once, and the controller asks at the state's trajectory time
+// (DampingActsOnTheVelocityErrorUnlessAbsoluteIsAsked). So it must match the closed form at t,
+// and a central difference of the positions around t (step h: truncation A w^3 h^2 / 6, about
+// 1e-11 rad/s, and rounding eps |q| / h, about 3e-11 rad/s). A velocity one 1 ms tick late is
+// off by A w^2 x 1 ms, about 2e-4 rad/s on the sine, and by a whole segment's slope just after a
+// waypoint.
+TEST(Controller, JointTargetVelocitiesAreTheExactDerivativesAtTheSameInstant) {
+  const double h = 1e-5, tolerance = 1e-9;
+  const Eigen::Vector3d amplitude(0.1, 0.05, 0.01);
+  const double period = 4.0, w = 2.0 * M_PI / period;
+  TargetConfig sine;
+  sine.home = gravcomp::raven::home();
+  sine.kind = TargetConfig::Kind::JointSine;
+  sine.sine_amplitude = amplitude;
+  sine.period = period;
+  TargetConfig waypoints = sine;
+  waypoints.kind = TargetConfig::Kind::JointWaypoints;
+  const Eigen::Vector3d p0(0.5, 1.5, 0.4), p1(0.6, 1.4, 0.42), p2(0.5, 1.5, 0.4);
+  waypoints.waypoints = {(Eigen::Vector4d() << 0, p0).finished(), (Eigen::Vector4d() << 2, p1).finished(),
+                         (Eigen::Vector4d() << 3, p2).finished()};
+  // Piecewise linear: the slope of the segment t lies in, zero before the first and after the last.
+  const auto waypointSlope = [&](double t) -> Eigen::Vector3d {
+    if (t <= 0.0 || t > 3.0) return Eigen::Vector3d::Zero();
+    return t <= 2.0 ? Eigen::Vector3d((p1 - p0) / 2.0) : Eigen::Vector3d(p2 - p1);
+  };
+  TargetGenerator sine_target(raven(), sine), waypoint_target(raven(), waypoints);
+  Eigen::VectorXd q0(3), q1(3), q(3), v(3), ignored(3);
+  for (double time : {0.3, 1.1, 2.0005, 2.5, 3.0005, 9.3, 17.7}) {
+    SCOPED_TRACE(time);
+    sine_target.at(time, q, v);
+    const Eigen::Vector3d exact = amplitude * w * std::cos(w * time);
+    EXPECT_LT((v - exact).cwiseAbs().maxCoeff(), 1e-12) << v.transpose() << " vs " << exact.transpose();
+    sine_target.at(time - h, q0, ignored);
+    sine_target.at(time + h, q1, ignored);
+    EXPECT_LT((v - (q1 - q0) / (2 * h)).cwiseAbs().maxCoeff(), tolerance);
+
+    waypoint_target.at(time, q, v);
+    EXPECT_LT((v - waypointSlope(time)).cwiseAbs().maxCoeff(), 1e-12) << v.transpose();
+    waypoint_target.at(time - h, q0, ignored);
+    waypoint_target.at(time + h, q1, ignored);
+    EXPECT_LT((v - (q1 - q0) / (2 * h)).cwiseAbs().maxCoeff(), tolerance);
+  }
+}
+
+// The Cartesian target's joint velocity is J+ xdot at the IK's joint positions, with the damped
+// pseudo-inverse J+ = J^T (J J^T + lambda^2 I)^-1, lambda^2 = 1e-6. So the tool moves at the
+// path's velocity xdot except for lambda^2 (J J^T + lambda^2 I)^-1 xdot: a relative error of at
+// most lambda^2 / (sigma_min^2 + lambda^2), sigma_min J's smallest singular value (about 3e-4
+// on this path, where sigma_min is about 0.06 m; not a lag: it is there at every instant). The
+// IK's joint positions themselves move the tool along the path, to the IK's 1e-9 m.
+TEST(Controller, CartesianTargetVelocityMovesTheToolAlongThePath) {
+  TargetConfig t;
+  t.home = gravcomp::raven::home();
+  t.kind = TargetConfig::Kind::Cartesian;
+  TargetGenerator g(raven(), t);
+  gravcomp::Workspace<double, gravcomp::Dynamic> ws(raven());
+  gravcomp::Chain<double, gravcomp::Dynamic>::Jacobian jacobian(6, 3);
+  const double lambda_squared = 1e-6, h = 1e-4;
+  Eigen::VectorXd q0(3), q1(3), q(3), v(3), ignored(3);
+  for (double time : {0.3, 1.1, 2.5, 9.3, 17.7}) {
+    SCOPED_TRACE(time);
+    // The IK needs a few ticks to converge: run up to the point first.
+    for (double s = time - 0.05; s < time - h; s += 0.001) g.at(s, ignored, ignored);
+    g.at(time - h, q0, ignored);
+    const Eigen::Vector3d tool0 = g.toolTarget();
+    g.at(time, q, v);
+    g.at(time + h, q1, ignored);
+    const Eigen::Vector3d path_velocity = (g.toolTarget() - tool0) / (2 * h);  // truncation ~1e-9 m/s
+    ASSERT_GT(path_velocity.norm(), 1e-3);
+    ASSERT_EQ(gravcomp::forwardKinematics(raven(), ws, q), gravcomp::Status::Ok);
+    ASSERT_EQ(gravcomp::toolJacobian(raven(), ws, jacobian), gravcomp::Status::Ok);
+    const Eigen::Matrix3d jjt = jacobian.topRows<3>() * jacobian.topRows<3>().transpose();
+    const double sigma_min_squared = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(jjt).eigenvalues()[0];
+    const double damping_bound = lambda_squared / (sigma_min_squared + lambda_squared);
+    const double tool_error = (jacobian.topRows<3>() * v - path_velocity).norm() / path_velocity.norm();
+    EXPECT_LT(tool_error, damping_bound + 1e-7) << "damping bound " << damping_bound;
+    // The IK stops within 1e-9 m of the path, at both ends of the difference.
+    const double ik_error = (jacobian.topRows<3>() * (q1 - q0) / (2 * h) - path_velocity).norm();
+    EXPECT_LT(ik_error, 2 * 1e-9 / (2 * h) + 1e-7) << "m/s";
+    // In joint space, the two through J^-1 (|J^-1| up to 1 / sigma_min).
+    const Eigen::VectorXd difference = (q1 - q0) / (2 * h);
+    EXPECT_LT((v - difference).norm(), 2e-3 * std::max(1.0, difference.norm())) << v.transpose() << " vs " << difference.transpose();
   }
 }
 
 TEST(Controller, HoldsTargetApproachesEachPoseFromBothSidesAndHolds) {
   TargetConfig t;
   t.home = gravcomp::raven::home();
-  t.kind = TargetConfig::Kind::Holds;
+  t.kind = TargetConfig::Kind::HoldSequence;
   const Eigen::Vector3d home = gravcomp::raven::home();
   t.hold_poses = {home, home + Eigen::Vector3d(0.3, -0.2, 0.05), home + Eigen::Vector3d(-0.4, 0.3, -0.1)};
   t.move_time = 1.0;
@@ -234,22 +307,22 @@ TEST(Controller, StaleReadingHoldsThenRampsToLevel) {
 
 TEST(Controller, BadReadingsAreRejectedCountedAndNeverApplied) {
   Controller c(raven(), config(Mode::PD_DG));
-  EXPECT_EQ(c.offerAccelerometer(0, kTilted), Verdict::Accepted);
-  EXPECT_EQ(c.offerAccelerometer(1000, Eigen::Vector3d(std::nan(""), 0, 9.81)), Verdict::NonFinite);
-  EXPECT_EQ(c.offerAccelerometer(2000, Eigen::Vector3d(0, 0, std::numeric_limits<double>::infinity())), Verdict::NonFinite);
-  EXPECT_EQ(c.offerAccelerometer(3000, Eigen::Vector3d(0, 25.0, 9.81)), Verdict::OutOfRange);  // beyond the +-2 g range
-  EXPECT_EQ(c.offerAccelerometer(3500, Eigen::Vector3d(0, 1e300, 9.81)), Verdict::OutOfRange);
-  EXPECT_EQ(c.offerGyro(3500, Eigen::Vector3d(1e300, 0, 0)), Verdict::OutOfRange);
+  EXPECT_EQ(c.offerAccelerometer(0, kTilted), ReadingVerdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(1000, Eigen::Vector3d(std::nan(""), 0, 9.81)), ReadingVerdict::NonFiniteInput);
+  EXPECT_EQ(c.offerAccelerometer(2000, Eigen::Vector3d(0, 0, std::numeric_limits<double>::infinity())), ReadingVerdict::NonFiniteInput);
+  EXPECT_EQ(c.offerAccelerometer(3000, Eigen::Vector3d(0, 25.0, 9.81)), ReadingVerdict::OutOfRange);  // beyond the +-2 g range
+  EXPECT_EQ(c.offerAccelerometer(3500, Eigen::Vector3d(0, 1e300, 9.81)), ReadingVerdict::OutOfRange);
+  EXPECT_EQ(c.offerGyro(3500, Eigen::Vector3d(1e300, 0, 0)), ReadingVerdict::OutOfRange);
   ASSERT_TRUE(answered(c, State(4000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_nan, 2);
-  EXPECT_EQ(c.output().counters.rejected_range, 3);
-  EXPECT_TRUE(has(c, flag::kRejectedNan));
-  EXPECT_TRUE(has(c, flag::kRejectedRange));
+  EXPECT_EQ(c.output().counters.non_finite_input, 2);
+  EXPECT_EQ(c.output().counters.out_of_range, 3);
+  EXPECT_TRUE(has(c, flag::kNonFiniteInput));
+  EXPECT_TRUE(has(c, flag::kOutOfRange));
   EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));  // the last good reading
   EXPECT_NEAR(c.output().sensor_age, 0.004, 1e-12);
   ASSERT_TRUE(answered(c, State(5000, kQ)));
-  EXPECT_FALSE(has(c, flag::kRejectedNan | flag::kRejectedRange));  // flags are per tick
-  EXPECT_EQ(c.output().counters.rejected_nan, 2);                   // counters are not
+  EXPECT_FALSE(has(c, flag::kNonFiniteInput | flag::kOutOfRange));  // flags are per tick
+  EXPECT_EQ(c.output().counters.non_finite_input, 2);                   // counters are not
   EXPECT_TRUE(c.output().torque.allFinite());
 }
 
@@ -265,9 +338,9 @@ TEST(Controller, EveryRejectedReadingOfABurstIsCountedFromTheReceivingThread) {
   });
   receiver.join();
   ASSERT_TRUE(answered(c, State(2000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_nan, 34);
-  EXPECT_EQ(c.output().counters.rejected_size, 5);
-  EXPECT_TRUE(has(c, flag::kRejectedNan | flag::kRejectedSize));
+  EXPECT_EQ(c.output().counters.non_finite_input, 34);
+  EXPECT_EQ(c.output().counters.size_mismatch, 5);
+  EXPECT_TRUE(has(c, flag::kNonFiniteInput | flag::kSizeMismatch));
 }
 
 TEST(Controller, ReadingsArriveFromAnotherThreadWhileTheControlThreadTicks) {
@@ -294,35 +367,35 @@ TEST(Controller, ReadingsArriveFromAnotherThreadWhileTheControlThreadTicks) {
   done = true;
   receiver.join();
   EXPECT_EQ(tilted, 2000);
-  EXPECT_EQ(c.output().counters.rejected_time, 0);
+  EXPECT_EQ(c.output().counters.bad_time, 0);
 }
 
 TEST(Controller, WrongJointCountOrNonFiniteStateIsRejected) {
   Controller c(raven(), config(Mode::PD_DG));
   const Eigen::Vector2d two(0.1, 0.2);
-  EXPECT_EQ(c.tick(JointState{0, 0, two, two}, 0), TickVerdict::RejectedSize);
-  EXPECT_EQ(c.output().counters.rejected_size, 1);
-  EXPECT_TRUE(has(c, flag::kRejectedSize));
+  EXPECT_EQ(c.tick(JointState{0, 0, two, two}, 0), TickVerdict::SizeMismatch);
+  EXPECT_EQ(c.output().counters.size_mismatch, 1);
+  EXPECT_TRUE(has(c, flag::kSizeMismatch));
   EXPECT_EQ(c.lastRejectedJointCount(), 2);
-  EXPECT_EQ(tick(c, State(0, kQ, Eigen::Vector3d(0, std::nan(""), 0))), TickVerdict::RejectedNonFinite);
-  EXPECT_EQ(c.output().counters.rejected_size, 1);
-  EXPECT_EQ(c.output().counters.rejected_nan, 1);
-  EXPECT_TRUE(has(c, flag::kRejectedNan));
+  EXPECT_EQ(tick(c, State(0, kQ, Eigen::Vector3d(0, std::nan(""), 0))), TickVerdict::NonFiniteInput);
+  EXPECT_EQ(c.output().counters.size_mismatch, 1);
+  EXPECT_EQ(c.output().counters.non_finite_input, 1);
+  EXPECT_TRUE(has(c, flag::kNonFiniteInput));
   c.countUndecodable();
   ASSERT_TRUE(answered(c, State(1000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_size, 2);
-  EXPECT_TRUE(has(c, flag::kRejectedSize));
+  EXPECT_EQ(c.output().counters.size_mismatch, 2);
+  EXPECT_TRUE(has(c, flag::kSizeMismatch));
 }
 
 TEST(Controller, ReadingsStampedAheadOfTheStatesAreRejected) {
   // A reading from the future could never go stale: it is refused, counted and flagged.
   Controller c(raven(), config(Mode::PD_DG));
   ASSERT_TRUE(answered(c, State(1000000, kQ)));
-  EXPECT_EQ(c.offerAccelerometer(100000000000LL, kTilted), Verdict::BadTime);
-  EXPECT_EQ(c.offerGyro(100000000000LL, Eigen::Vector3d(0.1, 0, 0)), Verdict::BadTime);
+  EXPECT_EQ(c.offerAccelerometer(100000000000LL, kTilted), ReadingVerdict::BadTime);
+  EXPECT_EQ(c.offerGyro(100000000000LL, Eigen::Vector3d(0.1, 0, 0)), ReadingVerdict::BadTime);
   ASSERT_TRUE(answered(c, State(1001000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_time, 2);
-  EXPECT_TRUE(has(c, flag::kRejectedTime));
+  EXPECT_EQ(c.output().counters.bad_time, 2);
+  EXPECT_TRUE(has(c, flag::kBadTime));
   EXPECT_TRUE(has(c, flag::kNoSensor));
   EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity()));
 }
@@ -331,11 +404,11 @@ TEST(Controller, AReadingFromTheFutureBeforeAnyStateIsNotUsedNorHeldForEver) {
   // Before the first state nothing says what time it is; a reading stamped 2^62 is accepted, but
   // the first state shows it cannot be right: it is not used, and the next good reading replaces it.
   Controller c(raven(), config(Mode::PD_DG));
-  EXPECT_EQ(c.offerAccelerometer(std::int64_t{1} << 62, kTilted), Verdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(std::int64_t{1} << 62, kTilted), ReadingVerdict::Accepted);
   ASSERT_TRUE(answered(c, State(1000, kQ)));
   EXPECT_TRUE(has(c, flag::kNoSensor));
   EXPECT_TRUE(c.output().gravity.isApprox(gravcomp::levelGravity()));
-  EXPECT_EQ(c.offerAccelerometer(1500, Eigen::Vector3d(0, 0, 9.81)), Verdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(1500, Eigen::Vector3d(0, 0, 9.81)), ReadingVerdict::Accepted);
   ASSERT_TRUE(answered(c, State(2000, kQ)));
   EXPECT_FALSE(has(c, flag::kNoSensor));
 }
@@ -343,21 +416,21 @@ TEST(Controller, AReadingFromTheFutureBeforeAnyStateIsNotUsedNorHeldForEver) {
 TEST(Controller, AReadingFarAheadOfTheStatesCannotShutOutTheRealOnes) {
   Controller c(raven(), config(Mode::PD_DG));
   ASSERT_TRUE(answered(c, State(1000, kQ)));
-  EXPECT_EQ(c.offerAccelerometer(1000 + 98000, Eigen::Vector3d(3, 0, 9)), Verdict::BadTime) << "more than max_lead ahead";
-  EXPECT_EQ(c.offerAccelerometer(1500, kTilted), Verdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(1000 + 98000, Eigen::Vector3d(3, 0, 9)), ReadingVerdict::BadTime) << "more than max_lead ahead";
+  EXPECT_EQ(c.offerAccelerometer(1500, kTilted), ReadingVerdict::Accepted);
   ASSERT_TRUE(answered(c, State(2000, kQ)));
   EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
 }
 
 TEST(Controller, AReadingOlderThanTheLastAcceptedIsRejected) {
   Controller c(raven(), config(Mode::PD_DG));
-  EXPECT_EQ(c.offerAccelerometer(5000, kTilted), Verdict::Accepted);
-  EXPECT_EQ(c.offerAccelerometer(4000, Eigen::Vector3d(0, 0, 9.81)), Verdict::BadTime) << "late or replayed";
-  EXPECT_EQ(c.offerGyro(5000, Eigen::Vector3d(0.1, 0, 0)), Verdict::Accepted);
-  EXPECT_EQ(c.offerGyro(100, Eigen::Vector3d(5, 0, 0)), Verdict::BadTime);
+  EXPECT_EQ(c.offerAccelerometer(5000, kTilted), ReadingVerdict::Accepted);
+  EXPECT_EQ(c.offerAccelerometer(4000, Eigen::Vector3d(0, 0, 9.81)), ReadingVerdict::BadTime) << "late or replayed";
+  EXPECT_EQ(c.offerGyro(5000, Eigen::Vector3d(0.1, 0, 0)), ReadingVerdict::Accepted);
+  EXPECT_EQ(c.offerGyro(100, Eigen::Vector3d(5, 0, 0)), ReadingVerdict::BadTime);
   ASSERT_TRUE(answered(c, State(6000, kQ)));
   EXPECT_TRUE(c.output().gravity.isApprox(-kTilted, 1e-14));
-  EXPECT_EQ(c.output().counters.rejected_time, 2);
+  EXPECT_EQ(c.output().counters.bad_time, 2);
 }
 
 TEST(Controller, APlantRestartForgetsTheOldReadings) {
@@ -374,7 +447,7 @@ TEST(Controller, APlantRestartForgetsTheOldReadings) {
   ASSERT_TRUE(answered(c, State(250000, kQ, Eigen::Vector3d::Zero(), 7).at(5550000)));
   EXPECT_EQ(c.output().run_id, 7) << "commands carry the run id of the state they answer";
   EXPECT_TRUE(has(c, flag::kNoSensor));
-  EXPECT_EQ(c.output().counters.rejected_time, 0) << "a confirmed restart rejects nothing";
+  EXPECT_EQ(c.output().counters.bad_time, 0) << "a confirmed restart rejects nothing";
   accel(c, 250500, Eigen::Vector3d(0, 0, 9.81));
   ASSERT_TRUE(answered(c, State(251000, kQ, Eigen::Vector3d::Zero(), 7).at(5551000)));
   EXPECT_FALSE(has(c, flag::kNoSensor));
@@ -602,17 +675,17 @@ TEST(Controller, StatesNoArmCouldBeInAreRejectedAndCounted) {
   ASSERT_TRUE(answered(c, State(1000, gravcomp::raven::home())));
   const Eigen::VectorXd before = c.output().torque;
   const auto rejected = [&](const State& s) {
-    return tick(c, s) == TickVerdict::RejectedLimits && has(c, flag::kRejectedLimits) && c.output().torque == before;
+    return tick(c, s) == TickVerdict::BeyondLimits && has(c, flag::kBeyondLimits) && c.output().torque == before;
   };
   EXPECT_TRUE(rejected(State(2000, Eigen::Vector3d(1e300, 1.5, 0.4)))) << "a finite but absurd position";
   EXPECT_TRUE(rejected(State(3000, Eigen::Vector3d(0.5, 1.5, 0.56 + 0.03)))) << "insertion 3 cm past its limit";
   EXPECT_TRUE(rejected(State(4000, gravcomp::raven::home(), Eigen::Vector3d(13.0, 0, 0))))
       << "faster than the bound (the shoulder's limit is 6 rad/s: twice that is the default bound)";
   EXPECT_TRUE(rejected(State(4000, gravcomp::raven::home(), Eigen::Vector3d(0, -1e200, 0))));
-  EXPECT_EQ(c.output().counters.rejected_limits, 4);
+  EXPECT_EQ(c.output().counters.beyond_limits, 4);
   // Within the margin (0.2 rad, 2 cm) and the bound: answered.
   ASSERT_TRUE(answered(c, State(5000, Eigen::Vector3d(-0.15, 1.5, 0.575), Eigen::Vector3d(11.0, 0, 0))));
-  EXPECT_EQ(c.output().counters.rejected_limits, 4);
+  EXPECT_EQ(c.output().counters.beyond_limits, 4);
 }
 
 TEST(Controller, NoCommandEverExceedsTheLimits) {
@@ -660,9 +733,9 @@ TEST(Controller, AStateFromThePastOfTheSameRunIsRejected) {
   accel(c, t - 5000, kTilted);
   ASSERT_TRUE(answered(c, State(t + 1000, gravcomp::raven::home())));
   const Eigen::Vector3d target_before = c.output().target, torque_before = c.output().torque;
-  EXPECT_EQ(tick(c, State(t + 1000 - 1000000, gravcomp::raven::home())), TickVerdict::RejectedTime) << "1 s in the past";
-  EXPECT_TRUE(has(c, flag::kRejectedTime));
-  EXPECT_EQ(c.output().counters.rejected_time, 1);
+  EXPECT_EQ(tick(c, State(t + 1000 - 1000000, gravcomp::raven::home())), TickVerdict::BadTime) << "1 s in the past";
+  EXPECT_TRUE(has(c, flag::kBadTime));
+  EXPECT_EQ(c.output().counters.bad_time, 1);
   EXPECT_EQ(c.output().torque, torque_before) << "no command for it";
   // The next state goes on where the run was: the same gravity estimate, no jump of the target.
   ASSERT_TRUE(answered(c, State(t + 2000, gravcomp::raven::home())));
@@ -682,7 +755,7 @@ TEST(Controller, OneStateFromTheFarFutureChangesNothing) {
   for (int k = 0; k < 3; ++k) EXPECT_EQ(tick(c, State(INT64_MAX, gravcomp::raven::home()).at(100300 + k)), TickVerdict::Unconfirmed);
   // The live stream goes on, answered, and the forged candidates are discarded and counted.
   ASSERT_TRUE(answered(c, State(101000, gravcomp::raven::home())));
-  EXPECT_EQ(c.output().counters.rejected_time, 4);
+  EXPECT_EQ(c.output().counters.bad_time, 4);
   EXPECT_LT((c.output().target - target_before).norm(), 2e-3);
   for (std::int64_t t = 102000; t <= 200000; t += 1000) ASSERT_TRUE(answered(c, State(t, gravcomp::raven::home())));
 }
@@ -699,7 +772,7 @@ TEST(Controller, ABurstOfCopiesOfAnotherRunNeverTakesOverALiveRobot) {
   EXPECT_EQ(c.output().run_id, 42);
   EXPECT_FALSE(has(c, flag::kNoSensor)) << "nothing was reset";
   EXPECT_LT((c.output().target - target_before).norm(), 2e-3) << "the target did not jump";
-  EXPECT_EQ(c.output().counters.rejected_time, 10);
+  EXPECT_EQ(c.output().counters.bad_time, 10);
 }
 
 TEST(Controller, OneForgedStepForwardLocksTheRobotOutForAFewStatesAtMost) {
@@ -713,8 +786,8 @@ TEST(Controller, OneForgedStepForwardLocksTheRobotOutForAFewStatesAtMost) {
   const double fastest = Eigen::Vector3d(0.1, 0.1, 0.01).norm() * 2 * M_PI / cfg.target.period;  // rad/s
   EXPECT_LE((c.output().target - target_before).norm(), 1.01 * fastest * cfg.clock.max_trajectory_step)
       << "the trajectory moved by at most max_trajectory_step";
-  EXPECT_EQ(tick(c, State(101000, gravcomp::raven::home())), TickVerdict::RejectedTime);
-  EXPECT_EQ(tick(c, State(102000, gravcomp::raven::home())), TickVerdict::RejectedTime);
+  EXPECT_EQ(tick(c, State(101000, gravcomp::raven::home())), TickVerdict::BadTime);
+  EXPECT_EQ(tick(c, State(102000, gravcomp::raven::home())), TickVerdict::BadTime);
   ASSERT_TRUE(answered(c, State(103000, gravcomp::raven::home())));
   int answered_after = 0;
   for (std::int64_t t = 104000; t <= 1104000; t += 1000) answered_after += answered(c, State(t, gravcomp::raven::home()));
@@ -736,7 +809,7 @@ TEST(Controller, AReplayedOldRunInterleavedWithTheLiveOneNeverTakesOver) {
   EXPECT_EQ(answered_live, 100);
   EXPECT_EQ(c.output().run_id, 11);
   EXPECT_FALSE(has(c, flag::kNoSensor)) << "the estimators were never reset";
-  EXPECT_EQ(c.output().counters.rejected_time, 99) << "each interrupted candidate is counted (the last is still pending)";
+  EXPECT_EQ(c.output().counters.bad_time, 99) << "each interrupted candidate is counted (the last is still pending)";
 }
 
 TEST(Controller, ARobotThatPausedIsFollowedWhenItResumes) {
@@ -747,7 +820,7 @@ TEST(Controller, ARobotThatPausedIsFollowedWhenItResumes) {
   // Paused for 5 s on both clocks: the step is what the controller's clock allows.
   ASSERT_TRUE(answered(c, State(5001000, kQ)));
   ASSERT_TRUE(answered(c, State(5002000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_time, 0);
+  EXPECT_EQ(c.output().counters.bad_time, 0);
 }
 
 TEST(Controller, ARepeatedStateGetsTheSameAnswer) {
@@ -770,7 +843,7 @@ TEST(Controller, ScreeningOnTheReceivingThreadCountsEveryBadStateOfABurst) {
   Controller c(raven(), config(Mode::PD_DG));
   ASSERT_TRUE(answered(c, State(5000, kQ)));
   std::thread receiver([&] {
-    for (int k = 0; k < 30; ++k) EXPECT_EQ(c.screen(State(6000 + k, Eigen::Vector3d(1e300, 1.5, 0.4)).view()), TickVerdict::RejectedLimits);
+    for (int k = 0; k < 30; ++k) EXPECT_EQ(c.screen(State(6000 + k, Eigen::Vector3d(1e300, 1.5, 0.4)).view()), TickVerdict::BeyondLimits);
     // Stamps are tick()'s to judge: it knows the run it follows.
     EXPECT_EQ(c.screen(State(4000, kQ).view()), TickVerdict::Commanded);
     EXPECT_EQ(c.screen(State(4000, kQ, Eigen::Vector3d::Zero(), 9).view()), TickVerdict::Commanded);
@@ -778,8 +851,8 @@ TEST(Controller, ScreeningOnTheReceivingThreadCountsEveryBadStateOfABurst) {
   });
   receiver.join();
   ASSERT_TRUE(answered(c, State(7000, kQ)));
-  EXPECT_EQ(c.output().counters.rejected_limits, 30);
-  EXPECT_EQ(c.output().counters.rejected_time, 0);
-  EXPECT_TRUE(has(c, flag::kRejectedLimits));
+  EXPECT_EQ(c.output().counters.beyond_limits, 30);
+  EXPECT_EQ(c.output().counters.bad_time, 0);
+  EXPECT_TRUE(has(c, flag::kBeyondLimits));
 }
 }  // namespace
