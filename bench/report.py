@@ -18,6 +18,9 @@ and use wall time. All ratios and goals come from the one run the report was mad
 Two more kinds of benchmark are picked up by name when some program provides them:
     tick/...       a controller tick (decode -> compensation + PD -> encode), goal median < 2 us
     roundtrip/...  an LCM plant -> controller -> plant round trip, goal median < 1 ms
+    hub/...        a live client's round trips through gravcomp-hub under an attack (counters
+                   baseline_p50_us, baseline_max_us, p50_us, p99_us, p999_us, max_us), goal
+                   median < 2 ms and worst < 20 ms
 A benchmark may override the goal with a user counter "goal_ns".
 Standard library only.
 """
@@ -122,7 +125,8 @@ def load(paths):
             entry["cpu"].append(b["cpu_time"] * scale)
             entry["real"].append(b["real_time"] * scale)
             for counter in ("goal_ns", "revolute_joints", "configs", "p50_ns", "p99_ns", "p999_ns",
-                            "p50_us", "p99_us", "p999_us", "max_us", "ticks", "missed", "late"):
+                            "p50_us", "p99_us", "p999_us", "max_us", "ticks", "missed", "late",
+                            "baseline_p50_us", "baseline_max_us"):
                 if counter in b:
                     entry["counters"][counter] = b[counter]
     return runs, context or {}
@@ -160,6 +164,19 @@ def linear_fit(points):
     ss_res = sum((y - (a + b * x)) ** 2 for x, y in zip(xs, ys))
     ss_tot = sum((y - my) ** 2 for y in ys)
     return a, b, dev, 1 - ss_res / ss_tot if ss_tot > 0 else 1.0
+
+
+def add_table_section(add, title, intro, columns, rows):
+    """A "## title" section: a paragraph, then a table whose first column is left-aligned."""
+    add(f"## {title}")
+    add("")
+    add(intro)
+    add("")
+    add("| " + " | ".join(columns) + " |")
+    add("|---|" + "---:|" * (len(columns) - 1))
+    for row in rows:
+        add("| " + " | ".join(row) + " |")
+    add("")
 
 
 def mark(ok):
@@ -261,20 +278,35 @@ def report(runs, context, repetitions_hint):
     # --- real-time jitter -----------------------------------------------------------------------
     jitter = sorted(n for n in runs if n.startswith("jitter/"))
     if jitter:
-        add("## Real-time jitter (hub, controller and plant at 1 kHz, 3 s each)")
-        add("")
-        add("Tick-to-tick jitter is |interval - 1 ms| between the plant's tick starts; a missed deadline is a tick "
-            "whose command had not arrived when the tick ended; `--rt` is SCHED_FIFO, locked memory, one CPU each and "
-            "absolute-deadline pacing; the hog is one busy process per CPU at normal priority.")
-        add("")
-        add("| case | p50 | p99 | p99.9 | max | missed deadlines | ticks a period late |")
-        add("|---|---:|---:|---:|---:|---:|---:|")
+        rows = []
         for name in jitter:
             c = runs[name]["counters"]
             ticks = max(c.get("ticks", 0), 1)
-            add(f"| `{name.split('/iterations')[0]}` | {c['p50_us']:.0f} us | {c['p99_us']:.0f} us | {c['p999_us']:.0f} us | {c['max_us']:.0f} us | "
-                f"{c['missed']:.0f} of {ticks:.0f} ({100 * c['missed'] / ticks:.1f} %) | {c['late']:.0f} |")
-        add("")
+            rows.append([f"`{name.split('/iterations')[0]}`", f"{c['p50_us']:.0f} us", f"{c['p99_us']:.0f} us", f"{c['p999_us']:.0f} us",
+                         f"{c['max_us']:.0f} us", f"{c['missed']:.0f} of {ticks:.0f} ({100 * c['missed'] / ticks:.1f} %)", f"{c['late']:.0f}"])
+        add_table_section(add, "Real-time jitter (hub, controller and plant at 1 kHz, 3 s each)",
+                          "Tick-to-tick jitter is |interval - 1 ms| between the plant's tick starts; a missed deadline is a tick "
+                          "whose command had not arrived when the tick ended; `--rt` is SCHED_FIFO, locked memory, one CPU each and "
+                          "absolute-deadline pacing; the hog is one busy process per CPU at normal priority.",
+                          ["case", "p50", "p99", "p99.9", "max", "missed deadlines", "ticks a period late"], rows)
+
+    # --- the hub under attack -------------------------------------------------------------------
+    hub_goals = []
+    attacks = sorted(n for n in runs if n.startswith("hub/"))
+    if attacks:
+        rows = []
+        for name in attacks:
+            c = runs[name]["counters"]
+            case = name.split('/iterations')[0]
+            rows.append([f"`{case}`"] + [fmt_time(1e3 * c[k]) for k in ("baseline_p50_us", "baseline_max_us", "p50_us", "p99_us", "p999_us", "max_us")])
+            hub_goals.append((f"`{case}`: live round trip under attack, median < 2 ms and worst < 20 ms: "
+                              f"{fmt_time(1e3 * c['p50_us'])}, {fmt_time(1e3 * c['max_us'])}", c["p50_us"] < 2000 and c["max_us"] < 20000))
+        add_table_section(add, "The hub under attack: a live client's round trips",
+                          "One live client publishes a 64-byte PING every 1 ms and waits for the hub's echo: 300 round trips before "
+                          "the attack, 1000 during it (the attacks of test/lcm/hub_attacks.hpp). The stress test compares the "
+                          "medians with the baseline; the absolute numbers, worst case included, are here. Each case is one run, "
+                          "wall time.",
+                          ["attack", "baseline p50", "baseline max", "p50", "p99", "p99.9", "max"], rows)
 
     # --- the batch API ----------------------------------------------------------------------------
     batch_goals = []
@@ -405,6 +437,8 @@ def report(runs, context, repetitions_hint):
     for text, ok, note in goal_results:
         add(f"- {text}: " + (note if ok is None else mark(ok)))
     for text, ok in batch_goals:
+        add(f"- {text} — {mark(ok)}")
+    for text, ok in hub_goals:
         add(f"- {text} — {mark(ok)}")
     add("")
     unmet_single = [line for line in lines if line.startswith("- single call") and "NOT met" in line]

@@ -21,8 +21,8 @@ endforeach()
 # The hub's pattern matcher and request parser, in process.
 gravcomp_add_test(test_hub_core SOURCES channel_pattern_test.cpp LIBS gravcomp_hub_core)
 
-# The hub under attack, as a process. Its latency bounds are what the attack must not break, so it
-# runs alone.
+# The hub under attack, as a process. It compares a live client's round trips during each attack
+# with its own before it, and runs alone so that other tests do not change one and not the other.
 gravcomp_add_test(test_hub_stress SOURCES hub_stress_test.cpp LIBS PROPERTIES RUN_SERIAL TRUE)
 target_include_directories(test_hub_stress PRIVATE ${PROJECT_SOURCE_DIR}/apps/hub)
 target_compile_definitions(test_hub_stress PRIVATE GRAVCOMP_HUB_EXE="$<TARGET_FILE:gravcomp-hub>")
