@@ -10,7 +10,7 @@ target_compile_definitions(test_apps_e2e PRIVATE
   GRAVCOMP_PLANT_EXE="$<TARGET_FILE:gravcomp-plant>"
   GRAVCOMP_CONTROLLER_EXE="$<TARGET_FILE:gravcomp-controller>"
   GRAVCOMP_LOG_EXE="$<TARGET_FILE:gravcomp-log>"
-  LCM_LOGGER_EXE="${LCM_LOGGER_EXECUTABLE}")
+  LCM_LOGGER_EXE="$<$<BOOL:${LCM_LOGGER_EXECUTABLE}>:${LCM_LOGGER_EXECUTABLE}>")
 add_dependencies(test_apps_e2e gravcomp-hub gravcomp-plant gravcomp-controller gravcomp-log)
 
 gravcomp_add_test(test_command_line SOURCES command_line_test.cpp LIBS gravcomp_cli)

@@ -190,6 +190,7 @@ TEST(AppsEndToEnd, AMissingHubIsAClearErrorNotAnAbort) {
 
 namespace {
 TEST(AppsEndToEnd, ALoggedRunOfTheAppsDecodesOnEveryChannel) {
+  if (std::string(LCM_LOGGER_EXE).empty()) GTEST_SKIP() << "lcm-logger not found at configure time";
   auto hub = startHub({"--verbose"}, Child::Pipe);
   ASSERT_GT(hub.port, 0);
   const std::string log = ::testing::TempDir() + "/apps_run.lcmlog";
@@ -478,9 +479,12 @@ TEST(AppsEndToEnd, AKilledControllerLeavesTheArmBraked) {
   auto connection = gravcomp::apps::openLcm(hub.url());
   gravcomp::testing::Recorder recorder;
   connection->subscribe("GRAVCOMP_JOINT_STATE", &gravcomp::testing::Recorder::onMessage, &recorder);
+  connection->subscribe("GRAVCOMP_COMMAND", &gravcomp::testing::Recorder::onMessage, &recorder);
   ASSERT_TRUE(gravcomp::testing::syncWithHub(*connection));
-  Child plant({GRAVCOMP_PLANT_EXE, "--lcm-url", hub.url(), "--duration", "2", "--motion", "tilt axis=y deg=15"}, Child::Pipe,
-              Child::Inherit);
+  const double command_timeout = 0.02;  // s of simulated time a command stays valid
+  Child plant({GRAVCOMP_PLANT_EXE, "--lcm-url", hub.url(), "--duration", "2", "--motion", "tilt axis=y deg=15", "--command-timeout",
+               std::to_string(command_timeout)},
+              Child::Pipe, Child::Inherit);
   PlantWatch watch;
   ASSERT_TRUE(gravcomp::testing::pumpUntil(*connection, [&] { return recorder.count("GRAVCOMP_JOINT_STATE") > 700; }, 10000));
   controller->signalAndWait(SIGKILL, 5000);
@@ -488,10 +492,23 @@ TEST(AppsEndToEnd, AKilledControllerLeavesTheArmBraked) {
   EXPECT_EQ(plant.wait(1000), 0);
   watch.collect(recorder);
   ASSERT_FALSE(watch.states.empty());
-  const double killed_at = 0.75;  // a little after the 700th state
-  EXPECT_LT(watch.movement(killed_at + 0.1, 2.0), 1e-9) << "braked once the commands stopped";
+  // The kill, in the plant's time: the state the controller's last command answered (however late a
+  // loaded machine delivered the SIGKILL). From one command timeout and a tick after it, the brakes.
+  double last_answered = -1;
+  for (const auto& r : recorder.got) {
+    gravcomp_lcm::lcmt_torque_command c{};
+    if (r.channel == "GRAVCOMP_COMMAND" && c.decode(r.data.data(), 0, static_cast<int>(r.data.size())) > 0)
+      last_answered = std::max(last_answered, c.state_utime * 1e-6);
+  }
+  ASSERT_GT(last_answered, 0.3) << "the controller answered states before the kill";
+  const double braked_from = last_answered + command_timeout + 0.002;
+  ASSERT_LT(braked_from, 1.9) << "the kill came too late to see the brakes";
+  EXPECT_LT(watch.movement(braked_from, 2.0), 1e-9) << "braked once the commands stopped, from " << braked_from << " s";
+  // Every tick from there to the end of the 2 s run (1 kHz) braked, as the plant counts them too.
   const std::string out = plant.readAll(1000);
-  EXPECT_NE(out.find("braked without a valid command"), std::string::npos) << out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"((\d+) braked without a valid command)"))) << out;
+  EXPECT_GE(std::stol(m[1]), std::lround((2.0 - braked_from) * 1000)) << out;
 }
 }  // namespace
 

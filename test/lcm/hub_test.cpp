@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace {
 
@@ -241,6 +242,44 @@ TEST(Hub, HandshakeFramingAndSubscriptions) {
   EXPECT_TRUE(hub.child->running());
 }
 
+// The median of `trips` round trips of 64 bytes between two TCP_NODELAY loopback sockets of this
+// process (a thread echoes): what loopback and the scheduler cost right now, with no hub.
+double loopbackEchoMedianMs(int trips) {
+  const int listener = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_in sa{};
+  sa.sin_family = AF_INET;
+  sa.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof sa;
+  if (bind(listener, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0 || listen(listener, 1) != 0 ||
+      getsockname(listener, reinterpret_cast<sockaddr*>(&sa), &len) != 0) {
+    close(listener);
+    return 1e9;
+  }
+  const int one = 1;
+  const int client = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  setsockopt(client, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  if (connect(client, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0) trips = 0;
+  const int server = trips > 0 ? accept(listener, nullptr, nullptr) : -1;
+  setsockopt(server, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  char buf[64] = {};
+  std::thread echo([&] {
+    for (int k = 0; k < trips; ++k)
+      if (recv(server, buf, sizeof buf, MSG_WAITALL) != sizeof buf || send(server, buf, sizeof buf, MSG_NOSIGNAL) != sizeof buf) break;
+  });
+  std::vector<double> ms;
+  char back[64];
+  for (int k = 0; k < trips; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (send(client, back, sizeof back, MSG_NOSIGNAL) != sizeof back || recv(client, back, sizeof back, MSG_WAITALL) != sizeof back) break;
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  shutdown(client, SHUT_RDWR);
+  echo.join();
+  for (int fd : {client, server, listener}) close(fd);
+  std::sort(ms.begin(), ms.end());
+  return ms.size() == static_cast<std::size_t>(trips) && trips > 0 ? ms[ms.size() / 2] : 1e9;
+}
+
 TEST(Hub, TwoLcmClientsExchangeBothWays) {
   HubProcess hub = startHub();
   ASSERT_GT(hub.port, 0);
@@ -282,8 +321,13 @@ TEST(Hub, TwoLcmClientsExchangeBothWays) {
   EXPECT_EQ(channelsOf(atPlant), std::vector<std::string>(30, ch::GRAVCOMP_COMMAND));
   EXPECT_EQ(channelsOf(atController), std::vector<std::string>(30, ch::GRAVCOMP_JOINT_STATE));
   std::sort(roundTripMs.begin(), roundTripMs.end());
-  // Nagle + delayed ACK would make this ~80 ms (two hops at ~40 ms); with TCP_NODELAY it is ~0.2 ms.
-  EXPECT_LT(roundTripMs[roundTripMs.size() / 2], 20.0) << "median round trip in ms";
+  // Nagle + delayed ACK would make this ~80 ms (two hops at ~40 ms, the kernel's delayed-ACK
+  // timer, however fast the machine); with TCP_NODELAY it is four loopback hops, ~0.2 ms. The
+  // bound: four of this machine's loopback round trips, measured now, plus 10 ms for the
+  // scheduler of a loaded machine, still far below one delayed ACK.
+  const double loopback = loopbackEchoMedianMs(30);
+  ASSERT_LT(loopback, 1e9) << "the loopback echo failed";
+  EXPECT_LT(roundTripMs[roundTripMs.size() / 2], 4 * loopback + 10.0) << "median round trip in ms; a loopback echo " << loopback;
 }
 
 TEST(Hub, SubscriptionRegexFilteringAndEcho) {
@@ -419,24 +463,28 @@ TEST(Hub, ListensOnlyOnLoopback) {
   ASSERT_GT(hub.port, 0);
   EXPECT_EQ(hub.listening, "gravcomp-hub listening on 127.0.0.1:" + std::to_string(hub.port));
   EXPECT_EQ(listenAddressHex(hub.port), "0100007F");
-  // Every non-loopback IPv4 address of this machine: the port is closed there.
+  // 127.0.0.2 (on every Linux machine: all of 127/8 is local) and every non-loopback IPv4 address
+  // of this machine: the port is closed there, as it would not be for a hub bound to every address.
+  std::vector<std::string> others = {"127.0.0.2"};
   ifaddrs* ifs = nullptr;
   ASSERT_EQ(getifaddrs(&ifs), 0);
-  int tried = 0;
   for (ifaddrs* i = ifs; i; i = i->ifa_next) {
     if (!i->ifa_addr || i->ifa_addr->sa_family != AF_INET) continue;
     char addr[INET_ADDRSTRLEN];
     inet_ntop(AF_INET, &reinterpret_cast<sockaddr_in*>(i->ifa_addr)->sin_addr, addr, sizeof addr);
-    if (std::string(addr).rfind("127.", 0) == 0) continue;
-    RawClient c(hub.port, addr);  // local: the kernel answers it without touching the network
+    if (std::string(addr).rfind("127.", 0) != 0) others.push_back(addr);
+  }
+  freeifaddrs(ifs);
+  int tried = 0;
+  for (const std::string& addr : others) {
+    RawClient c(hub.port, addr.c_str());  // local: the kernel answers it without touching the network
     EXPECT_FALSE(c.connected()) << "the hub answers on " << addr;
     EXPECT_EQ(c.error(), ECONNREFUSED) << addr;
     ++tried;
   }
-  freeifaddrs(ifs);
   RawClient local(hub.port);
   EXPECT_TRUE(local.connected());
-  std::printf("non-loopback addresses tried: %d\n", tried);
+  std::printf("addresses other than 127.0.0.1 tried: %d\n", tried);
 }
 
 TEST(Hub, BadArgumentsAndPortInUseExitWith2) {
@@ -502,10 +550,13 @@ TEST(OpenLcm, EmptyUrlIsRefusedMemqWorks) {
   const std::uint8_t b = 1;
   l->publish("X", &b, 1);
   EXPECT_TRUE(pumpUntil(*l, [&] { return rec.got.size() == 1; }));
-  const std::int64_t t0 = gravcomp::apps::utimeNow();
-  const std::int64_t wall = std::chrono::duration_cast<std::chrono::microseconds>(
-                                std::chrono::system_clock::now().time_since_epoch()).count();
-  EXPECT_LT(std::abs(wall - t0), 1000000);
+  // utimeNow() is wall-clock microseconds since the epoch: bracketed by two readings of it.
+  const auto wallMicros = [] {
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  };
+  const std::int64_t before = wallMicros(), t0 = gravcomp::apps::utimeNow(), after = wallMicros();
+  EXPECT_LE(before, t0);
+  EXPECT_LE(t0, after);
 }
 
 }  // namespace

@@ -30,12 +30,13 @@ using namespace gravcomp::testing;
 namespace ch = gravcomp::channels;
 using namespace gravcomp_lcm;
 
-// A fresh directory, removed with everything in it at the end.
+// A fresh directory in the test's own temporary directory (TMPDIR, through googletest's TempDir():
+// test_main.cpp makes one per test process), removed with everything in it at the end.
 struct TempDir {
   std::string path;
   TempDir() {
-    char tmpl[] = "/tmp/gravcomp-lcm-test-XXXXXX";
-    if (mkdtemp(tmpl)) path = tmpl;
+    std::string tmpl = ::testing::TempDir() + "/gravcomp-lcm-test-XXXXXX";
+    if (mkdtemp(tmpl.data())) path = tmpl;
   }
   ~TempDir() {
     std::error_code ignored;
