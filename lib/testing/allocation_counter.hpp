@@ -34,3 +34,13 @@ class AllocationWatch {
 bool countsAllocations();
 
 }  // namespace gravcomp::testing
+
+/// The first line of every test that proves a path allocation-free: the test fails, not passes,
+/// when the counter counts nothing, also when it runs alone (--gtest_filter) without the
+/// counter's own test. A GoogleTest assertion, expanded where it is used (no gtest here).
+#define GRAVCOMP_ASSERT_COUNTS_ALLOCATIONS() \
+  ASSERT_TRUE(::gravcomp::testing::countsAllocations()) << "the allocation counter counts nothing: this test would pass vacuously"
+
+namespace gravcomp::testing {
+
+}  // namespace gravcomp::testing

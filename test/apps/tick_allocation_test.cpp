@@ -37,6 +37,7 @@ TEST(TickAllocation, TheCounterSeesAllocations) {
 }
 
 TEST(TickAllocation, DecodeTickEncodeAllocatesNothing) {
+  GRAVCOMP_ASSERT_COUNTS_ALLOCATIONS();
   const gravcomp::Chain<double, gravcomp::Dynamic> chain(gravcomp::raven::spec(gravcomp::raven::Arm::Left));
   // Every mode and target is the library's own test (test/control); here, the message path with
   // the mode and target that use the most of it.
@@ -74,7 +75,7 @@ TEST(TickAllocation, DecodeTickEncodeAllocatesNothing) {
   gravcomp_lcm::lcmt_controller_status status{};
   std::vector<unsigned char> command_bytes(static_cast<std::size_t>(command.getEncodedSize()));
   std::vector<unsigned char> status_bytes(static_cast<std::size_t>(status.getEncodedSize()));
-  long encoded = 0;
+  long encoded = 0, answered = 0;
   gravcomp::testing::AllocationCounts counts;
   {
     Armed armed;
@@ -88,6 +89,7 @@ TEST(TickAllocation, DecodeTickEncodeAllocatesNothing) {
       if (commands(controller.tick(jointStateOf(state), state.utime))) {
         fillCommand(controller.output(), static_cast<std::int64_t>(k), command);
         encoded += command.encode(command_bytes.data(), 0, static_cast<int>(command_bytes.size()));
+        ++answered;
       }
       fillStatus(controller, static_cast<std::int64_t>(k), status);
       encoded += status.encode(status_bytes.data(), 0, static_cast<int>(status_bytes.size()));
@@ -96,7 +98,8 @@ TEST(TickAllocation, DecodeTickEncodeAllocatesNothing) {
   }
   EXPECT_EQ(counts.total(), 0) << counts.news << " new, " << counts.mallocs << " malloc";
   EXPECT_EQ(controller.ticks(), 50);
-  EXPECT_GT(encoded, 0);
+  EXPECT_EQ(answered, 50) << "every state answered, the one after the rejected reading too";
+  EXPECT_EQ(encoded, static_cast<long>(answered * command_bytes.size() + 50 * status_bytes.size())) << "every message encoded whole";
   EXPECT_EQ(status.rejected_nan, 1);
 }
 }  // namespace

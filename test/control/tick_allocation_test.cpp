@@ -25,6 +25,7 @@ TEST(ControlAllocation, TheCounterSeesAllocations) {
 }
 
 TEST(ControlAllocation, EveryPathOfATickAllocatesNothing) {
+  GRAVCOMP_ASSERT_COUNTS_ALLOCATIONS();
   const gravcomp::Chain<double, gravcomp::Dynamic> chain(gravcomp::raven::spec(gravcomp::raven::Arm::Left));
   for (Mode mode : {Mode::PD, Mode::PD_SG, Mode::PD_DG, Mode::DG, Mode::SG, Mode::PD_EXACT}) {
     for (auto kind : {TargetConfig::Kind::Hold, TargetConfig::Kind::Cartesian, TargetConfig::Kind::JointSine, TargetConfig::Kind::JointWaypoints}) {

@@ -68,6 +68,7 @@ void expectNone(const Counts& counts, const char* what) {
 // Everything a controller calls per tick, many times, for one Chain<Scalar, N>.
 template <typename Scalar, int N>
 void perTickPathIsAllocationFree(int n, std::uint64_t seed, const char* what) {
+  GRAVCOMP_ASSERT_COUNTS_ALLOCATIONS();
   using Vec = gravcomp::JointVector<Scalar, N>;
   using Vec3 = gravcomp::Vector3<Scalar>;
   using Isometry = typename Chain<Scalar, N>::Isometry;
@@ -152,6 +153,7 @@ TEST(NoAllocation, FixedThreeFloat) { perTickPathIsAllocationFree<float, 3>(3, 9
 
 // The fixed-N convenience overload builds its workspace on the stack.
 TEST(NoAllocation, FixedConvenienceOverload) {
+  GRAVCOMP_ASSERT_COUNTS_ALLOCATIONS();
   const Chain<double, 7> chain(gravcomp_test::RandomChainGenerator(9005).chain(7));
   gravcomp::JointVector<double, 7> q = gravcomp::JointVector<double, 7>::Constant(0.2), tau;
   double checksum = 0;
@@ -172,6 +174,7 @@ namespace {
 // workspace is the only allocation.
 template <typename Scalar>
 void batchAllocatesNothing() {
+  GRAVCOMP_ASSERT_COUNTS_ALLOCATIONS();
   gravcomp_test::RandomChainGenerator random(31);
   const gravcomp::Chain<Scalar, gravcomp::Dynamic> chain(random.chain(6));
   gravcomp::BatchWorkspace<Scalar> ws(chain);

@@ -37,6 +37,7 @@ void addHoldsWatched(const gravcomp::Chain<double, N>& chain, bool offsets) {
 TEST(IdentificationAllocation, TheCounterSeesAllocations) { EXPECT_TRUE(gravcomp::testing::countsAllocations()); }
 
 TEST(IdentificationAllocation, AddHoldAllocatesNothing) {
+  GRAVCOMP_ASSERT_COUNTS_ALLOCATIONS();
   const gravcomp::Chain<double, 3> raven(gravcomp::raven::spec(gravcomp::raven::Arm::Left));
   const gravcomp::Chain<double, gravcomp::Dynamic> raven_dynamic(gravcomp::raven::spec(gravcomp::raven::Arm::Left));
   gravcomp_test::RandomChainGenerator random(5);
