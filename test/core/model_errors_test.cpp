@@ -3,7 +3,9 @@
 
 #include <functional>
 #include <limits>
+#include <regex>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -162,9 +164,13 @@ TEST(ModelErrors, FixedSizeMismatchNamesBothCounts) {
     Chain<double, 3> chain(spec);
     FAIL() << "no exception";
   } catch (const ModelError& e) {
+    // The whole numbers of the message, in order: the joints found, then the size it is fixed at.
     const std::string text = e.what();
-    EXPECT_NE(text.find('4'), std::string::npos) << text;
-    EXPECT_NE(text.find('3'), std::string::npos) << text;
+    std::vector<long> numbers;
+    const std::regex whole_number(R"(\b\d+\b)");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), whole_number); it != std::sregex_iterator(); ++it)
+      numbers.push_back(std::stol(it->str()));
+    EXPECT_EQ(numbers, (std::vector<long>{static_cast<long>(spec.joints.size()), 3})) << text;
   }
   EXPECT_THROW((Chain<double, 7>(spec)), ModelError);
   EXPECT_THROW((Chain<float, 3>(spec)), ModelError);

@@ -1,6 +1,7 @@
 // The hub's subscription matcher: the same answers as POSIX extended regular expressions on the
 // syntax it takes, linear time on the patterns that make backtracking matchers hang, and a clear
 // refusal of the rest.
+#include <cstdio>
 #include <random>
 #include <regex>
 #include <string>
@@ -86,7 +87,7 @@ TEST(ChannelPattern, AgreesWithPosixExtendedOnRandomPatterns) {
       default: return "(" + self(self, depth + 1) + ")" + std::string(1, "*+?"[rng() % 3]);
     }
   };
-  int checked = 0;
+  int matched = 0;
   for (int k = 0; k < 400; ++k) {
     const std::string pattern = randomPattern(randomPattern, 0);
     const std::regex reference(pattern, std::regex::extended);
@@ -94,11 +95,16 @@ TEST(ChannelPattern, AgreesWithPosixExtendedOnRandomPatterns) {
       std::string channel;
       const int length = static_cast<int>(rng() % 6);
       for (int i = 0; i < length; ++i) channel += "abc."[rng() % 4];
-      ASSERT_EQ(matches(pattern, channel), std::regex_match(channel, reference)) << pattern << " on \"" << channel << "\"";
-      ++checked;
+      const bool expected = std::regex_match(channel, reference);
+      ASSERT_EQ(matches(pattern, channel), expected) << pattern << " on \"" << channel << "\"";
+      matched += expected;
     }
   }
-  EXPECT_EQ(checked, 8000);
+  // Of the 8000 cases, both answers in number (a matcher that always says no, or always yes, would
+  // pass a run where the reference said the same).
+  std::printf("%d of 8000 random cases match\n", matched);
+  EXPECT_GT(matched, 400);
+  EXPECT_LT(matched, 8000 - 400);
 }
 
 // The request parser: incomplete input waits, bad input is one error, good input is consumed.

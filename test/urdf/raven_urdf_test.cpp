@@ -83,6 +83,8 @@ TEST_P(RavenUrdf, CompensationMatchesDhModelOverJointRangeAndGravityDirections) 
   gravcomp::Workspace<double, 3> ws_dh(dh), ws_urdf(urdf);
   gravcomp::Workspace<double, gravcomp::Dynamic> ws_dynamic(urdf_dynamic);
   const auto gravities = gravityDirections();
+  ASSERT_EQ(gravities.size(), 7u * 5u + 40u) << "7 x 5 tilts and 40 random directions";
+  ASSERT_EQ(jointGrid().size(), 7u * 7u * 5u);
   int checked = 0;
   for (const Eigen::Vector3d& q : jointGrid()) {
     for (const Eigen::Vector3d& g : gravities) {
@@ -96,7 +98,7 @@ TEST_P(RavenUrdf, CompensationMatchesDhModelOverJointRangeAndGravityDirections) 
       ++checked;
     }
   }
-  EXPECT_GT(checked, 10000);
+  EXPECT_EQ(checked, 7 * 7 * 5 * (7 * 5 + 40)) << "every configuration under every gravity";
 }
 
 TEST_P(RavenUrdf, TorquesAreNotTrivial) {
@@ -105,8 +107,18 @@ TEST_P(RavenUrdf, TorquesAreNotTrivial) {
   const Chain3 urdf = gravcomp::loadUrdf<double, 3>(urdfPath(arm));
   const Eigen::Vector3d tau = gravcomp::compensation(urdf, gravcomp::raven::home(), gravcomp::levelGravity<double>());
   EXPECT_GT(tau.cwiseAbs().maxCoeff(), 0.1);
-  // Insertion along z3 under level gravity: the force is the tool mass times the z3 component of g.
-  EXPECT_NE(tau[2], 0.0);
+  // Insertion along z3 under level gravity: the force holds the mass it moves (link 3, the last)
+  // against the z3 component of its weight. z3 from the tool point, which lies d3 + d4 along z3
+  // from the RCM (the base origin; the tool point test below checks that geometry against DH).
+  const Eigen::Vector3d q = gravcomp::raven::home();
+  gravcomp::Workspace<double, 3> ws(urdf);
+  ASSERT_EQ(gravcomp::forwardKinematics(urdf, ws, q), gravcomp::Status::Ok);
+  const Eigen::Vector3d z3 = gravcomp::toolPosition(urdf, ws) / (q[2] + gravcomp::raven::kToolOffset);
+  ASSERT_NEAR(z3.norm(), 1.0, 1e-12);
+  const double carried = gravcomp::raven::chain(arm).linkMass(2);  // the DH model's mass, not the URDF's
+  ASSERT_GT(carried, 0.0);
+  EXPECT_NEAR(tau[2], -carried * gravcomp::levelGravity<double>().dot(z3), 1e-12) << "the insertion force";
+  EXPECT_GT(std::abs(tau[2]), 0.01) << "a real load: the test above compares something";
 }
 
 TEST_P(RavenUrdf, NamesMatchDhModel) {
