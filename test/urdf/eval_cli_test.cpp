@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <tuple>
 #include <string>
 #include <vector>
@@ -301,7 +303,12 @@ TEST(EvalCli, WrongCountOfQ) {
   for (const std::string q : {"0.1,0.2", "0.1,0.2,0.3,0.4", "0.1"}) {
     const Result r = run({"--model", "raven-left", "--q", q, "--gravity", "0,0,-9.81"});
     EXPECT_TRUE(failedWithOneLine(r)) << q;
-    EXPECT_TRUE(contains(r.err, "3")) << q;
+    // The message's numbers: the values given (counted here by their commas) and the RAVEN's 3 joints.
+    const long given = static_cast<long>(std::count(q.begin(), q.end(), ',')) + 1;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.err, m, std::regex(R"(--q has (\d+) values but the chain has (\d+) joints)"))) << r.err;
+    EXPECT_EQ(std::stol(m[1]), given) << r.err;
+    EXPECT_EQ(std::stol(m[2]), 3) << r.err;
   }
 }
 

@@ -255,7 +255,7 @@ TEST(KdlCrossCheck, PendulumSignConvention) {
 TEST(KdlCrossCheck, RandomUrdfsMatchKdl) {
   const unsigned seed = baseSeed();
   constexpr int kRobots = 250, kPoses = 12;
-  int with_branches = 0, compared = 0, max_joints = 0;
+  int with_branches = 0, loaded = 0, max_joints = 0;
   for (int r = 0; r < kRobots; ++r) {
     const unsigned robot_seed = seed + static_cast<unsigned>(r);
     SCOPED_TRACE("seed " + std::to_string(robot_seed) + " (robot " + std::to_string(r) +
@@ -310,10 +310,12 @@ TEST(KdlCrossCheck, RandomUrdfsMatchKdl) {
       ASSERT_TRUE(agreeRelative(ours_full, treeGravity(tree_full, robot.movable, q, g)))
           << "TreeIdSolver_RNE, pose " << p << "\n" << robot.with_branches;
       ASSERT_TRUE(agreeRelative(ours_bare, treeGravity(tree_bare, robot.movable, q, g))) << "TreeIdSolver_RNE (bare), pose " << p;
-      ++compared;
+      loaded += ours_bare.cwiseAbs().maxCoeff() > 0.1 && ours_full.cwiseAbs().maxCoeff() > 0.1;
     }
   }
-  EXPECT_EQ(compared, kRobots * kPoses);
+  // The comparisons were of real loads (above 0.1 N m or N on some joint), not of near-zero torques
+  // that any two implementations share.
+  EXPECT_GT(loaded, kRobots * kPoses * 9 / 10) << loaded << " of " << kRobots * kPoses;
   EXPECT_GT(with_branches, kRobots / 4);  // the generator exercised side branches
   EXPECT_GE(max_joints, 15);
 }
