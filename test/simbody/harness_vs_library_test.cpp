@@ -33,6 +33,14 @@ std::string vec(std::mt19937& rng, double lo, double hi) {
 
 double uniform(std::mt19937& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 
+// n values uniform in [lo, hi] from the test's seeded generator (Eigen's Random() is rand(): its
+// values depend on what ran before in the same process).
+Eigen::VectorXd uniformVector(std::mt19937& rng, int n, double lo, double hi) {
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = uniform(rng, lo, hi);
+  return v;
+}
+
 std::string translationSpec(std::mt19937& rng, int pick) {
   char text[256];
   switch (pick % 5) {
@@ -76,7 +84,7 @@ void checkMotion(const std::string& urdf, const DynChain& chain, const std::stri
   for (int trial = 0; trial < 4; ++trial) {
     const double t = uniform(rng, 0.0, 12.0);
     gravcomp::simbody::SensorMount mount;
-    mount.position = Eigen::Vector3d::Random() * 0.5;
+    mount.position = uniformVector(rng, 3, -0.5, 0.5);
     mount.rotation = gravcomp::rotationFromRpy(uniform(rng, -3, 3), uniform(rng, -1.5, 1.5), uniform(rng, -3, 3));
     const auto reading = truth.sensor(t, mount);
     gravcomp::BaseMotionState<double> base;
@@ -115,6 +123,7 @@ TEST(HarnessVsLibrary, RandomChainsOnMovingBases) {
 
 TEST(HarnessVsLibrary, StaticTiltsAndTranslationsNeedNoGyro) {
   // Composite: a static tilt about a skew axis plus a vehicle; DG alone is exact.
+  SCOPED_TRACE("seed 4242");
   gravcomp::testing::RandomUrdfGenerator generator(4242);
   const auto robot = generator.make(6);
   const std::string path = gravcomp::testing::RandomUrdfGenerator::write(robot, ::testing::TempDir() + "/tilted.urdf");
@@ -126,7 +135,7 @@ TEST(HarnessVsLibrary, StaticTiltsAndTranslationsNeedNoGyro) {
   Eigen::VectorXd dg(chain.size());
   for (double t : {0.5, 2.0, 5.0, 8.0}) {
     const auto reading = truth.sensor(t, gravcomp::simbody::SensorMount{});
-    const Eigen::VectorXd q = Eigen::VectorXd::Random(chain.size());
+    const Eigen::VectorXd q = uniformVector(rng, chain.size(), -1.0, 1.0);
     EXPECT_EQ(gravcomp::compensation(chain, workspace, q, Eigen::Vector3d(-reading.specific_force), dg), gravcomp::Status::Ok);
     EXPECT_TRUE(agree(dg, truth.holdTorque(t, q), "DG on a tilted vehicle")) << "t = " << t;
   }
@@ -167,14 +176,16 @@ TEST(HarnessVsLibrary, RavenDhArmsMatchSimbodyFromTheirUrdf) {
 
 namespace {
 TEST(HarnessVsLibrary, SimbodyGravityForcesEqualTheHoldTorqueAtRest) {
+  SCOPED_TRACE("seed 31337");
   gravcomp::testing::RandomUrdfGenerator generator(31337);
+  std::mt19937 rng(31337);
   const std::string path = gravcomp::testing::RandomUrdfGenerator::write(generator.make(9), ::testing::TempDir() + "/gravity9.urdf");
   SimbodyArm truth(path, gravcomp::simbody::parseMotion("still"));
   const DynChain chain(gravcomp::specFromUrdfFile(path));
   Eigen::VectorXd tau(9), ours(9);
   gravcomp::Workspace<double, gravcomp::Dynamic> workspace(chain);
   for (int k = 0; k < 5; ++k) {
-    const Eigen::VectorXd q = Eigen::VectorXd::Random(9);
+    const Eigen::VectorXd q = uniformVector(rng, 9, -1.0, 1.0);
     truth.gravityCompensation(0.0, q, tau);
     EXPECT_TRUE(agree(tau, truth.holdTorque(0.0, q), "J^T gravity vs inverse dynamics"));
     EXPECT_EQ(gravcomp::compensation(chain, workspace, q, gravcomp::levelGravity(), ours), gravcomp::Status::Ok);
