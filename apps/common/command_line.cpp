@@ -84,9 +84,11 @@ std::string oneLine(const std::string& message) {
   return out;
 }
 
-int runReportingErrors(const char* program, int (*run)(int, char**), int argc, char** argv) {
+int runReportingErrors(const char* program, int (*run)(int, char**), int argc, char** argv, const char* usage_hint) {
   try {
     return run(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << program << ": " << oneLine(e.what()) << usage_hint << "\n";
   } catch (const std::exception& e) {
     std::cerr << program << ": " << oneLine(e.what()) << "\n";
   }

@@ -46,8 +46,9 @@ std::vector<double> parseNumbers(const std::string& option, const std::string& t
 double numberOption(const CommandLine& options, const std::string& name, double fallback, bool positive);
 
 /// main() for a program whose errors are all one line and exit 2: runs `run`, and for an
-/// exception prints "program: message" on stderr and returns 2.
-int runReportingErrors(const char* program, int (*run)(int, char**), int argc, char** argv);
+/// exception prints "program: message" on stderr and returns 2. `usage_hint` (e.g. " (see
+/// --help)") follows the message of a UsageError.
+int runReportingErrors(const char* program, int (*run)(int, char**), int argc, char** argv, const char* usage_hint = "");
 
 /// An error message as one line: line breaks and tabs become spaces, runs of spaces one (some
 /// libraries, Simbody among them, write messages over several lines).

@@ -204,13 +204,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const gravcomp::cli::UsageError& e) {
-    std::cerr << "gravcomp-controller: " << gravcomp::cli::oneLine(e.what()) << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "gravcomp-controller: " << gravcomp::cli::oneLine(e.what()) << "\n";
-  }
-  return 2;
-}
+int main(int argc, char** argv) { return gravcomp::cli::runReportingErrors("gravcomp-controller", &run, argc, argv); }

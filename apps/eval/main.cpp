@@ -139,15 +139,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    std::cerr << "gravcomp-eval: " << gravcomp::cli::oneLine(e.what()) << "\n";
-  } catch (const gravcomp::Error& e) {
-    std::cerr << "gravcomp-eval: " << gravcomp::cli::oneLine(e.what()) << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "gravcomp-eval: " << gravcomp::cli::oneLine(e.what()) << "\n";
-  }
-  return 2;
-}
+int main(int argc, char** argv) { return gravcomp::cli::runReportingErrors("gravcomp-eval", &run, argc, argv); }

@@ -5,6 +5,6 @@ target_include_directories(gravcomp_hub_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(gravcomp_hub_core PRIVATE -Wall -Wextra)
 
 add_executable(gravcomp-hub main.cpp)
-target_link_libraries(gravcomp-hub PRIVATE gravcomp_hub_core)
+target_link_libraries(gravcomp-hub PRIVATE gravcomp_hub_core gravcomp_cli)
 target_compile_options(gravcomp-hub PRIVATE -Wall -Wextra)
 install(TARGETS gravcomp-hub RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -21,6 +21,9 @@
 #include <cstring>
 #include <string>
 
+#include <stdexcept>
+
+#include "command_line.hpp"
 #include "hub.hpp"
 
 namespace {
@@ -38,9 +41,7 @@ void onSignal(int) {
 }
 
 [[noreturn]] void usageError(const std::string& msg) {
-  std::fprintf(stderr, "gravcomp-hub: %s (usage: gravcomp-hub --port P [--bind ADDR] [--allow-remote] [--client-queue BYTES] [--verbose])\n",
-               msg.c_str());
-  std::exit(2);
+  throw gravcomp::cli::UsageError(msg + " (usage: gravcomp-hub --port P [--bind ADDR] [--allow-remote] [--client-queue BYTES] [--verbose])");
 }
 
 void printHelp() {
@@ -64,6 +65,7 @@ void printHelp() {
 }  // namespace
 
 struct HubOptions {
+  bool help = false;
   std::string port;
   std::string bind = "127.0.0.1";
   std::string client_queue;
@@ -98,8 +100,8 @@ HubOptions parseArguments(int argc, char** argv) {
     } else if ((a == "--verbose" || a == "-v") && !hasValue) {
       g_settings.verbose = true;
     } else if ((a == "--help" || a == "-h") && !hasValue) {
-      printHelp();
-      std::exit(0);
+      options.help = true;
+      return options;
     } else {
       usageError("unknown argument \"" + std::string(argv[i]) + "\"");
     }
@@ -150,21 +152,18 @@ bool installSignals() {
   return true;
 }
 
-// A listening, non-blocking socket on `sin` (its port filled in when it was 0), or -1 with a message.
+// A listening, non-blocking socket on `sin` (its port filled in when it was 0); throws when there is none.
 int openListener(sockaddr_in& sin) {
   const int fd = socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (fd < 0) {
-    std::perror("gravcomp-hub: socket");
-    return -1;
-  }
+  if (fd < 0) throw std::runtime_error(std::string("socket: ") + std::strerror(errno));
   const int one = 1;
   setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   if (::bind(fd, reinterpret_cast<sockaddr*>(&sin), sizeof sin) != 0 || listen(fd, 128) != 0) {
+    const std::string why = std::strerror(errno);
     char shown[INET_ADDRSTRLEN] = "?";
     inet_ntop(AF_INET, &sin.sin_addr, shown, sizeof shown);
-    std::fprintf(stderr, "gravcomp-hub: cannot listen on %s:%u: %s\n", shown, unsigned{ntohs(sin.sin_port)}, std::strerror(errno));
     close(fd);
-    return -1;
+    throw std::runtime_error("cannot listen on " + std::string(shown) + ":" + std::to_string(ntohs(sin.sin_port)) + ": " + why);
   }
   socklen_t len = sizeof sin;
   getsockname(fd, reinterpret_cast<sockaddr*>(&sin), &len);
@@ -180,13 +179,17 @@ void raiseDescriptorLimit() {
   }
 }
 
-int main(int argc, char** argv) {
+// Bad arguments and a socket it cannot listen on throw: one line and exit 2 (cli::runReportingErrors).
+int run(int argc, char** argv) {
   const HubOptions options = parseArguments(argc, argv);
+  if (options.help) {
+    printHelp();
+    return 0;
+  }
   raiseDescriptorLimit();
   sockaddr_in sin = listenAddress(options);
   if (!installSignals()) return 1;
   const int fd = openListener(sin);
-  if (fd < 0) return 2;
   char shown[INET_ADDRSTRLEN] = "?";
   inet_ntop(AF_INET, &sin.sin_addr, shown, sizeof shown);
   std::printf("gravcomp-hub listening on %s:%u\n", shown, unsigned{ntohs(sin.sin_port)});
@@ -198,3 +201,5 @@ int main(int argc, char** argv) {
   if (g_settings.verbose) std::fprintf(stderr, "gravcomp-hub: stopped\n");
   return 0;
 }
+
+int main(int argc, char** argv) { return gravcomp::cli::runReportingErrors("gravcomp-hub", &run, argc, argv); }

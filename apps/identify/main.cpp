@@ -270,13 +270,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    std::cerr << "gravcomp-identify: " << cli::oneLine(e.what()) << " (see --help)\n";
-  } catch (const std::exception& e) {
-    std::cerr << "gravcomp-identify: " << cli::oneLine(e.what()) << "\n";
-  }
-  return 2;
-}
+int main(int argc, char** argv) { return cli::runReportingErrors("gravcomp-identify", &run, argc, argv, " (see --help)"); }

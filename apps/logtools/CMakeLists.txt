@@ -1,5 +1,5 @@
 # gravcomp-log: check LCM logs of the apps, turn them into CSV files.
 add_executable(gravcomp-log main.cpp messages.cpp holds.cpp)
-target_link_libraries(gravcomp-log PRIVATE gravcomp::lcm_common gravcomp::lcmtypes Eigen3::Eigen)
+target_link_libraries(gravcomp-log PRIVATE gravcomp_cli gravcomp::lcm_common gravcomp::lcmtypes Eigen3::Eigen)
 target_compile_options(gravcomp-log PRIVATE -Wall -Wextra)
 install(TARGETS gravcomp-log RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,6 +14,7 @@
 #include "messages.hpp"
 
 #include "channels.hpp"
+#include "command_line.hpp"
 
 #include <lcm/eventlog.h>
 
@@ -344,23 +345,20 @@ int usage(std::FILE* out, int status) {
   return status;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The subcommands; an exception leaves as one line and exit 2 (cli::runReportingErrors).
+int run(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() == 1 && (args[0] == "-h" || args[0] == "--help")) return usage(stdout, 0);
   if (args.size() == 2 && args[0] == "check") return check(args[1]);
   if (args.size() == 3 && args[0] == "csv") return csv(args[1], args[2]);
   if (!args.empty() && args[0] == "holds") {
-    try {
-      std::string log;
-      const gravcomp::logtools::HoldOptions options =
-          gravcomp::logtools::parseHoldOptions(std::vector<std::string>(args.begin() + 1, args.end()), log);
-      return gravcomp::logtools::extractHolds(log, options, stdout, stderr);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "gravcomp-log: %s\n", e.what());
-      return 2;
-    }
+    std::string log;
+    const HoldOptions options = parseHoldOptions(std::vector<std::string>(args.begin() + 1, args.end()), log);
+    return extractHolds(log, options, stdout, stderr);
   }
   return usage(stderr, 2);
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return gravcomp::cli::runReportingErrors("gravcomp-log", &run, argc, argv); }

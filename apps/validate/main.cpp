@@ -195,11 +195,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "gravcomp-validate: " << gravcomp::cli::oneLine(e.what()) << "\n";
-  }
-  return 2;
-}
+int main(int argc, char** argv) { return gravcomp::cli::runReportingErrors("gravcomp-validate", &run, argc, argv); }
