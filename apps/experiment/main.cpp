@@ -160,7 +160,8 @@ void poseWaypoints(const cli::CommandLine& o, Setup& s) {
   if (s.duration < clock) throw UsageError("--duration is shorter than the pose sweep (" + jsonNumberText(clock) + " s)");
 }
 
-Setup parse(int argc, char** argv) {
+// The command line, every option this program knows; --help prints the usage and exits.
+cli::CommandLine commandLine(int argc, char** argv) {
   std::vector<std::string> known = {"model", "urdf", "controller-urdf", "coulomb", "viscous", "accel-noise", "accel-rate", "lowpass-hz", "rate",
                                     "rotor-scale", "match-bandwidth", "motion", "mode", "target", "home", "amplitude", "period", "cycles",
                                     "poses", "move-time", "hold-time", "window", "step", "step-time", "push", "drift-window", "rest-speed",
@@ -172,7 +173,11 @@ Setup parse(int argc, char** argv) {
     std::cout << kUsage;
     std::exit(0);
   }
-  Setup s;
+  return o;
+}
+
+// The simulated robot and its plant: model, friction, integrator, rotors, base motion, loop rates, pushes.
+void parsePlant(const cli::CommandLine& o, Setup& s) {
   s.nominal_path = modelPath(o);
   const UrdfOptions urdf_options = cli::urdfOptions(o);
   s.robot = cli::simulatedRobot(o, s.nominal_path, urdf_options);
@@ -210,7 +215,13 @@ Setup parse(int argc, char** argv) {
   preset.accel_rate = s.loop.rate / std::max(1.0, std::round(s.loop.rate / s.loop.sensors.accel_rate));
   s.loop.sensors.accel_noise = preset.accel_noise = cli::numberOption(o, "accel-noise", preset.accel_noise, false);
   for (const std::string& text : o.all("push")) s.loop.pushes.push_back(cli::parsePush(text, s.chain->jointNames()));
+}
 
+// The controller: mode, gains, transmission, filter, home.
+void parseController(const cli::CommandLine& o, Setup& s) {
+  const int n = s.chain->size();
+  const bool raven = raven::isRavenArm(*s.chain);
+  simbody::RobotPreset& preset = s.robot.preset;
   control::ControllerConfig& c = s.config;
   const std::string mode = o.count("mode") ? o.at("mode") : "pd+dg";
   if (!control::parseMode(mode, c.mode)) throw UsageError("unknown mode '" + mode + "' (" + control::kModeNames + ")");
@@ -223,6 +234,30 @@ Setup parse(int argc, char** argv) {
   if (raven) c.transmission = raven::motorTransmission();
   c.accel.lowpass_hz = preset.controller_lowpass_hz = within(o, "lowpass-hz", preset.controller_lowpass_hz, 0.0, 1e4);
   c.target.home = o.count("home") ? numbers(o, "home", n) : (raven ? Eigen::VectorXd(raven::home()) : Eigen::VectorXd::Zero(n));
+}
+
+// Step target: home until --step-time, then the step's joint positions.
+void stepWaypoints(const cli::CommandLine& o, Setup& s) {
+  const int n = s.chain->size();
+  control::ControllerConfig& c = s.config;
+  if (!o.count("step")) throw UsageError("--target step needs --step q,..");
+  s.step_to = numbers(o, "step", n);
+  s.step_time = within(o, "step-time", 1.0, 1e-3, 1e5);
+  c.target.kind = control::TargetConfig::Kind::JointWaypoints;
+  Eigen::VectorXd row(n + 1);
+  for (double t : {0.0, s.step_time}) {
+    row << t, c.target.home;
+    c.target.waypoints.push_back(row);
+  }
+  row << s.step_time + 1e-3, s.step_to;
+  c.target.waypoints.push_back(row);
+  row << 1e6, s.step_to;
+  c.target.waypoints.push_back(row);
+}
+
+// The target and the run's length: hold, cartesian, poses or step.
+void parseTarget(const cli::CommandLine& o, Setup& s) {
+  control::ControllerConfig& c = s.config;
   s.duration = within(o, "duration", 0.0, 0.0, 1e5);
   s.settle = within(o, "settle", 0.0, 0.0, 1e5);
   s.target_kind = o.count("target") ? o.at("target") : "hold";
@@ -243,26 +278,19 @@ Setup parse(int argc, char** argv) {
   } else if (s.target_kind == "poses") {
     poseWaypoints(o, s);
   } else if (s.target_kind == "step") {
-    if (!o.count("step")) throw UsageError("--target step needs --step q,..");
-    s.step_to = numbers(o, "step", n);
-    s.step_time = within(o, "step-time", 1.0, 1e-3, 1e5);
-    c.target.kind = control::TargetConfig::Kind::JointWaypoints;
-    Eigen::VectorXd row(n + 1);
-    for (double t : {0.0, s.step_time}) {
-      row << t, c.target.home;
-      c.target.waypoints.push_back(row);
-    }
-    row << s.step_time + 1e-3, s.step_to;
-    c.target.waypoints.push_back(row);
-    row << 1e6, s.step_to;
-    c.target.waypoints.push_back(row);
+    stepWaypoints(o, s);
   } else {
     throw UsageError("unknown target '" + s.target_kind + "' (hold, cartesian, poses, step)");
   }
   if (!(s.duration > 0)) throw UsageError("--duration must be given and positive for this target");
   if (s.duration * s.loop.rate > 1e9) throw UsageError("--duration x --rate must be at most 1e9 ticks");
+}
+
+// --match-bandwidth: gains scaled so that scaled rotors keep the full rotors' bandwidth.
+void matchBandwidth(const cli::CommandLine& o, Setup& s) {
+  control::ControllerConfig& c = s.config;
   if (s.rotor_scale != 1.0 && o.count("match-bandwidth")) {
-    if (!raven) throw UsageError("--match-bandwidth needs a RAVEN arm (rotors through its transmission)");
+    if (!raven::isRavenArm(*s.chain)) throw UsageError("--match-bandwidth needs a RAVEN arm (rotors through its transmission)");
     simbody::PlantOptions full = s.plant;
     full.rotor_inertia = Eigen::Vector3d::Constant(1.3e-5);
     const Eigen::VectorXd ratio = effectiveInertia(s.robot.document, s.plant, c.target.home).cwiseQuotient(
@@ -273,6 +301,10 @@ Setup parse(int argc, char** argv) {
     c.kp = root * c.kp * root;
     c.kd = root * c.kd * root;
   }
+}
+
+// What the run records and where: the checks after a push, brakes, trace and JSON files.
+void parseRecording(const cli::CommandLine& o, Setup& s) {
   s.drift_window = within(o, "drift-window", 2.0, 1e-3, 1e5);
   s.brake_until = within(o, "brake-until", 0.0, 0.0, 1e5);
   s.rest_speed = within(o, "rest-speed", 0.005, 1e-9, 1e3);
@@ -284,37 +316,33 @@ Setup parse(int argc, char** argv) {
   if (o.count("json")) s.json_path = o.at("json");
   if (o.count("trace")) s.trace_path = o.at("trace");
   if (!s.json_path.empty() && !std::ofstream(s.json_path)) throw UsageError("cannot write '" + s.json_path + "'");
+}
+
+Setup parse(int argc, char** argv) {
+  const cli::CommandLine o = commandLine(argc, argv);
+  Setup s;
+  parsePlant(o, s);
+  parseController(o, s);
+  parseTarget(o, s);
+  matchBandwidth(o, s);
+  parseRecording(o, s);
   return s;
 }
 
-int run(int argc, char** argv) {
-  Setup s = parse(argc, argv);
-  const int n = s.chain->size();
-  simbody::SimbodyPlant plant(s.robot.document, s.motion, s.plant);
-  simbody::HarnessOptions truth_options;
-  static_cast<simbody::ChainChoice&>(truth_options) = s.plant;
-  simbody::SimbodyArm truth(s.robot.document, s.motion, truth_options);
-  control::Controller controller(*s.chain, s.config);
-  plant.reset(0.0, s.config.target.home, Eigen::VectorXd::Zero(n));
-  simbody::ClosedLoop loop(plant, controller, s.loop);
-  control::RunMetrics metrics(n, s.settle, s.config.transmission);
-
+// What the run records besides the controller's metrics: the holds of the pose windows, the drift
+// after a push, the step response, and the trace file.
+struct Observers {
   experiment::PoseWindows windows;
-  for (const auto& [start, end] : s.windows) windows.addWindow(start, end, n);
-  std::vector<bool> revolute;
-  for (int i = 0; i < n; ++i) revolute.push_back(s.chain->jointType(i) == JointType::Revolute);
-  double push_start = 0.0, push_end = 0.0;
-  for (const simbody::JointPush& p : s.loop.pushes) {
-    push_start = push_end == 0.0 ? p.start : std::min(push_start, p.start);
-    push_end = std::max(push_end, p.start + p.duration);
-  }
-  experiment::DriftCheck drift(push_start, push_end, s.loop.pushes.empty() ? 0.0 : s.drift_window, s.rest_speed, revolute);
-  // Without --step: empty vectors, a check that is not enabled.
-  const Eigen::VectorXd step_from = s.step_to.size() ? s.config.target.home : Eigen::VectorXd();
-  experiment::StepCheck step(s.step_time, step_from, s.step_to);
-
+  experiment::DriftCheck drift;
+  experiment::StepCheck step;
   std::ofstream trace;
-  if (!s.trace_path.empty()) {
+  long trace_every = 1;
+
+  explicit Observers(const Setup& s) : drift(driftCheck(s)), step(stepCheck(s)) {
+    const int n = s.chain->size();
+    for (const auto& [start, end] : s.windows) windows.addWindow(start, end, n);
+    trace_every = std::max(1L, std::lround(s.loop.rate / s.trace_rate));
+    if (s.trace_path.empty()) return;
     trace.open(s.trace_path);
     if (!trace) throw UsageError("cannot write '" + s.trace_path + "'");
     trace << "t";
@@ -322,56 +350,92 @@ int run(int argc, char** argv) {
       for (int i = 1; i <= n; ++i) trace << "," << what << i;
     trace << ",tool_error,gx,gy,gz\n";
   }
-  const long trace_every = std::max(1L, std::lround(s.loop.rate / s.trace_rate));
+
+ private:
+  static experiment::DriftCheck driftCheck(const Setup& s) {
+    std::vector<bool> revolute;
+    for (int i = 0; i < s.chain->size(); ++i) revolute.push_back(s.chain->jointType(i) == JointType::Revolute);
+    double push_start = 0.0, push_end = 0.0;
+    for (const simbody::JointPush& p : s.loop.pushes) {
+      push_start = push_end == 0.0 ? p.start : std::min(push_start, p.start);
+      push_end = std::max(push_end, p.start + p.duration);
+    }
+    return experiment::DriftCheck(push_start, push_end, s.loop.pushes.empty() ? 0.0 : s.drift_window, s.rest_speed, revolute);
+  }
+  static experiment::StepCheck stepCheck(const Setup& s) {
+    // Without --step: empty vectors, a check that is not enabled.
+    const Eigen::VectorXd step_from = s.step_to.size() ? s.config.target.home : Eigen::VectorXd();
+    return experiment::StepCheck(s.step_time, step_from, s.step_to);
+  }
+};
+
+// The plant, the controller and the loop between them, with the truth the pose windows compare with.
+struct Simulation {
+  simbody::SimbodyPlant plant;
+  simbody::SimbodyArm truth;
+  control::Controller controller;
+  simbody::ClosedLoop loop;
+  control::RunMetrics metrics;
+
+  explicit Simulation(const Setup& s)
+      : plant(s.robot.document, s.motion, s.plant),
+        truth(s.robot.document, s.motion, truthOptions(s.plant)),
+        controller(*s.chain, s.config),
+        loop(atHome(plant, s), controller, s.loop),
+        metrics(s.chain->size(), s.settle, s.config.transmission) {}
+
+ private:
+  // The plant at the target's home, at rest (before the loop checks the two against each other, as
+  // it always did: a mismatched home is reported first).
+  static simbody::SimbodyPlant& atHome(simbody::SimbodyPlant& plant, const Setup& s) {
+    plant.reset(0.0, s.config.target.home, Eigen::VectorXd::Zero(s.chain->size()));
+    return plant;
+  }
+  static simbody::HarnessOptions truthOptions(const simbody::PlantOptions& plant) {
+    simbody::HarnessOptions options;
+    static_cast<simbody::ChainChoice&>(options) = plant;
+    return options;
+  }
+};
+
+// Runs the loop for the run's duration, feeding every answered tick to the metrics and the
+// observers; returns the wall-clock seconds it took.
+double simulate(const Setup& s, Simulation& sim, Observers& observers) {
+  const int n = s.chain->size();
+  simbody::SimbodyPlant& plant = sim.plant;
   Eigen::VectorXd hold;
   const auto started = std::chrono::steady_clock::now();
-  long answered = 0, hold_every = std::max(1L, std::lround(s.loop.rate / 100.0));
+  const long hold_every = std::max(1L, std::lround(s.loop.rate / 100.0));
   while (plant.time() < s.duration - 0.5 / s.loop.rate) {
     const double t = plant.time();
     if (plant.brakesEngaged() != (t < s.brake_until)) plant.setBrakes(t < s.brake_until);
-    const control::TickVerdict verdict = loop.step();
+    const control::TickVerdict verdict = sim.loop.step();
     if (!control::commands(verdict)) continue;
-    ++answered;
-    const control::Output& out = controller.output();
-    metrics.add(out);
+    const control::Output& out = sim.controller.output();
+    sim.metrics.add(out);
     const Eigen::VectorXd& q = plant.positions();
-    if (windows.wants(t) && loop.ticks() % hold_every == 0) {
-      hold = truth.holdTorque(t, q);
-      windows.add(t, out, q, hold);
+    if (observers.windows.wants(t) && sim.loop.ticks() % hold_every == 0) {
+      hold = sim.truth.holdTorque(t, q);
+      observers.windows.add(t, out, q, hold);
     }
-    drift.add(plant.time(), q, plant.velocities());
-    step.add(plant.time(), q);
-    if (trace.is_open() && loop.ticks() % trace_every == 0) {
+    observers.drift.add(plant.time(), q, plant.velocities());
+    observers.step.add(plant.time(), q);
+    if (observers.trace.is_open() && sim.loop.ticks() % observers.trace_every == 0) {
+      std::ofstream& trace = observers.trace;
       trace << t;
       for (const Eigen::VectorXd* v : {&q, &out.target, &out.torque, &out.pd, &out.sg, &out.dg, &out.exact})
         for (int i = 0; i < n; ++i) trace << "," << (*v)[i];
       trace << "," << (out.tool_target - out.tool_position).norm() << "," << out.gravity.x() << "," << out.gravity.y() << "," << out.gravity.z() << "\n";
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
 
-  experiment::JsonObject json;
-  json.add("name", s.name).add("mode", control::modeName(s.config.mode)).add("target", s.target_kind).add("motion", s.motion.description);
-  std::string lines = "[";
-  for (const std::string& line : cli::describe(s.robot)) lines += (lines.size() > 1 ? ", " : "") + experiment::jsonString(line);
-  json.raw("robot", lines + "]");
-  json.add("sim_seconds", plant.time()).add("wall_seconds", wall).add("ticks", static_cast<double>(loop.ticks()));
-  json.add("unanswered", static_cast<double>(loop.unanswered())).add("settle", s.settle);
-  // The tool's error against its target: for hold and cartesian (poses and steps move the joints on purpose).
-  const bool tool_metric = s.target_kind == "hold" || s.target_kind == "cartesian";
-  json.add("rms_error", metrics.rmsError()).add("rms_tool_error", tool_metric ? metrics.rmsToolError() : NAN).add("rms_torque", metrics.rmsTorque());
-  json.add("pd_share", metrics.pdShare()).add("motor_rms_torque", metrics.motorRmsTorque()).add("motor_pd_share", metrics.motorPdShare());
-  const Eigen::VectorXd motor_share = metrics.motorPdShare();
-  json.add("mean_motor_pd_share", motor_share.size() ? motor_share.mean() : metrics.pdShare().mean());
-  if (s.config.target.kind == control::TargetConfig::Kind::Cartesian) json.add("amplitude", controller.target().usedAmplitude());
-  if (s.gain_scale.size()) json.add("gain_scale", s.gain_scale);
-  if (s.config.transmission.size()) {
-    const Eigen::MatrixXd rows = s.config.transmission.transpose();  // row after row
-    json.add("transmission", Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(rows.data(), rows.size())));
-  }
-  if (!windows.windows().empty()) {
+// The pose windows, the drift and the step response, as JSON fields.
+void addObserverResults(const Setup& s, const Observers& observers, experiment::JsonObject& json) {
+  if (!observers.windows.windows().empty()) {
     std::string poses = "[";
-    for (const experiment::PoseWindow& w : windows.windows()) {
+    for (const experiment::PoseWindow& w : observers.windows.windows()) {
       experiment::JsonObject p;
       p.add("start", w.start).add("end", w.end).add("q", w.q).add("pd", w.pd).add("sg", w.sg).add("dg", w.dg).add("exact", w.exact);
       p.add("torque", w.torque).add("hold", w.hold).add("samples", static_cast<double>(w.samples));
@@ -379,18 +443,51 @@ int run(int argc, char** argv) {
     }
     json.raw("poses", poses + "]");
   }
-  if (drift.enabled()) {
-    const experiment::DriftResult& d = drift.result();
+  if (observers.drift.enabled()) {
+    const experiment::DriftResult& d = observers.drift.result();
     experiment::JsonObject j;
     j.add("came_to_rest", d.came_to_rest).add("rest_time", d.rest_time).add("drift_deg", d.drift_deg).add("drift_m", d.drift_m);
     j.add("moved_by_push_deg", d.moved_by_push_deg).add("window", s.drift_window);
     json.raw("drift", j.str());
   }
-  if (step.enabled()) {
-    const experiment::StepResult r = step.result();
+  if (observers.step.enabled()) {
+    const experiment::StepResult r = observers.step.result();
     json.raw("step", experiment::JsonObject().add("overshoot", r.overshoot).add("settling", r.settling).str());
   }
-  const std::string text = json.str() + "\n";
+}
+
+// The run's result: one JSON object.
+std::string resultJson(const Setup& s, const Simulation& sim, const Observers& observers, double wall) {
+  const control::RunMetrics& metrics = sim.metrics;
+  experiment::JsonObject json;
+  json.add("name", s.name).add("mode", control::modeName(s.config.mode)).add("target", s.target_kind).add("motion", s.motion.description);
+  std::string lines = "[";
+  for (const std::string& line : cli::describe(s.robot)) lines += (lines.size() > 1 ? ", " : "") + experiment::jsonString(line);
+  json.raw("robot", lines + "]");
+  json.add("sim_seconds", sim.plant.time()).add("wall_seconds", wall).add("ticks", static_cast<double>(sim.loop.ticks()));
+  json.add("unanswered", static_cast<double>(sim.loop.unanswered())).add("settle", s.settle);
+  // The tool's error against its target: for hold and cartesian (poses and steps move the joints on purpose).
+  const bool tool_metric = s.target_kind == "hold" || s.target_kind == "cartesian";
+  json.add("rms_error", metrics.rmsError()).add("rms_tool_error", tool_metric ? metrics.rmsToolError() : NAN).add("rms_torque", metrics.rmsTorque());
+  json.add("pd_share", metrics.pdShare()).add("motor_rms_torque", metrics.motorRmsTorque()).add("motor_pd_share", metrics.motorPdShare());
+  const Eigen::VectorXd motor_share = metrics.motorPdShare();
+  json.add("mean_motor_pd_share", motor_share.size() ? motor_share.mean() : metrics.pdShare().mean());
+  if (s.config.target.kind == control::TargetConfig::Kind::Cartesian) json.add("amplitude", sim.controller.target().usedAmplitude());
+  if (s.gain_scale.size()) json.add("gain_scale", s.gain_scale);
+  if (s.config.transmission.size()) {
+    const Eigen::MatrixXd rows = s.config.transmission.transpose();  // row after row
+    json.add("transmission", Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(rows.data(), rows.size())));
+  }
+  addObserverResults(s, observers, json);
+  return json.str() + "\n";
+}
+
+int run(int argc, char** argv) {
+  const Setup s = parse(argc, argv);
+  Simulation sim(s);
+  Observers observers(s);
+  const double wall = simulate(s, sim, observers);
+  const std::string text = resultJson(s, sim, observers, wall);
   if (!s.json_path.empty()) {
     std::ofstream file(s.json_path);
     file << text;
@@ -399,8 +496,8 @@ int run(int argc, char** argv) {
   } else {
     std::cout << text;
   }
-  std::fprintf(stderr, "gravcomp-experiment: %s: %.1f s simulated in %.1f s (%.1fx real time)\n", s.name.c_str(), plant.time(), wall,
-               plant.time() / std::max(wall, 1e-9));
+  std::fprintf(stderr, "gravcomp-experiment: %s: %.1f s simulated in %.1f s (%.1fx real time)\n", s.name.c_str(), sim.plant.time(), wall,
+               sim.plant.time() / std::max(wall, 1e-9));
   return 0;
 }
 

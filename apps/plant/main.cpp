@@ -254,6 +254,40 @@ void applyCurrentCommand(const CommandInbox& inbox, std::int64_t utime, const pl
   for (int i = 0; i < command.size(); ++i) command[i] = current ? inbox.latest.torque[i] : 0.0;
 }
 
+// The accelerometer and gyro as the options describe them.
+simbody::SensorSampler sensorSampler(const plant::PlantAppOptions& o) {
+  simbody::SensorModel sensors;
+  sensors.mount = o.sensor;
+  sensors.accel_rate = o.accel_rate;
+  sensors.accel_noise = o.accel_noise;
+  sensors.accel_range = o.accel_range;
+  sensors.gyro_noise = o.gyro_noise;
+  sensors.seed = o.seed;
+  return simbody::SensorSampler(sensors);
+}
+
+gravcomp_lcm::lcmt_robot_description robotDescription(const plant::PlantAppOptions& o, const simbody::SimbodyPlant& robot) {
+  gravcomp_lcm::lcmt_robot_description description;
+  description.robot_name = o.urdf;
+  description.base_frame = "base";
+  description.num_joints = robot.jointCount();
+  description.joint_names = robot.jointNames();
+  return description;
+}
+
+// The start-up lines on stdout: the robot, the mode, the model's errors, the pushes.
+void announce(const plant::PlantAppOptions& o, const simbody::SimbodyPlant& robot) {
+  std::printf("gravcomp-plant: %s, %d joints, %s, motion '%s', lcm %s, without a command: %s\n", o.urdf.c_str(), robot.jointCount(),
+              o.lockstep ? "lockstep" : "real time", o.motion.description.c_str(), o.lcm_url.c_str(),
+              o.brake_on_timeout ? "brake" : "zero torque");
+  if (o.robot.preset.name != "ideal" || o.robot.preset.model_error)
+    for (const std::string& line : cli::describe(o.robot)) std::printf("gravcomp-plant: %s\n", line.c_str());
+  for (const simbody::JointPush& p : o.pushes)
+    std::printf("gravcomp-plant: push on joint %d (%s): %g N m or N from %g s for %g s\n", p.joint + 1,
+                robot.jointNames()[static_cast<std::size_t>(p.joint)].c_str(), p.value, p.start, p.duration);
+  std::fflush(stdout);
+}
+
 int run(int argc, char** argv) {
   plant::PlantAppOptions o = plant::parsePlantOptions(argc, argv);
   if (o.help) {
@@ -282,30 +316,9 @@ int run(int argc, char** argv) {
   const long accel_every = std::max(1L, std::lround(o.rate / o.accel_rate));
   const long truth_every = std::max(1L, std::lround(o.rate / o.truth_rate));
   const long description_every = std::max(1L, std::lround(o.rate));
-  simbody::SensorModel sensors;
-  sensors.mount = o.sensor;
-  sensors.accel_rate = o.accel_rate;
-  sensors.accel_noise = o.accel_noise;
-  sensors.accel_range = o.accel_range;
-  sensors.gyro_noise = o.gyro_noise;
-  sensors.seed = o.seed;
-  simbody::SensorSampler sampler(sensors);
-
-  gravcomp_lcm::lcmt_robot_description description;
-  description.robot_name = o.urdf;
-  description.base_frame = "base";
-  description.num_joints = n;
-  description.joint_names = robot.jointNames();
-
-  std::printf("gravcomp-plant: %s, %d joints, %s, motion '%s', lcm %s, without a command: %s\n", o.urdf.c_str(), n,
-              o.lockstep ? "lockstep" : "real time", o.motion.description.c_str(), o.lcm_url.c_str(),
-              o.brake_on_timeout ? "brake" : "zero torque");
-  if (o.robot.preset.name != "ideal" || o.robot.preset.model_error)
-    for (const std::string& line : cli::describe(o.robot)) std::printf("gravcomp-plant: %s\n", line.c_str());
-  for (const simbody::JointPush& p : o.pushes)
-    std::printf("gravcomp-plant: push on joint %d (%s): %g N m or N from %g s for %g s\n", p.joint + 1,
-                robot.jointNames()[static_cast<std::size_t>(p.joint)].c_str(), p.value, p.start, p.duration);
-  std::fflush(stdout);
+  simbody::SensorSampler sampler = sensorSampler(o);
+  gravcomp_lcm::lcmt_robot_description description = robotDescription(o, robot);
+  announce(o, robot);
   if (const std::string rt = cli::enableRealtime(o.rt); !rt.empty()) std::printf("gravcomp-plant: --rt: %s\n", rt.c_str());
   std::fflush(stdout);
   TickTimes tick_times(o.lockstep ? 0 : o.duration * o.rate);
