@@ -70,9 +70,11 @@ double numberOption(const CommandLine& options, const std::string& name, double 
   return v;
 }
 
-int runReportingErrors(const char* program, int (*run)(int, char**), int argc, char** argv) {
+int runReportingErrors(const char* program, int (*run)(int, char**), int argc, char** argv, const char* usage_hint) {
   try {
     return run(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << program << ": " << oneLine(e.what()) << usage_hint << "\n";
   } catch (const std::exception& e) {
     std::cerr << program << ": " << oneLine(e.what()) << "\n";
   }
