@@ -32,6 +32,9 @@ endif()
 
 include(GNUInstallDirs)
 set(GRAVCOMP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gravcomp)
+# gravcomp_add_component() for the layers, gravcomp_install_program() for the apps, and the list
+# of install components. Static layers unless BUILD_SHARED_LIBS.
+include(${PROJECT_SOURCE_DIR}/cmake/GravcompComponent.cmake)
 # Eigen is the one dependency the core needs. Everything else is found if present; what needs a
 # missing one is skipped with one message (the README's scripts install them all).
 if(NOT TARGET Eigen3::Eigen)
@@ -60,5 +63,5 @@ configure_package_config_file(cmake/gravcompConfig.cmake.in ${PROJECT_BINARY_DIR
                               INSTALL_DESTINATION ${GRAVCOMP_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/gravcompConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/gravcompConfig.cmake ${PROJECT_BINARY_DIR}/gravcompConfigVersion.cmake
-        DESTINATION ${GRAVCOMP_CMAKE_DIR})
-install(DIRECTORY urdf/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gravcomp/urdf FILES_MATCHING PATTERN "*.urdf")
+        DESTINATION ${GRAVCOMP_CMAKE_DIR} COMPONENT dev)
+install(DIRECTORY urdf/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gravcomp/urdf COMPONENT data FILES_MATCHING PATTERN "*.urdf")

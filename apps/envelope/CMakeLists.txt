@@ -1,4 +1,4 @@
 add_executable(gravcomp-envelope main.cpp envelope_output.cpp)
 target_link_libraries(gravcomp-envelope PRIVATE gravcomp::gravcomp gravcomp::urdf gravcomp_cli)
 target_compile_options(gravcomp-envelope PRIVATE -Wall -Wextra)
-install(TARGETS gravcomp-envelope RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+gravcomp_install_program(gravcomp-envelope)

@@ -1,4 +1,4 @@
 add_executable(gravcomp-eval main.cpp describe.cpp)
 target_link_libraries(gravcomp-eval PRIVATE gravcomp::gravcomp gravcomp::urdf gravcomp_cli)
 target_compile_options(gravcomp-eval PRIVATE -Wall -Wextra)
-install(TARGETS gravcomp-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+gravcomp_install_program(gravcomp-eval)

@@ -1,4 +1,4 @@
 add_executable(gravcomp-identify main.cpp holds_csv.cpp identified_model.cpp report.cpp)
 target_link_libraries(gravcomp-identify PRIVATE gravcomp::identification gravcomp::urdf gravcomp_cli)
 target_compile_options(gravcomp-identify PRIVATE -Wall -Wextra)
-install(TARGETS gravcomp-identify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+gravcomp_install_program(gravcomp-identify)

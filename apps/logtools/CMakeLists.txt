@@ -2,4 +2,4 @@
 add_executable(gravcomp-log main.cpp messages.cpp holds.cpp)
 target_link_libraries(gravcomp-log PRIVATE gravcomp::lcm_common gravcomp::lcmtypes Eigen3::Eigen)
 target_compile_options(gravcomp-log PRIVATE -Wall -Wextra)
-install(TARGETS gravcomp-log RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+gravcomp_install_program(gravcomp-log)

@@ -7,8 +7,10 @@ find_package(gravcomp 0.1 CONFIG REQUIRED COMPONENTS ${GRAVCOMP_COMPONENTS})  # 
 
 add_executable(hold_raven hold_raven.cpp)           # the core alone: Eigen, nothing else
 target_link_libraries(hold_raven PRIVATE gravcomp::gravcomp)
-add_executable(calibrate_online calibrate_online.cpp)  # identification: Eigen only too
-target_link_libraries(calibrate_online PRIVATE gravcomp::identification)
+if(TARGET gravcomp::identification)                 # installed unless left out (install components)
+  add_executable(calibrate_online calibrate_online.cpp)  # identification: Eigen only too
+  target_link_libraries(calibrate_online PRIVATE gravcomp::identification)
+endif()
 
 if(TARGET gravcomp::urdf)                           # installed when urdfdom was there
   add_executable(hold_urdf hold_urdf.cpp)           # plus the URDF loader

@@ -27,3 +27,19 @@ endfunction()
 gravcomp_eigen_only_header(core gravcomp/gravcomp.hpp)
 gravcomp_eigen_only_header(control gravcomp/control.hpp control)
 gravcomp_eigen_only_header(identification gravcomp/identification.hpp identification)
+
+# The core and the control law as shared libraries: a small build of its own from this source
+# tree, installed component by component, and examples/consumer built and run against it. It
+# compiles those layers again, unoptimized (ccache helps when this build uses it).
+add_test(NAME packaging.shared_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${PROJECT_BINARY_DIR}/packaging-shared-test
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX=${CMAKE_CXX_COMPILER}
+    "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+    -DSANITIZE=${GRAVCOMP_SANITIZE}
+    -DWITH_URDF=$<TARGET_EXISTS:gravcomp_urdf>
+    "-DCONSUMER_FLAGS=$<$<BOOL:${GRAVCOMP_SANITIZE}>:-fsanitize=address,undefined -fno-sanitize=vptr>"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/shared_consumer.cmake)
+set_tests_properties(packaging.shared_consumer PROPERTIES TIMEOUT 1200)

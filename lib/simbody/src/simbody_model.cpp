@@ -8,9 +8,9 @@
 #include <map>
 #include <set>
 
-#include "urdf_parse.hpp"  // the urdf layer's quiet parser and tree helpers (a private include path)
-#include "urdf_tree.hpp"
 #include "gravcomp/urdf.hpp"
+#include "gravcomp/urdf_model.hpp"
+#include "urdf_reading.hpp"
 
 namespace gravcomp::simbody::detail {
 
@@ -57,24 +57,15 @@ class SignalMotion : public SimTK::Motion::Custom::Implementation {
   std::vector<Signal> signals_;
 };
 
-using gravcomp::detail::isMovable;
-
-// A joint axis as a unit vector, by the core's rule (huge components do not overflow).
-SimTK::UnitVec3 unitAxis(const urdf::Vector3& axis) {
-  return SimTK::UnitVec3(detail::toSimTK(gravcomp::unitAxis(Eigen::Vector3d(axis.x, axis.y, axis.z))));
-}
-
-SimTK::Transform jointMotion(const urdf::Joint& joint, double position) {
-  const SimTK::UnitVec3 axis = unitAxis(joint.axis);
+SimTK::Transform jointMotion(const urdf::Joint& joint, double position, const std::string& source) {
+  const SimTK::UnitVec3 axis = jointAxis(joint, source);
   if (joint.type == urdf::Joint::PRISMATIC) return SimTK::Transform(position * SimTK::Vec3(axis));
   return SimTK::Transform(SimTK::Rotation(position, axis), SimTK::Vec3(0));
 }
 
 }  // namespace
 
-void SimbodyModel::fail(const std::string& what) const {
-  throw HarnessError(printable("harness: URDF " + source + ": " + what));
-}
+void SimbodyModel::fail(const std::string& what) const { failOnUrdf(source, what); }
 
 // Ground -> translation carrier -> one Pin per rotation stage -> the base body.
 void SimbodyModel::buildBase() {
@@ -102,15 +93,8 @@ SimTK::MassProperties SimbodyModel::massProperties(const urdf::Link& link) const
   const SimTK::Transform frame = toSimTK(in.origin);
   const SimTK::Mat33 about_com_inertial(in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz);
   if (!about_com_inertial.isFinite()) fail("link '" + link.name + "' has a non-finite inertia");
-  // The same repair as the loader's: Simbody refuses unphysical inertias outright.
-  Eigen::Matrix3d inertia;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) inertia(i, j) = about_com_inertial[i][j];
-  inertia = nearestPhysicalInertia(inertia);
-  SimTK::Mat33 repaired;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) repaired[i][j] = inertia(i, j);
-  const SimTK::Mat33 about_com = frame.R() * repaired * ~frame.R();
+  // The loader's rule, by this code's own means: Simbody refuses unphysical inertias outright.
+  const SimTK::Mat33 about_com = frame.R() * physicalInertia(about_com_inertial) * ~frame.R();
   try {
     const SimTK::Inertia about_origin = SimTK::Inertia(about_com).shiftFromMassCenter(frame.p(), in.mass);
     return SimTK::MassProperties(in.mass, frame.p(), about_origin);
@@ -140,7 +124,7 @@ void SimbodyModel::addBodies(const urdf::ModelInterface& model, const std::strin
       const urdf::Joint& joint = *link.child_joints[c];
       if (pending.in_base && !on_path.count(child->name)) continue;
       // Links of the base's own body are the base: their masses are not read (nor by the loader).
-      const bool base_body = pending.in_base && !isMovable(joint);
+      const bool base_body = pending.in_base && !turnsOrSlides(joint);
       const SimTK::Body::Rigid body(base_body ? SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0))
                                               : massProperties(*child));
       const SimTK::Transform origin = toSimTK(joint.parent_to_joint_origin_transform);
@@ -149,8 +133,8 @@ void SimbodyModel::addBodies(const urdf::ModelInterface& model, const std::strin
       if (position != names.end() && on_path.count(child->name)) {
         const bool prismatic = joint.type == urdf::Joint::PRISMATIC;
         // A Pin turns about z of its frames, a Slider moves along x: point that axis along the joint's.
-        const SimTK::Rotation align = prismatic ? SimTK::Rotation(unitAxis(joint.axis), SimTK::XAxis)
-                                                : SimTK::Rotation(unitAxis(joint.axis), SimTK::ZAxis);
+        const SimTK::UnitVec3 axis = jointAxis(joint, source);
+        const SimTK::Rotation align = prismatic ? SimTK::Rotation(axis, SimTK::XAxis) : SimTK::Rotation(axis, SimTK::ZAxis);
         const SimTK::Transform inboard = origin * SimTK::Transform(align), outboard(align);
         if (prismatic)
           mobod = SimTK::MobilizedBody::Slider(pending.parent, inboard, body, outboard);
@@ -162,7 +146,7 @@ void SimbodyModel::addBodies(const urdf::ModelInterface& model, const std::strin
       } else {  // fixed (floating and planar too, at their origin), or movable off the chain
         const auto position = folded.find(joint.name);
         const SimTK::Transform placed =
-            isMovable(joint) && position != folded.end() ? origin * jointMotion(joint, position->second) : origin;
+            turnsOrSlides(joint) && position != folded.end() ? origin * jointMotion(joint, position->second, source) : origin;
         mobod = SimTK::MobilizedBody::Weld(pending.parent, placed, body, SimTK::Transform());
       }
       stack.push_back({child, mobod, base_body});
@@ -172,10 +156,34 @@ void SimbodyModel::addBodies(const urdf::ModelInterface& model, const std::strin
 
 UrdfDocument SimbodyModel::read(const std::string& urdf_path) {
   try {
-    return UrdfDocument{gravcomp::detail::readUrdfFile(urdf_path), "'" + urdf_path + "'"};
+    return UrdfDocument{readUrdfText(urdf_path), "'" + urdf_path + "'"};
   } catch (const UrdfError& e) {
     throw HarnessError(std::string("harness: ") + e.what());
   }
+}
+
+namespace {
+
+std::string joinedNames(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  return "(" + list + ")";
+}
+
+}  // namespace
+
+// The loader and the harness read the same document each their own way; a chain or a set of
+// folded joints they disagree on is an error, not a silent difference.
+void SimbodyModel::checkSameChain(const ChainSpec& spec, const HarnessChain& own) const {
+  std::vector<std::string> loader_joints, loader_folded, own_folded;
+  for (const JointSpec& joint : spec.joints) loader_joints.push_back(joint.name);
+  for (const FoldedJointSpec& joint : spec.folded) loader_folded.push_back(joint.name);
+  for (const auto& [name, position] : own.folded) own_folded.push_back(name);
+  std::sort(loader_folded.begin(), loader_folded.end());
+  if (loader_joints != own.joints)
+    fail("the harness reads the chain joints " + joinedNames(own.joints) + " where the loader reads " + joinedNames(loader_joints));
+  if (loader_folded != own_folded)
+    fail("the harness reads the folded joints " + joinedNames(own_folded) + " where the loader reads " + joinedNames(loader_folded));
 }
 
 void SimbodyModel::build(const UrdfDocument& document, const BaseMotion& base_motion, const ChainChoice& choice, double g) {
@@ -183,58 +191,38 @@ void SimbodyModel::build(const UrdfDocument& document, const BaseMotion& base_mo
   gravity_magnitude = g;
   motion = base_motion;
   source = document.source;
-  urdf::ModelInterfaceSharedPtr model;
+  // The loader reads the document first, so that the harness refuses what the loader refuses,
+  // with its messages; its joint limits are the plant's. Everything else is read from urdfdom's
+  // model by this harness's own code.
+  std::shared_ptr<const urdf::ModelInterface> model;
   ChainSpec spec;
   try {
-    const std::string& xml = document.xml;
     UrdfOptions options;
     options.base = choice.base;
     options.tip = choice.tip;
     options.strict = choice.strict;
-    spec = specFromUrdfString(xml, options, source);  // the one choice of base, tip and chain joints
-    model = gravcomp::detail::parseUrdfQuietly(xml, source);
+    spec = specFromUrdfString(document.xml, options, source);
+    model = parseUrdfModel(document.xml, source);
   } catch (const UrdfError& e) {
     throw HarnessError(std::string("harness: ") + e.what());
   }
-  // Where each folded joint sits: the caller's position, else the loader's; a mimic follows its
-  // master by the loader's rule (the bodies and their placement are this code's own).
-  std::map<std::string, double> positions;
-  for (const FoldedJointSpec& joint : spec.folded) positions[joint.name] = joint.value;
-  for (const auto& [name, value] : choice.folded) {
-    const std::string& wanted = name;  // a structured binding cannot be captured before C++20
-    const auto it = std::find_if(spec.folded.begin(), spec.folded.end(), [&](const FoldedJointSpec& f) { return f.name == wanted; });
-    if (it == spec.folded.end())
-      fail("'" + name + "' is not a movable joint off the chain (folded joints: " + std::to_string(spec.folded.size()) + ")");
-    if (it->mimic_of >= 0) fail("folded joint '" + name + "' is a mimic joint; set its master instead");
-    if (!std::isfinite(value)) fail("folded joint '" + name + "' has a non-finite position");
-    positions[name] = value;
-  }
-  for (const FoldedJointSpec& joint : spec.folded)
-    if (joint.mimic_of >= 0)
-      positions[joint.name] = joint.multiplier * positions.at(spec.folded[static_cast<std::size_t>(joint.mimic_of)].name) + joint.offset;
-  names.clear();
+  const HarnessChain own = chooseChain(*model, choice, source);
+  checkSameChain(spec, own);
+  names = own.joints;
   effort.clear();
   lower.clear();
   upper.clear();
   for (const JointSpec& joint : spec.joints) {
-    names.push_back(joint.name);
     effort.push_back(joint.effort);
     lower.push_back(joint.lower);
     upper.push_back(joint.upper);
   }
-  // The path from the base to the tip, by climbing urdfdom's parents from the tip (the loader
-  // has refused loops, so this ends at the base).
-  std::vector<std::string> path_links;
-  for (urdf::LinkConstSharedPtr link = model->getLink(spec.tip_name); link; link = link->getParent()) {
-    path_links.push_back(link->name);
-    if (link->name == spec.base_name) break;
-  }
   buildBase();
   chain.assign(names.size(), SimTK::MobilizedBody());
   slides.assign(names.size(), false);
-  addBodies(*model, spec.base_name, path_links, positions);
+  addBodies(*model, own.base, own.path, own.folded);
   for (std::size_t i = 0; i < chain.size(); ++i)
-    if (chain[i].isEmptyHandle()) fail("joint '" + names[i] + "' of the loader's chain was not found below the base");
+    if (chain[i].isEmptyHandle()) fail("joint '" + names[i] + "' of the chain was not found below the base");
   gravity = SimTK::Force::Gravity(forces, matter, SimTK::UnitVec3(0, 0, -1), gravity_magnitude);
 }
 

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <Simbody.h>
 
+#include "gravcomp/chain_spec.hpp"
 #include "gravcomp/simbody/base_motion.hpp"
 #include "gravcomp/simbody/harness.hpp"
 
@@ -20,6 +21,8 @@ class ModelInterface;
 }
 
 namespace gravcomp::simbody::detail {
+
+struct HarnessChain;
 
 SimTK::Vec3 toSimTK(const Eigen::Vector3d& v);
 Eigen::Vector3d toEigen(const SimTK::Vec3& v);
@@ -43,7 +46,8 @@ struct SimbodyModel {
   double gravity_magnitude = kStandardGravity;
 
   /// Builds the base, the chain with what hangs from it, and gravity (not yet realized). The
-  /// chain (base link, joints, tip) is the URDF loader's choice. Throws HarnessError.
+  /// chain (base link, joints, tip) and the folded joints are this harness's own reading
+  /// (urdf_reading.hpp), checked against the loader's. Throws HarnessError.
   void build(const UrdfDocument& document, const BaseMotion& base_motion, const ChainChoice& choice, double gravity);
   /// The file's text, named '<path>' in messages. Throws HarnessError.
   static UrdfDocument read(const std::string& urdf_path);
@@ -55,6 +59,7 @@ struct SimbodyModel {
 
  private:
   void buildBase();
+  void checkSameChain(const ChainSpec& spec, const HarnessChain& own) const;
   SimTK::MassProperties massProperties(const urdf::Link& link) const;
   void addBodies(const urdf::ModelInterface& model, const std::string& base_link, const std::vector<std::string>& path_links,
                  const std::map<std::string, double>& folded);

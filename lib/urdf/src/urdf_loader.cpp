@@ -2,6 +2,7 @@
 // links, keep movable joints off the path as folded bodies.
 
 #include "gravcomp/urdf.hpp"
+#include "gravcomp/urdf_model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -410,10 +411,14 @@ class ChainBuilder {
 
 }  // namespace
 
-ChainSpec specFromUrdfString(const std::string& xml, const UrdfOptions& options, const std::string& source) {
+std::shared_ptr<const urdf::ModelInterface> parseUrdfModel(const std::string& xml, const std::string& source) {
   if (xml.size() > kMaxUrdfBytes)
     throw UrdfError(printable("URDF " + source + " is larger than " + std::to_string(kMaxUrdfBytes >> 20) + " MiB: not read"));
-  const urdf::ModelInterfaceSharedPtr model = detail::parseUrdfQuietly(xml, source);
+  return detail::parseUrdfQuietly(xml, source);
+}
+
+ChainSpec specFromUrdfString(const std::string& xml, const UrdfOptions& options, const std::string& source) {
+  const std::shared_ptr<const urdf::ModelInterface> model = parseUrdfModel(xml, source);
   return ChainBuilder(*model, source, options).build();
 }
 

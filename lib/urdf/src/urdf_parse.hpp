@@ -1,6 +1,6 @@
 #pragma once
 // Private to the library: urdfdom's parser with its console output captured. Used by the URDF
-// loader and the Simbody harness, which interpret the model each in their own way.
+// loader; other layers get it through parseUrdfModel() (gravcomp/urdf_model.hpp).
 
 #include <string>
 

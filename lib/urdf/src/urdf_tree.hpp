@@ -2,7 +2,7 @@
 // Private to the library: a URDF's links and joints as a checked tree. urdfdom accepts a joint back
 // to an ancestor or from a link to itself and links its tree into a loop; this tree refuses them
 // before anything walks it, and every walk here is iterative (100 000-link branches are fine).
-// Used by the URDF loader and the Simbody model builder.
+// Used by the URDF loader.
 
 #include <string>
 #include <unordered_map>

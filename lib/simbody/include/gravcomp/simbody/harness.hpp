@@ -5,9 +5,12 @@
 // The multibody is built by this harness's own code straight from the URDF (urdfdom): Pin and
 // Slider mobilizers for the joints, Weld for fixed joints and for movable joints off the chain
 // (at their folded positions), each link's full mass properties. It does not use libgravcomp's
-// model, so the two are independent; only the choice of chain (base, tip, which joints) comes
-// from the URDF loader, so the two always describe the same chain. Simbody's headers stay inside
-// the .cpp files (Debian's Simbody is built without NDEBUG; see docs/design.md §4).
+// model: it reads urdfdom's (gravcomp/urdf_model.hpp) with its own code for the choice of chain,
+// the folded joints and the mimic rule, unit axes and the repair of unphysical inertias, so it
+// checks those too. The URDF loader reads the document first, so the harness refuses what the
+// loader refuses (with its messages) and takes the joint limits from it; a chain or folded
+// joints the two read differently are a HarnessError. Simbody's headers stay inside the .cpp
+// files (Debian's Simbody is built without NDEBUG; see docs/design.md §4).
 
 #include <map>
 #include <memory>
@@ -29,7 +32,7 @@ class HarnessError : public gravcomp::Error {
   using gravcomp::Error::Error;
 };
 
-/// Which chain of the URDF: chosen by gravcomp::urdf's loader with these options.
+/// Which chain of the URDF, by the rules of gravcomp::urdf's loader with these options.
 struct ChainChoice {
   std::string tip;           ///< the chain's end link; empty: the only movable branch (UrdfOptions::tip)
   std::string base;          ///< the base link B; empty: the root (UrdfOptions::base)
@@ -75,7 +78,8 @@ struct BaseState {
 class SimbodyArm {
  public:
   /// Throws HarnessError (bad URDF, unsupported joint, negative or non-finite mass, bad gravity).
-  /// An unphysical rotational inertia gets gravcomp::nearestPhysicalInertia(), as the loader's.
+  /// An unphysical rotational inertia gets the nearest physical one, by the rule of
+  /// gravcomp::nearestPhysicalInertia() (the harness's own code).
   SimbodyArm(const std::string& urdf_path, const BaseMotion& motion, const HarnessOptions& options = {});
   SimbodyArm(const UrdfDocument& urdf, const BaseMotion& motion, const HarnessOptions& options = {});
   ~SimbodyArm();
