@@ -2,6 +2,7 @@ gravcomp_add_test(simbody_signal_test SOURCES signal_test.cpp base_motion_test.c
 gravcomp_add_test(simbody_plant_test SOURCES plant_test.cpp LIBS gravcomp::simbody)
 gravcomp_add_test(simbody_harness_test
   SOURCES harness_sensor_test.cpp harness_vs_library_test.cpp harness_errors_test.cpp chosen_base_test.cpp
+          harness_own_reading_test.cpp
   LIBS gravcomp::simbody gravcomp::urdf)
 if(TARGET gravcomp-validate AND TARGET gravcomp-eval)
   gravcomp_add_test(simbody_validate_cli_test SOURCES validate_cli_test.cpp LIBS gravcomp::gravcomp gravcomp::simbody)

@@ -15,6 +15,9 @@ namespace {
 template <typename Fn, typename Scalar>
 Fn pickSinCos() noexcept {
 #if defined(__x86_64__) && defined(GRAVCOMP_BATCH_X86)
+  // This runs among the static initialisers, which in a shared libgravcomp may come before
+  // libgcc's CPU detection: run it first (it does nothing the second time).
+  __builtin_cpu_init();
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
     return static_cast<Fn>(&sinCosArrayAvx2);
 #endif
