@@ -1,7 +1,7 @@
 // The features the harness now reads from urdfdom with its own code, against the library on a
 // turning base, where rotational inertia matters: an unphysical inertia (repaired by each side's
 // own code), axes far from unit length (one near overflow), a folded joint set by hand and a
-// mimic of it with a multiplier and an offset, and a chain found without a tip past a side branch.
+// mimic of it with a multiplier and an offset.
 #include <random>
 
 #include <gtest/gtest.h>
@@ -24,8 +24,8 @@ std::string joint(const char* name, const char* type, const char* parent, const 
 }
 
 // base -> shoulder (axis 0 0 7) -> upper (unphysical: izz > ixx + iyy) -> elbow (axis 1e300 -1e300 0)
-// -> fore, with a hand hanging from fore on fixed joints; a finger (folded) on fore and a second
-// finger that mimics it; and a movable joint beside the chain on the base, which is not the arm.
+// -> fore -> (fixed) hand, the tip; a finger (folded) on fore and a second finger that mimics it;
+// and a body fixed to the base beside the chain, which is the base's, not the arm's.
 std::string robot() {
   const char* unit = "ixx=\"0.02\" ixy=\"0.001\" ixz=\"0\" iyy=\"0.03\" iyz=\"0.002\" izz=\"0.04\"";
   return std::string("<robot name=\"own_reading\">") +
@@ -45,14 +45,30 @@ std::string robot() {
          joint("antenna_joint", "fixed", "base", "antenna", "0 0.3 0", "1 0 0") + "</robot>";
 }
 
+gravcomp::Chain<double, gravcomp::Dynamic> chainToHand(const std::string& xml) {
+  gravcomp::UrdfOptions options;
+  options.tip = "hand";
+  return gravcomp::Chain<double, gravcomp::Dynamic>(gravcomp::specFromUrdfString(xml, options));
+}
+
+// What the library is given, from sensors at B's origin and aligned with B.
+gravcomp::BaseMotionState<double> stateAtB(const gravcomp::simbody::SensorReading& reading) {
+  gravcomp::BaseMotionState<double> base;  // sensor_position: B's origin
+  base.specific_force = reading.specific_force;
+  base.angular_velocity = reading.angular_velocity;
+  base.angular_acceleration = reading.angular_acceleration;
+  return base;
+}
+
 TEST(HarnessOwnReading, AxesInertiaRepairFoldedAndMimicJointsAgreeWithTheLibraryOnATurningBase) {
   const std::string xml = robot();
-  gravcomp::Chain<double, gravcomp::Dynamic> chain(gravcomp::specFromUrdfString(xml));
+  gravcomp::Chain<double, gravcomp::Dynamic> chain = chainToHand(xml);
   ASSERT_EQ(chain.jointNames(), (std::vector<std::string>{"shoulder", "elbow"}));
   ASSERT_EQ(chain.foldedCount(), 2);
   ASSERT_EQ(chain.setFoldedJoint("finger_a_joint", 0.4), gravcomp::Status::Ok);
 
   gravcomp::simbody::HarnessOptions options;
+  options.tip = "hand";
   options.folded = {{"finger_a_joint", 0.4}};  // the harness applies the mimic rule itself
   for (const char* motion : {"turn rate=0.8 radius=2", "rock axis=[1,2,0.5] min=-10 max=25 freq=0.7 pivot=[0.1,0,0.2]"}) {
     SCOPED_TRACE(motion);
@@ -65,13 +81,7 @@ TEST(HarnessOwnReading, AxesInertiaRepairFoldedAndMimicJointsAgreeWithTheLibrary
     for (int trial = 0; trial < 6; ++trial) {
       const double t = time(rng);
       const Eigen::VectorXd q = Eigen::Vector2d(angle(rng), angle(rng));
-      const gravcomp::simbody::SensorMount mount;  // at B's origin, aligned with B
-      const auto reading = truth.sensor(t, mount);
-      gravcomp::BaseMotionState<double> base;
-      base.specific_force = reading.specific_force;
-      base.sensor_position = mount.position;
-      base.angular_velocity = reading.angular_velocity;
-      base.angular_acceleration = reading.angular_acceleration;
+      const gravcomp::BaseMotionState<double> base = stateAtB(truth.sensor(t, gravcomp::simbody::SensorMount{}));
       ASSERT_GT(base.angular_velocity.norm(), 0.05) << "the base must turn, or the inertias go unseen";
       Eigen::VectorXd exact(2);
       ASSERT_EQ(gravcomp::exactCompensation(chain, workspace, q, base, exact), gravcomp::Status::Ok);
@@ -90,10 +100,11 @@ TEST(HarnessOwnReading, TheMimicFollowsItsMasterInTheHarness) {
   Eigen::VectorXd holds[2];
   for (int k = 0; k < 2; ++k) {
     gravcomp::simbody::HarnessOptions options;
+    options.tip = "hand";
     options.folded = {{"finger_a_joint", k == 0 ? -0.6 : 0.9}};
     gravcomp::simbody::SimbodyArm truth(gravcomp::simbody::UrdfDocument{xml, "<own reading>"},
                                         gravcomp::simbody::parseMotion("tilt axis=y deg=30"), options);
-    gravcomp::Chain<double, gravcomp::Dynamic> chain(gravcomp::specFromUrdfString(xml));
+    gravcomp::Chain<double, gravcomp::Dynamic> chain = chainToHand(xml);
     ASSERT_EQ(chain.setFoldedJoint("finger_a_joint", options.folded.at("finger_a_joint")), gravcomp::Status::Ok);
     const Eigen::Vector3d gravity = gravcomp::apparentGravity<double>(truth.sensor(0.0, {}).specific_force, Eigen::Matrix3d::Identity());
     holds[k] = truth.holdTorque(0.0, q);

@@ -4,6 +4,7 @@ gravcomp_add_test(urdf_raven_test SOURCES raven_urdf_test.cpp LIBS gravcomp::gra
 gravcomp_add_test(urdf_loader_test SOURCES urdf_loader_test.cpp LIBS gravcomp::gravcomp gravcomp::urdf)
 gravcomp_add_test(urdf_robustness_test SOURCES urdf_robustness_test.cpp LIBS gravcomp::gravcomp gravcomp::urdf)
 gravcomp_add_test(urdf_inertials_test SOURCES urdf_inertials_test.cpp model_error_test.cpp LIBS gravcomp::gravcomp gravcomp::urdf)
+gravcomp_add_test(urdf_model_test SOURCES urdf_model_test.cpp LIBS gravcomp::urdf urdfdom::urdfdom_model)
 
 # The command-line tool, run as a process.
 if(TARGET gravcomp-eval)
