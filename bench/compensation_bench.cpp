@@ -89,7 +89,7 @@ struct Prepared {
   gravcomp::ChainSpec spec;
   std::vector<Eigen::VectorXd> pool;
   std::vector<Eigen::VectorXd> reference;          // Simbody, still base, kGravity
-  std::vector<gravcomp::BaseMotionState<double>> rotating_state;  // sensor readings, rocking base
+  std::vector<gravcomp::BaseSensorReadings<double>> rotating_state;  // sensor readings, rocking base
   std::vector<Eigen::VectorXd> rotating_reference;  // Simbody hold torques, rocking base
   std::unique_ptr<gravcomp::simbody::SimbodyArm> simbody;
 #ifdef GRAVCOMP_BENCH_HAVE_KDL
@@ -138,7 +138,7 @@ Prepared& prepare(const Robot& robot) {
     for (int k = 0; k < kPoolSize; ++k) {
       const double t = 0.0371 * k;
       const gravcomp::simbody::SensorReading reading = rocking.sensor(t, gravcomp::simbody::SensorMount{});  // at B's origin, B's axes
-      gravcomp::BaseMotionState<double> state;
+      gravcomp::BaseSensorReadings<double> state;
       state.specific_force = reading.specific_force;
       state.angular_velocity = reading.angular_velocity;
       state.angular_acceleration = reading.angular_acceleration;
@@ -233,7 +233,7 @@ void registerFixed(const Prepared& p) {
     check("gravcomp compensationFromPoses and Simbody", robot, k, tau, ref);
     data->poses.push_back(poses);
     // Exact term: on a still base it must be G(q, g); on the rocking base, Simbody's hold torque.
-    gravcomp::BaseMotionState<double> still;
+    gravcomp::BaseSensorReadings<double> still;
     still.specific_force = -kGravity;
     checkStatus(gravcomp::exactCompensation(data->chain, data->ws, q, still, tau), "exactCompensation", robot);
     check("gravcomp exactCompensation (still base) and Simbody", robot, k, tau, ref);

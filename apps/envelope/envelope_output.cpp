@@ -96,14 +96,14 @@ fig.tight_layout(); fig.savefig(sys.argv[2], dpi=110)
 
 }  // namespace
 
-std::string textReport(const std::string& model, const Chain<double, Dynamic>& chain, const BaseMotionBounds& b,
+std::string textReport(const std::string& model, const Chain<double, Dynamic>& chain, const BaseMotionLimits& b,
                        const EnvelopeOptions& options, const Envelope& envelope) {
   std::ostringstream t;
   const bool payload = options.payload_link >= 0 && options.payload_mass_max > 0;
   t << "gravcomp-envelope: " << model << ", " << chain.size() << " joints\n";
   t << "base motion: tilt up to " << fmt("%.3g", b.tilt_max / kDeg) << " deg about any horizontal axis, vertical acceleration "
     << fmt("%.3g", b.vertical_min) << " to " << fmt("%.3g", b.vertical_max) << " m/s^2 (up positive), horizontal up to "
-    << fmt("%.3g", b.horizontal_max) << " m/s^2, g = " << fmt("%.4g", b.gravity) << " m/s^2\n";
+    << fmt("%.3g", b.horizontal_max) << " m/s^2, g = " << fmt("%.4g", b.gravity_magnitude) << " m/s^2\n";
   if (payload)
     t << "payload: 0 to " << fmt("%.4g", options.payload_mass_max) << " kg at " << vec(options.payload_com) << " m in link '"
       << printable(chain.linkNames()[static_cast<std::size_t>(options.payload_link)]) << "'\n";
@@ -123,7 +123,7 @@ std::string textReport(const std::string& model, const Chain<double, Dynamic>& c
   return t.str();
 }
 
-std::string jsonReport(const Chain<double, Dynamic>& chain, const BaseMotionBounds& b, const EnvelopeOptions& options,
+std::string jsonReport(const Chain<double, Dynamic>& chain, const BaseMotionLimits& b, const EnvelopeOptions& options,
                        const Envelope& envelope) {
   std::ostringstream j;
   j << "{\"joints\": [";
@@ -135,7 +135,7 @@ std::string jsonReport(const Chain<double, Dynamic>& chain, const BaseMotionBoun
     j << (m ? ", " : "") << outputJson("motor " + std::to_string(m + 1), "N m", envelope.motors[m], envelope.curve_tilts);
   j << "], \"bounds\": {\"tilt_max_deg\": " << jsonNumber(b.tilt_max / kDeg) << ", \"vertical_min\": " << jsonNumber(b.vertical_min)
     << ", \"vertical_max\": " << jsonNumber(b.vertical_max) << ", \"horizontal_max\": " << jsonNumber(b.horizontal_max)
-    << ", \"gravity\": " << jsonNumber(b.gravity) << "}, \"payload\": ";
+    << ", \"gravity\": " << jsonNumber(b.gravity_magnitude) << "}, \"payload\": ";
   if (options.payload_link >= 0)
     j << "{\"link\": " << cli::jsonString(chain.linkNames()[static_cast<std::size_t>(options.payload_link)]) << ", \"kg_max\": "
       << jsonNumber(options.payload_mass_max) << ", \"position_in_link\": " << jsonArray(options.payload_com) << "}";
@@ -151,7 +151,7 @@ bool plot(const Chain<double, Dynamic>& chain, const Envelope& envelope, const s
   const std::string data = png + ".json.tmp";
   {
     std::ofstream out(data);
-    out << jsonReport(chain, BaseMotionBounds{}, EnvelopeOptions{}, envelope);
+    out << jsonReport(chain, BaseMotionLimits{}, EnvelopeOptions{}, envelope);
     if (!out) return false;
   }
   const bool ok = cli::runPythonScript(kPlotScript, {data, png});

@@ -67,9 +67,9 @@ Model loadModel(const gravcomp::cli::CommandLine& options) {
   return m;
 }
 
-gravcomp::BaseMotionBounds bounds(const gravcomp::cli::CommandLine& options) {
+gravcomp::BaseMotionLimits bounds(const gravcomp::cli::CommandLine& options) {
   if (!options.count("tilt-max")) throw UsageError("--tilt-max DEG is required (0 for a level base)");
-  gravcomp::BaseMotionBounds b;
+  gravcomp::BaseMotionLimits b;
   const double tilt = gravcomp::cli::parseNumbers("tilt-max", options.at("tilt-max"), 1)[0];
   if (tilt < 0.0 || tilt > 90.0) throw UsageError("--tilt-max must be 0 to 90 degrees, got " + options.at("tilt-max"));
   b.tilt_max = tilt * kDeg;
@@ -143,7 +143,7 @@ int run(int argc, char** argv) {
     std::cout << kUsage;
     return 0;
   }
-  const gravcomp::BaseMotionBounds motion = bounds(options);
+  const gravcomp::BaseMotionLimits motion = bounds(options);
   gravcomp::EnvelopeOptions e;
   if (options.count("grid")) {
     const double grid = gravcomp::cli::parseNumbers("grid", options.at("grid"), 1)[0];

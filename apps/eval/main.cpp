@@ -75,9 +75,9 @@ Eigen::Vector3d vectorOption(const gravcomp::cli::CommandLine& options, const st
 }
 
 // The rotating-base inputs: the specific force is the sensor's, i.e. minus the apparent gravity.
-gravcomp::BaseMotionState<double> baseMotion(const gravcomp::cli::CommandLine& options,
+gravcomp::BaseSensorReadings<double> baseMotion(const gravcomp::cli::CommandLine& options,
                                              const Eigen::Vector3d& gravity_base) {
-  gravcomp::BaseMotionState<double> base;
+  gravcomp::BaseSensorReadings<double> base;
   base.specific_force = -gravity_base;
   base.sensor_position = vectorOption(options, "sensor-pos");
   base.angular_velocity = vectorOption(options, "omega");

@@ -118,7 +118,7 @@ struct Setup {
   std::string name, nominal_path;
   cli::SimulatedRobot robot;
   simbody::PlantOptions plant;
-  simbody::BaseMotion motion;
+  simbody::BaseTrajectory motion;
   control::ControllerConfig config;
   std::shared_ptr<Chain<double, Dynamic>> chain;
   simbody::ClosedLoopOptions loop;

@@ -17,7 +17,7 @@ namespace gravcomp::plant {
 struct PlantAppOptions {
   bool help = false;
   std::string urdf, lcm_url;
-  simbody::BaseMotion motion;
+  simbody::BaseTrajectory motion;
   simbody::PlantOptions plant;
   bool lockstep = false;
   double duration = 0.0;      ///< s of simulated time; 0: until SIGINT / SIGTERM

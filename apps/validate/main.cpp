@@ -32,7 +32,7 @@ const char* kUsage =
 
 struct NamedMotion {
   std::string spec;
-  gravcomp::simbody::BaseMotion motion;
+  gravcomp::simbody::BaseTrajectory motion;
 };
 
 std::vector<NamedMotion> standardMotions() {

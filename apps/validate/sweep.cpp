@@ -45,7 +45,7 @@ Errors compare(const Chain<double, Dynamic>& chain, simbody::SimbodyArm& truth, 
   for (double t : sweep.times) {
     const simbody::SensorReading reading = truth.sensor(t, sweep.sensor);
     const Matrix3<double>& r = sweep.sensor.rotation;
-    BaseMotionState<double> base;
+    BaseSensorReadings<double> base;
     base.specific_force = r * reading.specific_force;
     base.sensor_position = sweep.sensor.position;
     base.angular_velocity = r * reading.angular_velocity;

@@ -407,7 +407,7 @@ TEST(Controller, ExactModeUsesTheGyroRateAndItsDerivative) {
   gyro(c, 10000, Eigen::Vector3d(0.6, 0, 0));
   ASSERT_TRUE(answered(c, State(10000, kQ)));
   EXPECT_FALSE(has(c, flag::kNoGyro));
-  gravcomp::BaseMotionState<double> base;
+  gravcomp::BaseSensorReadings<double> base;
   base.specific_force = kTilted;
   base.sensor_position = cfg.accel.position;
   base.angular_velocity = Eigen::Vector3d(0.6, 0, 0);
@@ -427,7 +427,7 @@ TEST(Controller, TheGyroDerivativeIsBounded) {
   gyro(c, 0, Eigen::Vector3d(-15, 0, 0));
   gyro(c, 1000, Eigen::Vector3d(15, 0, 0));
   ASSERT_TRUE(answered(c, State(1000, kQ)));
-  gravcomp::BaseMotionState<double> base;
+  gravcomp::BaseSensorReadings<double> base;
   base.specific_force = kTilted;
   base.angular_velocity = Eigen::Vector3d(15, 0, 0);
   base.angular_acceleration = Eigen::Vector3d(cfg.gyro.max_angular_acceleration, 0, 0);

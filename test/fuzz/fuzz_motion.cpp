@@ -10,7 +10,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string spec(reinterpret_cast<const char*>(data), size);
   try {
-    const gravcomp::simbody::BaseMotion motion = gravcomp::simbody::parseMotion(spec);
+    const gravcomp::simbody::BaseTrajectory motion = gravcomp::simbody::parseMotion(spec);
     (void)motion.turns();
   } catch (const gravcomp::Error&) {
   }

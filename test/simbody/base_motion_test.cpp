@@ -7,7 +7,7 @@
 #include "gravcomp/simbody/base_motion.hpp"
 
 namespace {
-using gravcomp::simbody::BaseMotion;
+using gravcomp::simbody::BaseTrajectory;
 using gravcomp::simbody::MotionError;
 using gravcomp::simbody::parseMotion;
 
@@ -22,8 +22,8 @@ std::string errorOf(const std::string& spec) {
   return "";
 }
 
-TEST(BaseMotion, RockSwingsBetweenItsLimits) {
-  const BaseMotion m = parseMotion("rock axis=y min=10 max=20 freq=1");
+TEST(BaseTrajectory, RockSwingsBetweenItsLimits) {
+  const BaseTrajectory m = parseMotion("rock axis=y min=10 max=20 freq=1");
   ASSERT_EQ(m.rotations.size(), 1u);
   EXPECT_TRUE(m.rotations[0].axis.isApprox(Eigen::Vector3d::UnitY()));
   EXPECT_NEAR(m.rotations[0].angle.value(0.0), 15 * kDeg, 1e-15);
@@ -33,27 +33,27 @@ TEST(BaseMotion, RockSwingsBetweenItsLimits) {
   EXPECT_TRUE(m.turns());
 }
 
-TEST(BaseMotion, BothSyntaxesAgree) {
-  const BaseMotion a = parseMotion("rock:axis=x,min=5,max=9,freq=0.5");
-  const BaseMotion b = parseMotion("rock axis=[1,0,0] min=5 max=9 freq=0.5");
+TEST(BaseTrajectory, BothSyntaxesAgree) {
+  const BaseTrajectory a = parseMotion("rock:axis=x,min=5,max=9,freq=0.5");
+  const BaseTrajectory b = parseMotion("rock axis=[1,0,0] min=5 max=9 freq=0.5");
   for (double t : {0.1, 0.7}) EXPECT_DOUBLE_EQ(a.rotations[0].angle.value(t), b.rotations[0].angle.value(t));
 }
 
-TEST(BaseMotion, TiltIsStaticAndTranslationsDoNotRotate) {
-  const BaseMotion tilt = parseMotion("tilt axis=[1,1,0] deg=20 pivot=[0,0,0.5]");
+TEST(BaseTrajectory, TiltIsStaticAndTranslationsDoNotRotate) {
+  const BaseTrajectory tilt = parseMotion("tilt axis=[1,1,0] deg=20 pivot=[0,0,0.5]");
   EXPECT_TRUE(tilt.rotates());
   EXPECT_FALSE(tilt.turns());
   EXPECT_NEAR(tilt.rotations[0].axis.norm(), 1.0, 1e-15);
   EXPECT_TRUE(tilt.rotations[0].pivot.isApprox(Eigen::Vector3d(0, 0, 0.5)));
   for (const char* spec : {"still", "accel a=[1,2,3]", "vehicle", "elevator", "heave", "parabolic"}) {
-    const BaseMotion m = parseMotion(spec);
+    const BaseTrajectory m = parseMotion(spec);
     EXPECT_FALSE(m.rotates()) << spec;
     EXPECT_FALSE(m.turns()) << spec;
   }
 }
 
-TEST(BaseMotion, TiltStepsHoldEachTiltThenMoveSmoothly) {
-  const BaseMotion m = parseMotion("tilt-steps roll=[0,10,-5] pitch=[5,5,20] hold=4 move=2");
+TEST(BaseTrajectory, TiltStepsHoldEachTiltThenMoveSmoothly) {
+  const BaseTrajectory m = parseMotion("tilt-steps roll=[0,10,-5] pitch=[5,5,20] hold=4 move=2");
   ASSERT_EQ(m.rotations.size(), 2u);
   EXPECT_TRUE(m.rotations[0].axis.isApprox(Eigen::Vector3d::UnitX()));
   EXPECT_TRUE(m.rotations[1].axis.isApprox(Eigen::Vector3d::UnitY()));
@@ -74,8 +74,8 @@ TEST(BaseMotion, TiltStepsHoldEachTiltThenMoveSmoothly) {
   EXPECT_NE(errorOf("tilt-steps hold=0"), "");
 }
 
-TEST(BaseMotion, VehicleComesToRest) {
-  const BaseMotion m = parseMotion("vehicle axis=x accel=2 accel_time=3 cruise=1 brake=4");
+TEST(BaseTrajectory, VehicleComesToRest) {
+  const BaseTrajectory m = parseMotion("vehicle axis=x accel=2 accel_time=3 cruise=1 brake=4");
   EXPECT_NEAR(m.translation[0].acceleration(1.0), 2.0, 0.0);
   EXPECT_NEAR(m.translation[0].rate(3.5), 6.0, 1e-12);
   EXPECT_NEAR(m.translation[0].acceleration(4.5), -4.0, 0.0);
@@ -83,8 +83,8 @@ TEST(BaseMotion, VehicleComesToRest) {
   EXPECT_EQ(m.translation[1].value(2.0), 0.0);
 }
 
-TEST(BaseMotion, ParabolicFlightSpansItsSpecificForce) {
-  const BaseMotion m = parseMotion("parabolic high=1.8 low=0 pull=20 float=20");
+TEST(BaseTrajectory, ParabolicFlightSpansItsSpecificForce) {
+  const BaseTrajectory m = parseMotion("parabolic high=1.8 low=0 pull=20 float=20");
   // specific force along z = vertical acceleration + 9.81
   EXPECT_NEAR(m.translation[2].acceleration(10.0) + 9.81, 1.8 * 9.81, 1e-12);
   EXPECT_NEAR(m.translation[2].acceleration(30.0) + 9.81, 0.0, 1e-12);
@@ -92,35 +92,35 @@ TEST(BaseMotion, ParabolicFlightSpansItsSpecificForce) {
   EXPECT_NEAR(m.translation[2].acceleration(70.0), 0.0, 0.0);
 }
 
-TEST(BaseMotion, ShipAndHeaveSumTheirSinusoids) {
-  const BaseMotion heave = parseMotion("heave amp=[0.5,0.2] freq=[0.1,0.3]");
+TEST(BaseTrajectory, ShipAndHeaveSumTheirSinusoids) {
+  const BaseTrajectory heave = parseMotion("heave amp=[0.5,0.2] freq=[0.1,0.3]");
   const double t = 1.3;
   EXPECT_NEAR(heave.translation[2].value(t), 0.5 * std::sin(2 * M_PI * 0.1 * t) + 0.2 * std::sin(2 * M_PI * 0.3 * t), 1e-15);
-  const BaseMotion ship = parseMotion("ship roll=[5,1] roll_freq=[0.1,0.4] pitch=[2] pitch_freq=[0.15]");
+  const BaseTrajectory ship = parseMotion("ship roll=[5,1] roll_freq=[0.1,0.4] pitch=[2] pitch_freq=[0.15]");
   EXPECT_EQ(ship.rotations.size(), 2u);
   EXPECT_TRUE(ship.turns());
 }
 
-TEST(BaseMotion, TurnYawsAboutAVerticalAxisOffsetByTheRadius) {
-  const BaseMotion m = parseMotion("turn rate=0.4 radius=7");
+TEST(BaseTrajectory, TurnYawsAboutAVerticalAxisOffsetByTheRadius) {
+  const BaseTrajectory m = parseMotion("turn rate=0.4 radius=7");
   ASSERT_EQ(m.rotations.size(), 1u);
   EXPECT_TRUE(m.rotations[0].axis.isApprox(Eigen::Vector3d::UnitZ()));
   EXPECT_TRUE(m.rotations[0].pivot.isApprox(Eigen::Vector3d(0, 7, 0)));
   EXPECT_NEAR(m.rotations[0].angle.rate(3.0), 0.4, 1e-15);
 }
 
-TEST(BaseMotion, CompositionAddsTranslationsAndChainsRotations) {
-  const BaseMotion m = gravcomp::simbody::parseMotions({"accel a=[1,0,0]", "accel a=[0.5,0,2]", "tilt axis=x deg=5", "rock axis=y"});
+TEST(BaseTrajectory, CompositionAddsTranslationsAndChainsRotations) {
+  const BaseTrajectory m = gravcomp::simbody::parseMotions({"accel a=[1,0,0]", "accel a=[0.5,0,2]", "tilt axis=x deg=5", "rock axis=y"});
   EXPECT_NEAR(m.translation[0].acceleration(1.0), 1.5, 1e-15);
   EXPECT_NEAR(m.translation[2].acceleration(1.0), 2.0, 1e-15);
   EXPECT_EQ(m.rotations.size(), 2u);
   EXPECT_NE(m.description.find(" + "), std::string::npos);
 }
 
-TEST(BaseMotion, ScenarioFileSkipsCommentsAndCombines) {
+TEST(BaseTrajectory, ScenarioFileSkipsCommentsAndCombines) {
   const std::string path = ::testing::TempDir() + "/scenario.txt";
   std::ofstream(path) << "# a ship in a turn\n\nship\n  turn rate=0.1 radius=50\n";
-  const BaseMotion m = gravcomp::simbody::loadScenario(path);
+  const BaseTrajectory m = gravcomp::simbody::loadScenario(path);
   EXPECT_EQ(m.rotations.size(), 3u);
   EXPECT_THROW(gravcomp::simbody::loadScenario(path + ".missing"), MotionError);
   const std::string empty = ::testing::TempDir() + "/empty_scenario.txt";
@@ -137,7 +137,7 @@ TEST(BaseMotion, ScenarioFileSkipsCommentsAndCombines) {
   }
 }
 
-TEST(BaseMotion, BadSpecsSayWhatIsWrong) {
+TEST(BaseTrajectory, BadSpecsSayWhatIsWrong) {
   EXPECT_NE(errorOf("wobble").find("unknown motion 'wobble'"), std::string::npos);
   EXPECT_NE(errorOf("wobble").find("rock"), std::string::npos);  // lists the known ones
   EXPECT_NE(errorOf("tilt degrees=20").find("unknown parameter 'degrees'"), std::string::npos);

@@ -91,7 +91,7 @@ void checkAgainstSimbody(const Case& c, unsigned seed) {
         ASSERT_EQ(gravcomp::compensation(chain, workspace, q, gravity, tau), gravcomp::Status::Ok);
         EXPECT_TRUE(agree(tau, hold, "DG"));
       }
-      gravcomp::BaseMotionState<double> base;
+      gravcomp::BaseSensorReadings<double> base;
       base.specific_force = mount.rotation * reading.specific_force;
       base.sensor_position = mount.position;
       base.angular_velocity = mount.rotation * reading.angular_velocity;
@@ -167,7 +167,7 @@ TEST(ChosenBase, TheHarnessRefusesFoldedNamesThatAreNot) {
   harness.tip = "tool_frame";
   harness.folded = {{"arm_2_joint", 0.3}};  // on the chain, not folded
   try {
-    SimbodyArm truth(kMobile, gravcomp::simbody::BaseMotion{}, harness);
+    SimbodyArm truth(kMobile, gravcomp::simbody::BaseTrajectory{}, harness);
     ADD_FAILURE() << "no error";
   } catch (const gravcomp::simbody::HarnessError& e) {
     EXPECT_NE(std::string(e.what()).find("arm_2_joint"), std::string::npos) << e.what();
@@ -179,7 +179,7 @@ TEST(ChosenBase, StrictRefusesTheMobileManipulator) {
   harness.base = "base_link";
   harness.tip = "tool_frame";
   harness.strict = true;
-  EXPECT_THROW(SimbodyArm(kMobile, gravcomp::simbody::BaseMotion{}, harness), gravcomp::simbody::HarnessError);
+  EXPECT_THROW(SimbodyArm(kMobile, gravcomp::simbody::BaseTrajectory{}, harness), gravcomp::simbody::HarnessError);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ std::string writeUrdf(const std::string& name, const std::string& body) {
 
 std::string harnessError(const std::string& path, const gravcomp::simbody::HarnessOptions& options = {}) {
   try {
-    SimbodyArm arm(path, gravcomp::simbody::BaseMotion{}, options);
+    SimbodyArm arm(path, gravcomp::simbody::BaseTrajectory{}, options);
   } catch (const HarnessError& e) {
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
     return e.what();

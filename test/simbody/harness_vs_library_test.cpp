@@ -79,7 +79,7 @@ void checkMotion(const std::string& urdf, const DynChain& chain, const std::stri
     mount.position = Eigen::Vector3d::Random() * 0.5;
     mount.rotation = gravcomp::rotationFromRpy(uniform(rng, -3, 3), uniform(rng, -1.5, 1.5), uniform(rng, -3, 3));
     const auto reading = truth.sensor(t, mount);
-    gravcomp::BaseMotionState<double> base;
+    gravcomp::BaseSensorReadings<double> base;
     base.specific_force = mount.rotation * reading.specific_force;
     base.sensor_position = mount.position;
     base.angular_velocity = mount.rotation * reading.angular_velocity;
@@ -151,7 +151,7 @@ TEST(HarnessVsLibrary, RavenDhArmsMatchSimbodyFromTheirUrdf) {
         gravcomp::simbody::SensorMount mount;
         mount.position = Eigen::Vector3d(0.1, -0.05, -0.2);
         const auto reading = truth.sensor(t, mount);
-        gravcomp::BaseMotionState<double> base;
+        gravcomp::BaseSensorReadings<double> base;
         base.specific_force = reading.specific_force;
         base.sensor_position = mount.position;
         base.angular_velocity = reading.angular_velocity;

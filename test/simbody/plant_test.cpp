@@ -40,7 +40,7 @@ void push(SimbodyPlant& plant, double torque, double seconds) {
 }
 
 TEST(SimbodyPlant, AConstantTorqueAcceleratesTheLinkAlone) {
-  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, precise());
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseTrajectory{}, precise());
   push(plant, 0.4, 0.5);
   EXPECT_NEAR(plant.positions()[0], 0.5 * 0.4 / kLinkInertia * 0.25, 1e-8);
   EXPECT_NEAR(plant.velocities()[0], 0.4 / kLinkInertia * 0.5, 1e-8);
@@ -51,7 +51,7 @@ TEST(SimbodyPlant, RotorInertiaIsReflectedThroughTheTransmission) {
   gravcomp::simbody::PlantOptions options = precise();
   options.transmission = Eigen::MatrixXd::Constant(1, 1, 50.0);
   options.rotor_inertia = Eigen::VectorXd::Constant(1, 2e-5);
-  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseTrajectory{}, options);
   push(plant, 0.4, 0.5);
   const double inertia = kLinkInertia + 50.0 * 50.0 * 2e-5;
   EXPECT_NEAR(plant.positions()[0], 0.5 * 0.4 / inertia * 0.25, 1e-8);
@@ -62,7 +62,7 @@ TEST(SimbodyPlant, ViscousFrictionSetsTheTerminalSpeed) {
   // I w' = tau - b w  =>  w(t) = tau / b (1 - exp(-b t / I)).
   gravcomp::simbody::PlantOptions options = precise();
   options.viscous = Eigen::VectorXd::Constant(1, 0.8);
-  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseTrajectory{}, options);
   push(plant, 0.4, 0.6);
   EXPECT_NEAR(plant.velocities()[0], 0.4 / 0.8 * (1.0 - std::exp(-0.8 * 0.6 / kLinkInertia)), 1e-8);
 }
@@ -71,11 +71,11 @@ TEST(SimbodyPlant, CoulombFrictionHoldsBelowItAndTakesItsShareAbove) {
   gravcomp::simbody::PlantOptions options = precise();
   options.coulomb = Eigen::VectorXd::Constant(1, 0.3);
   {
-    SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+    SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseTrajectory{}, options);
     push(plant, 0.2, 0.5);  // below the friction: it creeps at the smoothing speed at most
     EXPECT_LT(std::abs(plant.velocities()[0]), 1e-3);
   }
-  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseTrajectory{}, options);
   push(plant, 0.5, 0.5);  // above: (tau - c) / I once moving faster than the smoothing speed
   EXPECT_NEAR(plant.velocities()[0], (0.5 - 0.3) / kLinkInertia * 0.5, 2e-3);
 }
@@ -92,16 +92,16 @@ std::string pendulum() {
 }
 
 TEST(SimbodyPlant, TheTorqueLimitsAreTheUrdfsUnlessGiven) {
-  SimbodyPlant plant(pendulum(), gravcomp::simbody::BaseMotion{}, precise());
+  SimbodyPlant plant(pendulum(), gravcomp::simbody::BaseTrajectory{}, precise());
   EXPECT_EQ(plant.torqueLimits()[0], 7.0);
   plant.step(Eigen::VectorXd::Constant(1, 100.0), 1e-3);
   EXPECT_EQ(plant.appliedTorque()[0], 7.0);
-  SimbodyPlant unlimited(oneJoint(), gravcomp::simbody::BaseMotion{}, precise());
+  SimbodyPlant unlimited(oneJoint(), gravcomp::simbody::BaseTrajectory{}, precise());
   EXPECT_TRUE(std::isinf(unlimited.torqueLimits()[0])) << "a joint without an effort limit";
 }
 
 TEST(SimbodyPlant, BrakesHoldTheArmWhereItIsUntilReleased) {
-  SimbodyPlant plant(pendulum(), gravcomp::simbody::BaseMotion{}, precise());
+  SimbodyPlant plant(pendulum(), gravcomp::simbody::BaseTrajectory{}, precise());
   plant.reset(0.0, Eigen::VectorXd::Constant(1, 0.2), Eigen::VectorXd::Constant(1, 0.5));
   plant.setBrakes(true);
   EXPECT_TRUE(plant.brakesEngaged());
@@ -118,7 +118,7 @@ TEST(SimbodyPlant, BrakesHoldTheArmWhereItIsUntilReleased) {
 TEST(SimbodyPlant, HardStopsHoldTheJointsNearTheirLimitsAtFullTorque) {
   // Full torque against the upper limit (3 rad) for 3 s: the stop, 50 x 7 N m per rad, holds the
   // joint a few tens of mrad past it (gravity pushes too), and the integrator never fails.
-  SimbodyPlant plant(pendulum(), gravcomp::simbody::BaseMotion{}, precise());
+  SimbodyPlant plant(pendulum(), gravcomp::simbody::BaseTrajectory{}, precise());
   plant.reset(0.0, Eigen::VectorXd::Constant(1, 2.5), Eigen::VectorXd::Zero(1));
   double furthest = 0;
   for (int k = 0; k < 3000; ++k) {
@@ -133,7 +133,7 @@ TEST(SimbodyPlant, HardStopsHoldTheJointsNearTheirLimitsAtFullTorque) {
 TEST(SimbodyPlant, CommandsAreClippedToTheTorqueLimit) {
   gravcomp::simbody::PlantOptions options = precise();
   options.max_torque = Eigen::VectorXd::Constant(1, 0.25);
-  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseTrajectory{}, options);
   push(plant, 3.0, 0.5);
   EXPECT_EQ(plant.appliedTorque()[0], 0.25);
   EXPECT_NEAR(plant.velocities()[0], 0.25 / kLinkInertia * 0.5, 1e-8);
@@ -146,7 +146,7 @@ TEST(SimbodyPlant, CommandsAreClippedToTheTorqueLimit) {
 TEST(SimbodyPlant, AnExternalTorqueAddsToTheSaturatedCommandAndIsNotReportedAsApplied) {
   gravcomp::simbody::PlantOptions options = precise();
   options.max_torque = Eigen::VectorXd::Constant(1, 0.25);
-  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseMotion{}, options);
+  SimbodyPlant plant(oneJoint(), gravcomp::simbody::BaseTrajectory{}, options);
   plant.reset(0.0, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1));
   plant.setExternalTorque(Eigen::VectorXd::Constant(1, 0.15));  // beyond the limit together, not clipped
   for (int k = 0; k < 500; ++k) plant.step(Eigen::VectorXd::Constant(1, 3.0), 1e-3);

@@ -339,7 +339,7 @@ TEST(UrdfFolded, AFoldedJointMovedEqualsThatJointWeldedThere) {
   ASSERT_EQ(moving.setFoldedJoint("side_joint", 0.8), gravcomp::Status::Ok);
   gravcomp::Workspace<double, gravcomp::Dynamic> ws_moving(moving), ws_reference(reference);
   Eigen::VectorXd a(2), b(2);
-  gravcomp::BaseMotionState<double> base;
+  gravcomp::BaseSensorReadings<double> base;
   base.specific_force = Eigen::Vector3d(1.0, 2.0, 9.0);
   base.angular_velocity = Eigen::Vector3d(0.3, -0.2, 0.5);
   base.angular_acceleration = Eigen::Vector3d(-1.0, 0.4, 0.2);

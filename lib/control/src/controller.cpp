@@ -186,7 +186,7 @@ void Controller::computeTerms(const JointState& state) noexcept {
 
   const GravityEstimator::Estimate g = gravity_.at(state.utime);
   const GyroEstimator::Estimate w = gyro_.at(state.utime);
-  BaseMotionState<double> base;
+  BaseSensorReadings<double> base;
   base.specific_force = -g.gravity;
   base.sensor_position = config_.accel.position;
   base.angular_velocity = w.angular_velocity;

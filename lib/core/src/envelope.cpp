@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include "gravcomp/batch.hpp"
 #include "gravcomp/compensation.hpp"
@@ -17,7 +16,7 @@ namespace {
 struct VerticalRange {
   double low, high;
 };
-VerticalRange verticalRange(const BaseMotionBounds& b) { return {-b.gravity - b.vertical_max, -b.gravity - b.vertical_min}; }
+VerticalRange verticalRange(const BaseMotionLimits& b) { return {-b.gravity_magnitude - b.vertical_max, -b.gravity_magnitude - b.vertical_min}; }
 
 // With u the world's up direction seen in B (within tilt_max of B's z), g_B = w u + h, h ⊥ u,
 // |h| <= horizontal_max. So max a.g = max over c = a.u of F(c) = max(w_low c, w_high c) +
@@ -26,7 +25,7 @@ VerticalRange verticalRange(const BaseMotionBounds& b) { return {-b.gravity - b.
 struct BestLean {
   double value, c;
 };
-BestLean bestLean(const Eigen::Vector3d& a, const BaseMotionBounds& b) {
+BestLean bestLean(const Eigen::Vector3d& a, const BaseMotionLimits& b) {
   const double length = a.norm();
   const VerticalRange w = verticalRange(b);
   const double h = b.horizontal_max;
@@ -55,7 +54,7 @@ BestLean bestLean(const Eigen::Vector3d& a, const BaseMotionBounds& b) {
   return best;
 }
 
-WorstBaseState stateFor(const Eigen::Vector3d& a, const BaseMotionBounds& b, double c) {
+WorstBaseState stateFor(const Eigen::Vector3d& a, const BaseMotionLimits& b, double c) {
   WorstBaseState s;
   const VerticalRange w = verticalRange(b);
   const double length = a.norm();
@@ -79,7 +78,7 @@ WorstBaseState stateFor(const Eigen::Vector3d& a, const BaseMotionBounds& b, dou
   s.tilt = std::acos(std::clamp(u.z(), -1.0, 1.0));
   const Eigen::Vector3d axis = u.cross(z);
   s.tilt_axis = axis.norm() > 1e-12 ? Eigen::Vector3d(axis.normalized()) : Eigen::Vector3d::UnitX();
-  s.vertical = -b.gravity - vertical_component;
+  s.vertical = -b.gravity_magnitude - vertical_component;
   s.horizontal = -lateral;
   return s;
 }
@@ -113,9 +112,9 @@ class Evaluator {
     if (payload_) {
       // setPayload replaces a payload: one already there would be lost, so refuse it.
       if (chain.payloadMass(options.payload_link) > 0.0)
-        throw std::invalid_argument("the payload link already carries a payload; clear it first");
+        throw ArgumentError("the payload link already carries a payload; clear it first");
       if (loaded_.setPayload(options.payload_link, 1.0, options.payload_com) != Status::Ok)
-        throw std::invalid_argument("the payload's position must be finite");
+        throw ArgumentError("the payload's position must be finite");
     }
   }
   bool payload() const { return payload_; }
@@ -153,7 +152,7 @@ class Evaluator {
 // What is searched for one output: the worst |a . g| over the bounds (or, level, g0 |a_z|), the
 // payload at 0 or its maximum (the torque is linear in it).
 struct Objective {
-  const BaseMotionBounds* bounds;  // null: level and still
+  const BaseMotionLimits* bounds;  // null: level and still
   double value(const Eigen::Vector3d& arm, const Eigen::Vector3d& per_kg, double mass_max, bool payload, double* mass) const {
     double best = -1.0;
     for (double m : {0.0, mass_max}) {
@@ -186,158 +185,212 @@ void keepBest(std::vector<Candidate>& best, std::size_t size, Candidate c) {
   std::sort(best.begin(), best.end(), [](const Candidate& x, const Candidate& y) { return x.value > y.value; });
 }
 
-}  // namespace
 
-std::string checkBounds(const BaseMotionBounds& b) {
-  if (!std::isfinite(b.tilt_max) || !std::isfinite(b.vertical_min) || !std::isfinite(b.vertical_max) || !std::isfinite(b.horizontal_max) ||
-      !std::isfinite(b.gravity))
-    return "the base motion bounds must be finite numbers";
-  if (b.tilt_max < 0.0) return "the tilt limit must be 0 or more";
-  if (b.tilt_max > M_PI / 2 + 1e-12) return "the tilt limit must be at most 90 degrees";
-  if (b.horizontal_max < 0.0) return "the horizontal acceleration limit must be 0 or more";
-  if (b.vertical_min > b.vertical_max) return "the vertical acceleration's minimum is above its maximum";
-  if (!(b.gravity > 0.0)) return "gravity must be positive";
-  const double largest = 1e6;  // m/s^2: beyond this the numbers are not a base motion
-  if (std::abs(b.vertical_min) > largest || std::abs(b.vertical_max) > largest || b.horizontal_max > largest)
-    return "accelerations beyond 1e6 m/s^2 are not a base motion";
-  return "";
-}
-
-double worstMagnitude(const Eigen::Vector3d& a, const BaseMotionBounds& bounds) noexcept {
-  return std::max(bestLean(a, bounds).value, bestLean(-a, bounds).value);
-}
-
-WorstBaseState maximizeOverBaseMotion(const Eigen::Vector3d& a, const BaseMotionBounds& bounds) noexcept {
-  return stateFor(a, bounds, bestLean(a, bounds).c);
-}
-
-Envelope actuatorEnvelope(const Chain<double, Dynamic>& chain, const BaseMotionBounds& bounds, const EnvelopeOptions& options) {
-  if (const std::string problem = checkBounds(bounds); !problem.empty()) throw std::invalid_argument(problem);
-  const int n = chain.size();
-  if (options.grid < 2 || options.grid > 10000) throw std::invalid_argument("the grid needs 2 to 10000 points per joint");
+// The options, checked before any work (the bounds by checkBounds()).
+void checkOptions(int n, const BaseMotionLimits& bounds, const EnvelopeOptions& options) {
+  if (const std::string problem = checkBounds(bounds); !problem.empty()) throw ArgumentError(problem);
+  if (options.grid < 2 || options.grid > 10000) throw ArgumentError("the grid needs 2 to 10000 points per joint");
   if (options.max_sweep < 1 || options.refine_starts < 0 || options.curve_points < 2)
-    throw std::invalid_argument("the sweep, refinement and curve sizes must be positive");
+    throw ArgumentError("the sweep, refinement and curve sizes must be positive");
   if (options.payload_link >= n || (options.payload_link >= 0 && !(options.payload_mass_max >= 0.0 && std::isfinite(options.payload_mass_max))))
-    throw std::invalid_argument("the payload needs a link of the chain and a finite mass of 0 or more");
+    throw ArgumentError("the payload needs a link of the chain and a finite mass of 0 or more");
   if (options.motor_map.size() && (options.motor_map.rows() != n || options.motor_map.cols() != n || !options.motor_map.allFinite()))
-    throw std::invalid_argument("the motor map must be a finite " + std::to_string(n) + " x " + std::to_string(n) + " matrix");
-  Eigen::VectorXd lower(n), upper(n);
+    throw ArgumentError("the motor map must be a finite " + std::to_string(n) + " x " + std::to_string(n) + " matrix");
+}
+
+// The joint ranges searched: the limits, one turn for a continuous joint.
+struct JointRanges {
+  Eigen::VectorXd lower, upper;
+};
+JointRanges searchRanges(const Chain<double, Dynamic>& chain) {
+  const int n = chain.size();
+  JointRanges r{Eigen::VectorXd(n), Eigen::VectorXd(n)};
   for (int i = 0; i < n; ++i) {
-    lower[i] = chain.lowerLimits()[i];
-    upper[i] = chain.upperLimits()[i];
-    if (!std::isfinite(lower[i]) || !std::isfinite(upper[i])) {
+    r.lower[i] = chain.lowerLimits()[i];
+    r.upper[i] = chain.upperLimits()[i];
+    if (!std::isfinite(r.lower[i]) || !std::isfinite(r.upper[i])) {
       if (chain.jointType(i) == JointType::Prismatic)
-        throw std::invalid_argument("joint '" + chain.jointNames()[static_cast<std::size_t>(i)] + "' is prismatic without limits: no range to search");
-      lower[i] = -M_PI;
-      upper[i] = M_PI;
+        throw ArgumentError("joint '" + chain.jointNames()[static_cast<std::size_t>(i)] + "' is prismatic without limits: no range to search");
+      r.lower[i] = -M_PI;
+      r.upper[i] = M_PI;
     }
   }
+  return r;
+}
 
-  Envelope out;
-  // The outputs: the joints, then the motors if a map is given.
+// The outputs as rows of joint torques: the joints, then the motors if a map is given.
+Eigen::MatrixXd outputMap(int n, const EnvelopeOptions& options) {
   const int motors = options.motor_map.size() ? n : 0;
   Eigen::MatrixXd map(n + motors, n);
   map.topRows(n).setIdentity();
   if (motors) map.bottomRows(n) = options.motor_map;
-  const int outputs = n + motors;
-  Evaluator evaluator(chain, options, map);
+  return map;
+}
 
-  // The sweep: the grid, or Halton points when the grid is too large.
-  double grid_size = 1.0;
-  for (int i = 0; i < n; ++i) grid_size *= options.grid;
-  out.full_grid = grid_size <= static_cast<double>(options.max_sweep);
-  out.swept = out.full_grid ? static_cast<long>(grid_size) : options.max_sweep;
-  const std::vector<int> bases = primes(n);
-  const auto configuration = [&](long k) {
+// The sweep's configurations: the grid, or Halton points when the grid is too large.
+class SweepPoints {
+ public:
+  SweepPoints(const JointRanges& ranges, const EnvelopeOptions& options)
+      : ranges_(ranges), grid_(options.grid), bases_(primes(static_cast<int>(ranges.lower.size()))) {
+    double grid_size = 1.0;
+    for (Eigen::Index i = 0; i < ranges.lower.size(); ++i) grid_size *= options.grid;
+    full_grid_ = grid_size <= static_cast<double>(options.max_sweep);
+    count_ = full_grid_ ? static_cast<long>(grid_size) : options.max_sweep;
+  }
+  bool fullGrid() const { return full_grid_; }
+  long count() const { return count_; }
+  Eigen::VectorXd operator()(long k) const {
+    const Eigen::Index n = ranges_.lower.size();
     Eigen::VectorXd q(n);
     long rest = k;
-    for (int i = 0; i < n; ++i) {
+    for (Eigen::Index i = 0; i < n; ++i) {
       double t;
-      if (out.full_grid) {
-        t = static_cast<double>(rest % options.grid) / (options.grid - 1);
-        rest /= options.grid;
+      if (full_grid_) {
+        t = static_cast<double>(rest % grid_) / (grid_ - 1);
+        rest /= grid_;
       } else {
-        t = radicalInverse(k + 1, bases[static_cast<std::size_t>(i)]);
+        t = radicalInverse(k + 1, bases_[static_cast<std::size_t>(i)]);
       }
-      q[i] = lower[i] + (upper[i] - lower[i]) * t;
+      q[i] = ranges_.lower[i] + (ranges_.upper[i] - ranges_.lower[i]) * t;
     }
     return q;
-  };
-
-  // The tilt limits of the curve, the last one the bounds' own.
-  for (int k = 0; k < options.curve_points; ++k) out.curve_tilts.push_back(bounds.tilt_max * k / (options.curve_points - 1));
-  std::vector<BaseMotionBounds> curve_bounds;
-  for (double tilt : out.curve_tilts) {
-    BaseMotionBounds b = bounds;
-    b.tilt_max = tilt;
-    curve_bounds.push_back(b);
   }
-  const std::size_t curves = curve_bounds.size();
-  Objective worst{&bounds}, level{nullptr};
-  level.level_gravity = bounds.gravity;
-  std::vector<std::vector<Candidate>> best_worst(outputs), best_level(outputs);
-  std::vector<std::vector<Candidate>> best_curve(static_cast<std::size_t>(outputs) * curves);
 
-  // The sweep itself, a chunk of configurations per batch: each configuration under e_x, e_y, e_z.
+ private:
+  const JointRanges& ranges_;
+  int grid_;
+  std::vector<int> bases_;
+  bool full_grid_ = false;
+  long count_ = 0;
+};
+
+// The objectives each output is searched for: the worst case over the bounds, level and still,
+// and the worst case at each tilt limit of the curve (the last one the bounds' own).
+struct Objectives {
+  Objective worst, level;
+  std::vector<BaseMotionLimits> curve_bounds;
+  Objective atTilt(std::size_t t) const { return Objective{&curve_bounds[t]}; }
+};
+Objectives objectivesFor(const BaseMotionLimits& bounds, const std::vector<double>& curve_tilts) {
+  Objectives o{Objective{&bounds}, Objective{nullptr}, {}};
+  o.level.level_gravity = bounds.gravity_magnitude;
+  for (double tilt : curve_tilts) {
+    BaseMotionLimits b = bounds;
+    b.tilt_max = tilt;
+    o.curve_bounds.push_back(b);
+  }
+  return o;
+}
+
+// Per output, the best sweep points of each objective: where the refinement starts.
+struct SweepBest {
+  std::vector<std::vector<Candidate>> worst, level, curve;  // curve: output o, tilt t at o * curves + t
+};
+
+// Ranks one configuration's torque vectors (3 x outputs, arm and per kg) for every objective.
+void rankConfiguration(const Eigen::Matrix3Xd& arm, const Eigen::Matrix3Xd& per_kg, long index, const Evaluator& evaluator,
+                       const Objectives& objectives, std::size_t starts, SweepBest& best) {
+  const std::size_t curves = objectives.curve_bounds.size();
+  for (Eigen::Index o = 0; o < arm.cols(); ++o) {
+    const std::size_t out = static_cast<std::size_t>(o);
+    keepBest(best.worst[out], starts, {objectives.worst.value(arm.col(o), per_kg.col(o), evaluator.massMax(), evaluator.payload(), nullptr), index});
+    keepBest(best.level[out], starts, {objectives.level.value(arm.col(o), per_kg.col(o), evaluator.massMax(), evaluator.payload(), nullptr), index});
+    for (std::size_t t = 0; t < curves; ++t) {
+      const Objective at_tilt = objectives.atTilt(t);
+      keepBest(best.curve[out * curves + t], 1,
+               {at_tilt.value(arm.col(o), per_kg.col(o), evaluator.massMax(), evaluator.payload(), nullptr), index});
+    }
+  }
+}
+
+// The sweep, a chunk of configurations per batch: each configuration under e_x, e_y, e_z.
+SweepBest sweep(const Evaluator& evaluator, const SweepPoints& points, const Objectives& objectives, const EnvelopeOptions& options) {
+  const Chain<double, Dynamic>& chain = evaluator.chain();
+  const Eigen::MatrixXd& map = evaluator.map();
+  const int n = chain.size();
+  const Eigen::Index outputs = map.rows();
+  const std::size_t starts = static_cast<std::size_t>(std::max(options.refine_starts, 1));
+  SweepBest best;
+  best.worst.resize(static_cast<std::size_t>(outputs));
+  best.level.resize(static_cast<std::size_t>(outputs));
+  best.curve.resize(static_cast<std::size_t>(outputs) * objectives.curve_bounds.size());
   const long chunk = 1024;
   BatchWorkspace<double> batch(chain);
   Eigen::MatrixXd q_batch, tau_batch, tau_loaded;
   Eigen::Matrix3Xd g_batch;
-  Eigen::Matrix3Xd sweep_arm(3, outputs), sweep_per_kg = Eigen::Matrix3Xd::Zero(3, outputs);  // reused per configuration
-  for (long first = 0; first < out.swept; first += chunk) {
-    const long count = std::min(chunk, out.swept - first);
+  Eigen::Matrix3Xd arm(3, outputs), per_kg = Eigen::Matrix3Xd::Zero(3, outputs);  // reused per configuration
+  for (long first = 0; first < points.count(); first += chunk) {
+    const long count = std::min(chunk, points.count() - first);
     q_batch.resize(n, 3 * count);
     g_batch.resize(3, 3 * count);
     tau_batch.resize(n, 3 * count);
     for (long c = 0; c < count; ++c) {
-      const Eigen::VectorXd q = configuration(first + c);
+      const Eigen::VectorXd q = points(first + c);
       for (int axis = 0; axis < 3; ++axis) {
         q_batch.col(3 * c + axis) = q;
         g_batch.col(3 * c + axis) = Eigen::Vector3d::Unit(axis);
       }
     }
     if (compensationBatch(chain, batch, q_batch, g_batch, tau_batch) != Status::Ok)
-      throw std::invalid_argument("the chain gives a non-finite compensation in its range");
+      throw ArgumentError("the chain gives a non-finite compensation in its range");
     if (evaluator.payload()) {
       tau_loaded.resize(n, 3 * count);
       if (compensationBatch(evaluator.loaded(), batch, q_batch, g_batch, tau_loaded) != Status::Ok)
-        throw std::invalid_argument("the chain gives a non-finite compensation in its range");
+        throw ArgumentError("the chain gives a non-finite compensation in its range");
       tau_loaded -= tau_batch;
     }
     for (long c = 0; c < count; ++c) {
-      sweep_arm.noalias() = tau_batch.middleCols(3 * c, 3).transpose() * map.transpose();
-      if (evaluator.payload()) sweep_per_kg.noalias() = tau_loaded.middleCols(3 * c, 3).transpose() * map.transpose();
-      const Eigen::Matrix3Xd& arm = sweep_arm;
-      const Eigen::Matrix3Xd& per_kg = sweep_per_kg;
-      for (int o = 0; o < outputs; ++o) {
-        const long index = first + c;
-        keepBest(best_worst[static_cast<std::size_t>(o)], static_cast<std::size_t>(std::max(options.refine_starts, 1)),
-                 {worst.value(arm.col(o), per_kg.col(o), evaluator.massMax(), evaluator.payload(), nullptr), index});
-        keepBest(best_level[static_cast<std::size_t>(o)], static_cast<std::size_t>(std::max(options.refine_starts, 1)),
-                 {level.value(arm.col(o), per_kg.col(o), evaluator.massMax(), evaluator.payload(), nullptr), index});
-        for (std::size_t t = 0; t < curves; ++t) {
-          const Objective at_tilt{&curve_bounds[t]};
-          keepBest(best_curve[static_cast<std::size_t>(o) * curves + t], 1,
-                   {at_tilt.value(arm.col(o), per_kg.col(o), evaluator.massMax(), evaluator.payload(), nullptr), index});
-        }
-      }
+      arm.noalias() = tau_batch.middleCols(3 * c, 3).transpose() * map.transpose();
+      if (evaluator.payload()) per_kg.noalias() = tau_loaded.middleCols(3 * c, 3).transpose() * map.transpose();
+      rankConfiguration(arm, per_kg, first + c, evaluator, objectives, starts, best);
     }
   }
+  return best;
+}
 
-  // Local refinement: a pattern search, each joint stepped both ways, the steps halved when no
-  // step improves, down to 1e-9 of the range.
-  Eigen::Matrix3Xd arm, per_kg;
-  const auto objectiveAt = [&](const Objective& objective, int o, const Eigen::VectorXd& q, double* mass) {
-    evaluator.vectors(q, arm, per_kg);
-    ++out.refine_evaluations;
-    return objective.value(arm.col(o), per_kg.col(o), evaluator.massMax(), evaluator.payload(), mass);
-  };
-  const auto refine = [&](const Objective& objective, int o, Eigen::VectorXd q, double& value) {
-    Eigen::VectorXd step = (upper - lower) / (options.grid - 1);
+// Local refinement: a pattern search, each joint stepped both ways, the steps halved when no step
+// improves, down to 1e-9 of the range. Keeps the torque vectors of the last configuration it
+// evaluated.
+class Refiner {
+ public:
+  Refiner(Evaluator& evaluator, const SweepPoints& points, const JointRanges& ranges, const EnvelopeOptions& options)
+      : evaluator_(evaluator), points_(points), ranges_(ranges), options_(options) {}
+
+  double objectiveAt(const Objective& objective, int o, const Eigen::VectorXd& q, double* mass) {
+    evaluator_.vectors(q, arm_, per_kg_);
+    ++evaluations_;
+    return objective.value(arm_.col(o), per_kg_.col(o), evaluator_.massMax(), evaluator_.payload(), mass);
+  }
+
+  // The best configuration found from the sweep's best points `starts`, and its value.
+  Eigen::VectorXd bestOf(const Objective& objective, int o, const std::vector<Candidate>& starts, double& value) {
+    Eigen::VectorXd best_q = points_(starts.front().index);
+    value = -1.0;
+    for (std::size_t s = 0; s < starts.size() && (s < static_cast<std::size_t>(options_.refine_starts) || s == 0); ++s) {
+      double v = starts[s].value;
+      Eigen::VectorXd q = points_(starts[s].index);
+      if (options_.refine_starts > 0) q = refine(objective, o, q, v);
+      if (v > value) {
+        value = v;
+        best_q = q;
+      }
+    }
+    return best_q;
+  }
+
+  const Eigen::Matrix3Xd& arm() const { return arm_; }
+  const Eigen::Matrix3Xd& perKg() const { return per_kg_; }
+  long evaluations() const { return evaluations_; }
+
+ private:
+  Eigen::VectorXd refine(const Objective& objective, int o, Eigen::VectorXd q, double& value) {
+    const Eigen::VectorXd& lower = ranges_.lower;
+    const Eigen::VectorXd& upper = ranges_.upper;
+    Eigen::VectorXd step = (upper - lower) / (options_.grid - 1);
     value = objectiveAt(objective, o, q, nullptr);
     for (int round = 0; round < 200 && (step.array() > 1e-9 * (upper - lower).array().max(1e-12)).any(); ++round) {
       bool improved = false;
-      for (int i = 0; i < n; ++i) {
+      for (Eigen::Index i = 0; i < q.size(); ++i) {
         for (double direction : {1.0, -1.0}) {
           Eigen::VectorXd trial = q;
           trial[i] = std::clamp(q[i] + direction * step[i], lower[i], upper[i]);
@@ -354,43 +407,80 @@ Envelope actuatorEnvelope(const Chain<double, Dynamic>& chain, const BaseMotionB
       if (!improved) step *= 0.5;
     }
     return q;
-  };
-  const auto bestOf = [&](const Objective& objective, int o, const std::vector<Candidate>& starts, double& value) {
-    Eigen::VectorXd best_q = configuration(starts.front().index);
-    value = -1.0;
-    for (std::size_t s = 0; s < starts.size() && (s < static_cast<std::size_t>(options.refine_starts) || s == 0); ++s) {
-      double v = starts[s].value;
-      Eigen::VectorXd q = configuration(starts[s].index);
-      if (options.refine_starts > 0) q = refine(objective, o, q, v);
-      if (v > value) {
-        value = v;
-        best_q = q;
-      }
-    }
-    return best_q;
-  };
-
-  for (int o = 0; o < outputs; ++o) {
-    OutputWorstCase result;
-    double value = 0.0;
-    result.q = bestOf(worst, o, best_worst[static_cast<std::size_t>(o)], value);
-    double mass = 0.0;
-    (void)objectiveAt(worst, o, result.q, &mass);
-    const Eigen::Vector3d a = arm.col(o) + mass * per_kg.col(o);
-    const BestLean up = bestLean(a, bounds), down = bestLean(-a, bounds);
-    result.state = up.value >= down.value ? stateFor(a, bounds, up.c) : stateFor(-a, bounds, down.c);
-    result.signed_value = a.dot(result.state.gravity_base);
-    result.worst = std::abs(result.signed_value);
-    result.payload_mass = mass;
-    result.level_q = bestOf(level, o, best_level[static_cast<std::size_t>(o)], result.level);
-    for (std::size_t t = 0; t < curves; ++t) {
-      double v = 0.0;
-      const Objective at_tilt{&curve_bounds[t]};
-      (void)bestOf(at_tilt, o, best_curve[static_cast<std::size_t>(o) * curves + t], v);
-      result.curve.push_back(t + 1 == curves ? std::max(v, result.worst) : v);
-    }
-    (o < n ? out.joints : out.motors).push_back(std::move(result));
   }
+
+  Evaluator& evaluator_;
+  const SweepPoints& points_;
+  const JointRanges& ranges_;
+  const EnvelopeOptions& options_;
+  Eigen::Matrix3Xd arm_, per_kg_;
+  long evaluations_ = 0;
+};
+
+// Output o's worst case: refined from its sweep points, with the base state and payload there,
+// the level-and-still case and the curve over tilt limits.
+OutputWorstCase worstCaseOf(Refiner& refiner, int o, const BaseMotionLimits& bounds, const Objectives& objectives, const SweepBest& best) {
+  const std::size_t out = static_cast<std::size_t>(o), curves = objectives.curve_bounds.size();
+  OutputWorstCase result;
+  double value = 0.0;
+  result.q = refiner.bestOf(objectives.worst, o, best.worst[out], value);
+  double mass = 0.0;
+  (void)refiner.objectiveAt(objectives.worst, o, result.q, &mass);
+  const Eigen::Vector3d a = refiner.arm().col(o) + mass * refiner.perKg().col(o);
+  const BestLean up = bestLean(a, bounds), down = bestLean(-a, bounds);
+  result.state = up.value >= down.value ? stateFor(a, bounds, up.c) : stateFor(-a, bounds, down.c);
+  result.signed_value = a.dot(result.state.gravity_base);
+  result.worst = std::abs(result.signed_value);
+  result.payload_mass = mass;
+  result.level_q = refiner.bestOf(objectives.level, o, best.level[out], result.level);
+  for (std::size_t t = 0; t < curves; ++t) {
+    double v = 0.0;
+    (void)refiner.bestOf(objectives.atTilt(t), o, best.curve[out * curves + t], v);
+    result.curve.push_back(t + 1 == curves ? std::max(v, result.worst) : v);
+  }
+  return result;
+}
+
+}  // namespace
+
+std::string checkBounds(const BaseMotionLimits& b) {
+  if (!std::isfinite(b.tilt_max) || !std::isfinite(b.vertical_min) || !std::isfinite(b.vertical_max) || !std::isfinite(b.horizontal_max) ||
+      !std::isfinite(b.gravity_magnitude))
+    return "the base motion bounds must be finite numbers";
+  if (b.tilt_max < 0.0) return "the tilt limit must be 0 or more";
+  if (b.tilt_max > M_PI / 2 + 1e-12) return "the tilt limit must be at most 90 degrees";
+  if (b.horizontal_max < 0.0) return "the horizontal acceleration limit must be 0 or more";
+  if (b.vertical_min > b.vertical_max) return "the vertical acceleration's minimum is above its maximum";
+  if (!(b.gravity_magnitude > 0.0)) return "gravity must be positive";
+  const double largest = 1e6;  // m/s^2: beyond this the numbers are not a base motion
+  if (std::abs(b.vertical_min) > largest || std::abs(b.vertical_max) > largest || b.horizontal_max > largest)
+    return "accelerations beyond 1e6 m/s^2 are not a base motion";
+  return "";
+}
+
+double worstMagnitude(const Eigen::Vector3d& a, const BaseMotionLimits& bounds) noexcept {
+  return std::max(bestLean(a, bounds).value, bestLean(-a, bounds).value);
+}
+
+WorstBaseState maximizeOverBaseMotion(const Eigen::Vector3d& a, const BaseMotionLimits& bounds) noexcept {
+  return stateFor(a, bounds, bestLean(a, bounds).c);
+}
+
+Envelope actuatorEnvelope(const Chain<double, Dynamic>& chain, const BaseMotionLimits& bounds, const EnvelopeOptions& options) {
+  const int n = chain.size();
+  checkOptions(n, bounds, options);
+  const JointRanges ranges = searchRanges(chain);
+  Evaluator evaluator(chain, options, outputMap(n, options));
+  const SweepPoints points(ranges, options);
+  Envelope out;
+  out.full_grid = points.fullGrid();
+  out.swept = points.count();
+  for (int k = 0; k < options.curve_points; ++k) out.curve_tilts.push_back(bounds.tilt_max * k / (options.curve_points - 1));
+  const Objectives objectives = objectivesFor(bounds, out.curve_tilts);
+  const SweepBest best = sweep(evaluator, points, objectives, options);
+  Refiner refiner(evaluator, points, ranges, options);
+  for (int o = 0; o < evaluator.map().rows(); ++o) (o < n ? out.joints : out.motors).push_back(worstCaseOf(refiner, o, bounds, objectives, best));
+  out.refine_evaluations = refiner.evaluations();
   return out;
 }
 

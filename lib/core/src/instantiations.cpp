@@ -24,7 +24,7 @@ template class Chain<double, Dynamic>;
                                           Chain<double, N>::Jacobian&) noexcept;                  \
   template Status exactCompensation<double, N>(const Chain<double, N>&, Workspace<double, N>&,   \
                                                const Chain<double, N>::ConstJointRef&,            \
-                                               const BaseMotionState<double>&, Chain<double, N>::JointRef) noexcept;
+                                               const BaseSensorReadings<double>&, Chain<double, N>::JointRef) noexcept;
 GRAVCOMP_INSTANTIATE(3)
 GRAVCOMP_INSTANTIATE(6)
 GRAVCOMP_INSTANTIATE(7)

@@ -108,15 +108,15 @@ RotationStage stage(const Eigen::Vector3d& axis, const Eigen::Vector3d& pivot, S
   return s;
 }
 
-using Builder = std::function<BaseMotion(Parameters&)>;
+using Builder = std::function<BaseTrajectory(Parameters&)>;
 
 const std::map<std::string, Builder>& builders() {
   static const std::map<std::string, Builder> table = {
-      {"still", [](Parameters&) { return BaseMotion{}; }},
+      {"still", [](Parameters&) { return BaseTrajectory{}; }},
       {"accel",
        [](Parameters& p) {
          const Eigen::Vector3d a = p.vector("a", Eigen::Vector3d(1.0, 0.0, 0.0));
-         BaseMotion m;
+         BaseTrajectory m;
          for (int k = 0; k < 3; ++k) m.translation[k] = Signal::accelerationSegments({{1e30, a[k]}});
          return m;
        }},
@@ -125,7 +125,7 @@ const std::map<std::string, Builder>& builders() {
          const Eigen::Vector3d axis = p.axis("axis", "x");
          const double accel = p.positive("accel", 3.0), time = p.positive("accel_time", 4.0);
          const double cruise = p.nonNegative("cruise", 3.0), brake = p.positive("brake", 6.0);
-         BaseMotion m;
+         BaseTrajectory m;
          const std::vector<std::pair<double, double>> profile = {{time, accel}, {cruise, 0.0}, {accel * time / brake, -brake}};
          for (int k = 0; k < 3; ++k) {
            std::vector<std::pair<double, double>> scaled = profile;
@@ -138,13 +138,13 @@ const std::map<std::string, Builder>& builders() {
        [](Parameters& p) {
          const double accel = p.positive("accel", 1.5), time = p.positive("accel_time", 2.0);
          const double cruise = p.nonNegative("cruise", 4.0);
-         BaseMotion m;
+         BaseTrajectory m;
          m.translation[2] = Signal::accelerationSegments({{time, accel}, {cruise, 0.0}, {time, -accel}});
          return m;
        }},
       {"heave",
        [](Parameters& p) {
-         BaseMotion m;
+         BaseTrajectory m;
          for (const auto& [amp, freq] : p.sines("amp", "freq", {0.5}, {0.2})) m.translation[2] += Signal::sinusoid(amp, freq);
          return m;
        }},
@@ -154,14 +154,14 @@ const std::map<std::string, Builder>& builders() {
          const double high = p.number("high", 1.8), low = p.number("low", 0.0);
          const double pull = p.positive("pull", 20.0), floating = p.positive("float", 20.0);
          if (low < 0.0 || high < low) p.fail("low", "outside 0 <= low <= high");
-         BaseMotion m;
+         BaseTrajectory m;
          m.translation[2] = Signal::accelerationSegments(
              {{pull, (high - 1.0) * kG}, {floating, (low - 1.0) * kG}, {pull, (high - 1.0) * kG}});
          return m;
        }},
       {"tilt",
        [](Parameters& p) {
-         BaseMotion m;
+         BaseTrajectory m;
          m.rotations.push_back(stage(p.axis("axis", "x"), p.vector("pivot", Eigen::Vector3d::Zero()),
                                      Signal::constant(radians(p.number("deg", 20.0)))));
          return m;
@@ -170,7 +170,7 @@ const std::map<std::string, Builder>& builders() {
        [](Parameters& p) {
          const double low = p.number("min", 10.0), high = p.number("max", 20.0), freq = p.positive("freq", 1.0);
          if (high < low) p.fail("max", "below min");
-         BaseMotion m;
+         BaseTrajectory m;
          m.rotations.push_back(stage(p.axis("axis", "x"), p.vector("pivot", Eigen::Vector3d::Zero()),
                                      Signal::constant(radians(0.5 * (low + high))) +
                                          Signal::sinusoid(radians(0.5 * (high - low)), freq)));
@@ -179,7 +179,7 @@ const std::map<std::string, Builder>& builders() {
       {"turn",
        [](Parameters& p) {
          const double rate = p.number("rate", 0.3), radius = p.nonNegative("radius", 5.0);
-         BaseMotion m;
+         BaseTrajectory m;
          m.rotations.push_back(stage(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0.0, radius, 0.0), Signal::linear(rate)));
          return m;
        }},
@@ -204,14 +204,14 @@ const std::map<std::string, Builder>& builders() {
            }
            return Signal::constant(radians(angles[0])) + Signal::accelerationSegments(segments);
          };
-         BaseMotion m;
+         BaseTrajectory m;
          m.rotations.push_back(stage(Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero(), steps(roll)));
          m.rotations.push_back(stage(Eigen::Vector3d::UnitY(), Eigen::Vector3d::Zero(), steps(pitch)));
          return m;
        }},
       {"ship",
        [](Parameters& p) {
-         BaseMotion m;
+         BaseTrajectory m;
          Signal roll, pitch;
          for (const auto& [amp, freq] : p.sines("roll", "roll_freq", {5.0}, {0.1})) roll += Signal::sinusoid(radians(amp), freq);
          for (const auto& [amp, freq] : p.sines("pitch", "pitch_freq", {2.0}, {0.15})) pitch += Signal::sinusoid(radians(amp), freq, 0.7);
@@ -257,19 +257,19 @@ std::pair<std::string, std::map<std::string, std::string>> tokenize(const std::s
 
 }  // namespace
 
-bool BaseMotion::rotates() const {
+bool BaseTrajectory::rotates() const {
   for (const RotationStage& s : rotations)
     if (!s.angle.isZero()) return true;
   return false;
 }
 
-bool BaseMotion::turns() const {
+bool BaseTrajectory::turns() const {
   for (const RotationStage& s : rotations)
     if (!s.angle.isConstant()) return true;
   return false;
 }
 
-BaseMotion& BaseMotion::operator+=(const BaseMotion& other) {
+BaseTrajectory& BaseTrajectory::operator+=(const BaseTrajectory& other) {
   for (int k = 0; k < 3; ++k) translation[k] += other.translation[k];
   rotations.insert(rotations.end(), other.rotations.begin(), other.rotations.end());
   description += (description.empty() || other.description.empty() ? "" : " + ") + other.description;
@@ -282,7 +282,7 @@ std::vector<std::string> motionNames() {
   return names;
 }
 
-BaseMotion parseMotion(const std::string& spec) {
+BaseTrajectory parseMotion(const std::string& spec) {
   auto [name, values] = tokenize(spec);
   const auto it = builders().find(name);
   if (it == builders().end()) {
@@ -291,19 +291,19 @@ BaseMotion parseMotion(const std::string& spec) {
     throw MotionError("unknown motion '" + name + "' (known: " + known + ")");
   }
   Parameters parameters(name, values);
-  BaseMotion motion = it->second(parameters);
+  BaseTrajectory motion = it->second(parameters);
   parameters.checkAllUsed();
   motion.description = spec;
   return motion;
 }
 
-BaseMotion parseMotions(const std::vector<std::string>& specs) {
-  BaseMotion total;
+BaseTrajectory parseMotions(const std::vector<std::string>& specs) {
+  BaseTrajectory total;
   for (const std::string& spec : specs) total += parseMotion(spec);
   return total;
 }
 
-BaseMotion loadScenario(const std::string& path) {
+BaseTrajectory loadScenario(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw MotionError("scenario file '" + path + "' cannot be read");
   std::vector<std::string> specs;

@@ -30,10 +30,10 @@ struct SimbodyArm::Impl {
   }
 };
 
-SimbodyArm::SimbodyArm(const std::string& urdf_path, const BaseMotion& motion, const HarnessOptions& options)
+SimbodyArm::SimbodyArm(const std::string& urdf_path, const BaseTrajectory& motion, const HarnessOptions& options)
     : SimbodyArm(detail::SimbodyModel::read(urdf_path), motion, options) {}
 
-SimbodyArm::SimbodyArm(const UrdfDocument& urdf, const BaseMotion& motion, const HarnessOptions& options)
+SimbodyArm::SimbodyArm(const UrdfDocument& urdf, const BaseTrajectory& motion, const HarnessOptions& options)
     : impl_(std::make_unique<Impl>()) {
   impl_->model.build(urdf, motion, options, options.gravity);
   try {

@@ -84,10 +84,10 @@ void pushTorque(const std::vector<JointPush>& pushes, double t, Eigen::Ref<Eigen
     if (t >= p.start && t < p.start + p.duration && p.joint >= 0 && p.joint < torque.size()) torque[p.joint] += p.value;
 }
 
-SimbodyPlant::SimbodyPlant(const std::string& urdf_path, const BaseMotion& motion, const PlantOptions& options)
+SimbodyPlant::SimbodyPlant(const std::string& urdf_path, const BaseTrajectory& motion, const PlantOptions& options)
     : SimbodyPlant(detail::SimbodyModel::read(urdf_path), motion, options) {}
 
-SimbodyPlant::SimbodyPlant(const UrdfDocument& urdf, const BaseMotion& motion, const PlantOptions& options)
+SimbodyPlant::SimbodyPlant(const UrdfDocument& urdf, const BaseTrajectory& motion, const PlantOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& p = *impl_;
   p.model.build(urdf, motion, options, options.gravity);

@@ -178,7 +178,7 @@ UrdfDocument SimbodyModel::read(const std::string& urdf_path) {
   }
 }
 
-void SimbodyModel::build(const UrdfDocument& document, const BaseMotion& base_motion, const ChainChoice& choice, double g) {
+void SimbodyModel::build(const UrdfDocument& document, const BaseTrajectory& base_motion, const ChainChoice& choice, double g) {
   if (!std::isfinite(g) || g < 0) throw HarnessError("harness: gravity must be a finite, non-negative magnitude in m/s^2");
   gravity_magnitude = g;
   motion = base_motion;

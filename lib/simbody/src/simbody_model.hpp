@@ -29,7 +29,7 @@ std::string firstWords(const std::exception& e);
 
 struct SimbodyModel {
   std::string source;
-  BaseMotion motion;
+  BaseTrajectory motion;
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
@@ -44,7 +44,7 @@ struct SimbodyModel {
 
   /// Builds the base, the chain with what hangs from it, and gravity (not yet realized). The
   /// chain (base link, joints, tip) is the URDF loader's choice. Throws HarnessError.
-  void build(const UrdfDocument& document, const BaseMotion& base_motion, const ChainChoice& choice, double gravity);
+  void build(const UrdfDocument& document, const BaseTrajectory& base_motion, const ChainChoice& choice, double gravity);
   /// The file's text, named '<path>' in messages. Throws HarnessError.
   static UrdfDocument read(const std::string& urdf_path);
 

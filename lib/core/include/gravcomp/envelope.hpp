@@ -21,18 +21,19 @@ namespace gravcomp {
 /// What the base may do, in the world frame (z up): tilt by up to tilt_max about any horizontal
 /// axis, accelerate vertically within [vertical_min, vertical_max] (up positive) and horizontally
 /// by up to horizontal_max in any direction, all at once.
-struct BaseMotionBounds {
+struct BaseMotionLimits {
   double tilt_max = 0.0;        ///< rad, 0 .. pi/2
   double vertical_min = 0.0;    ///< m/s^2
   double vertical_max = 0.0;    ///< m/s^2
   double horizontal_max = 0.0;  ///< m/s^2, >= 0
-  double gravity = kStandardGravity;  ///< m/s^2, > 0
+  double gravity_magnitude = kStandardGravity;  ///< g0, m/s^2, > 0 (a magnitude: level gravity is (0, 0, -g0))
 };
+using BaseMotionBounds [[deprecated("use BaseMotionLimits")]] = BaseMotionLimits;
 
 /// Empty when the bounds are usable; otherwise one line saying what is wrong (a NaN or infinity, a
 /// negative magnitude, a tilt beyond 90 degrees, min above max). A vertical acceleration down to
 /// free fall and beyond is allowed: the apparent gravity then vanishes or points up.
-std::string checkBounds(const BaseMotionBounds& bounds);
+std::string checkBounds(const BaseMotionLimits& bounds);
 
 /// The largest value of a . g_B over the bounds' set of apparent gravities, and where it is.
 struct WorstBaseState {
@@ -44,9 +45,9 @@ struct WorstBaseState {
   Eigen::Vector3d horizontal = Eigen::Vector3d::Zero();   ///< the base's horizontal acceleration, in B (m/s^2)
 };
 /// Closed form (see the header comment); the bounds must pass checkBounds().
-WorstBaseState maximizeOverBaseMotion(const Eigen::Vector3d& a, const BaseMotionBounds& bounds) noexcept;
+WorstBaseState maximizeOverBaseMotion(const Eigen::Vector3d& a, const BaseMotionLimits& bounds) noexcept;
 /// Only the value: max over the set of |a . g_B|.
-double worstMagnitude(const Eigen::Vector3d& a, const BaseMotionBounds& bounds) noexcept;
+double worstMagnitude(const Eigen::Vector3d& a, const BaseMotionLimits& bounds) noexcept;
 
 struct EnvelopeOptions {
   int grid = 16;                ///< sweep points per joint, endpoints included (>= 2)
@@ -80,9 +81,10 @@ struct Envelope {
   std::vector<double> curve_tilts;  ///< rad
 };
 
-/// Searches the joint ranges (continuous joints: one turn) of `chain`. Throws
-/// std::invalid_argument with one line for bad bounds or options (a prismatic joint without
-/// limits, a payload link out of range, a motor map of the wrong size).
-Envelope actuatorEnvelope(const Chain<double, Dynamic>& chain, const BaseMotionBounds& bounds, const EnvelopeOptions& options = {});
+/// Searches the joint ranges (continuous joints: one turn) of `chain`. Throws ArgumentError
+/// (types.hpp) with one line for bad bounds or options (a prismatic joint without limits, a
+/// payload link out of range, a motor map of the wrong size) or a chain whose compensation is not
+/// finite in its range.
+Envelope actuatorEnvelope(const Chain<double, Dynamic>& chain, const BaseMotionLimits& bounds, const EnvelopeOptions& options = {});
 
 }  // namespace gravcomp

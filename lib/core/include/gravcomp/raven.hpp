@@ -20,7 +20,7 @@ enum class Arm { Left, Right };  ///< left = gold, right = green
 ///    the right arm no mirror image of the left);
 ///  * Software: the RAVEN software's constants (they differ from the table in the fourth digit);
 ///  * ThesisLiteral: Table 2.3 exactly as printed.
-enum class ComSource { Thesis, Software, ThesisLiteral, Seed = Thesis };  ///< Seed: the earlier name of Thesis, kept for callers
+enum class ComSource { Thesis, Software, ThesisLiteral, Seed [[deprecated("use Thesis")]] = Thesis };
 
 inline constexpr int kJoints = 3;
 inline constexpr double kToolOffset = -0.47;  ///< d4, m along z3

@@ -22,18 +22,20 @@ namespace gravcomp {
 
 /// What the base's sensors say, all expressed in the base frame B.
 template <typename Scalar>
-struct BaseMotionState {
+struct BaseSensorReadings {
   Vector3<Scalar> specific_force = Vector3<Scalar>(Scalar(0), Scalar(0), Scalar(kStandardGravity));  ///< f_s, m/s^2
   Vector3<Scalar> sensor_position = Vector3<Scalar>::Zero();       ///< s, m: where f_s is measured
   Vector3<Scalar> angular_velocity = Vector3<Scalar>::Zero();      ///< w, rad/s
   Vector3<Scalar> angular_acceleration = Vector3<Scalar>::Zero();  ///< alpha, rad/s^2
 };
+template <typename Scalar>
+using BaseMotionState [[deprecated("use BaseSensorReadings")]] = BaseSensorReadings<Scalar>;
 
 /// The exact hold torque on a moving base. noexcept and allocation-free; zero tau and a status on
 /// a size mismatch or a non-finite input.
 template <typename Scalar, int N>
 Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
-                         const typename Chain<Scalar, N>::ConstJointRef& q, const BaseMotionState<Scalar>& base,
+                         const typename Chain<Scalar, N>::ConstJointRef& q, const BaseSensorReadings<Scalar>& base,
                          typename Chain<Scalar, N>::JointRef tau) noexcept {
   if (!detail::sizesMatch(chain, ws, q.size(), tau.size())) {
     if (tau.size() == chain.size()) tau.setZero();
@@ -86,7 +88,7 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
 #define GRAVCOMP_EXTERN_ROTATING(N)                                                             \
   extern template Status exactCompensation<double, N>(                                         \
       const Chain<double, N>&, Workspace<double, N>&, const Chain<double, N>::ConstJointRef&,  \
-      const BaseMotionState<double>&, Chain<double, N>::JointRef) noexcept;
+      const BaseSensorReadings<double>&, Chain<double, N>::JointRef) noexcept;
 GRAVCOMP_EXTERN_ROTATING(3)
 GRAVCOMP_EXTERN_ROTATING(6)
 GRAVCOMP_EXTERN_ROTATING(7)

@@ -32,7 +32,8 @@ enum class [[nodiscard]] Status {
 /// A short English name for a status, for logs and error messages.
 const char* toString(Status status) noexcept;
 
-/// Every error the library throws while building or loading a model.
+/// Every error the library throws: while building or loading a model (ModelError), or for an
+/// argument a function refuses before any work (ArgumentError). The per-tick path never throws.
 class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -40,6 +41,12 @@ class Error : public std::runtime_error {
 
 /// A model that is not physical or not representable (bad mass, axis, inertia, joint type, ...).
 class ModelError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// An argument outside what a function accepts (a bad size, bound or option), found before any work.
+class ArgumentError : public Error {
  public:
   using Error::Error;
 };

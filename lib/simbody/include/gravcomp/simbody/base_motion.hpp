@@ -46,7 +46,8 @@ struct RotationStage {
   Signal angle;                                     ///< rad
 };
 
-struct BaseMotion {
+/// The base's prescribed trajectory over time: a translation, then rotation stages.
+struct BaseTrajectory {
   std::array<Signal, 3> translation;  ///< carrier origin in Ground, m
   std::vector<RotationStage> rotations;
   std::string description;            ///< the specs it was made from
@@ -56,15 +57,16 @@ struct BaseMotion {
   /// True when some stage's angle changes with time: the base has an angular rate or
   /// acceleration at some time, so DG alone is not exact.
   bool turns() const;
-  BaseMotion& operator+=(const BaseMotion& other);
+  BaseTrajectory& operator+=(const BaseTrajectory& other);
 };
+using BaseMotion [[deprecated("use BaseTrajectory")]] = BaseTrajectory;
 
 /// One motion from a spec line (see the header comment). Throws MotionError.
-BaseMotion parseMotion(const std::string& spec);
+BaseTrajectory parseMotion(const std::string& spec);
 /// Several specs combined (translations add, rotation stages chain).
-BaseMotion parseMotions(const std::vector<std::string>& specs);
+BaseTrajectory parseMotions(const std::vector<std::string>& specs);
 /// A scenario file: one spec per line; blank lines and lines starting with # are skipped.
-BaseMotion loadScenario(const std::string& path);
+BaseTrajectory loadScenario(const std::string& path);
 /// The names parseMotion() knows.
 std::vector<std::string> motionNames();
 

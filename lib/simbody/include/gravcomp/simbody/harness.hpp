@@ -76,8 +76,8 @@ class SimbodyArm {
  public:
   /// Throws HarnessError (bad URDF, unsupported joint, negative or non-finite mass, bad gravity).
   /// An unphysical rotational inertia gets gravcomp::nearestPhysicalInertia(), as the loader's.
-  SimbodyArm(const std::string& urdf_path, const BaseMotion& motion, const HarnessOptions& options = {});
-  SimbodyArm(const UrdfDocument& urdf, const BaseMotion& motion, const HarnessOptions& options = {});
+  SimbodyArm(const std::string& urdf_path, const BaseTrajectory& motion, const HarnessOptions& options = {});
+  SimbodyArm(const UrdfDocument& urdf, const BaseTrajectory& motion, const HarnessOptions& options = {});
   ~SimbodyArm();
   SimbodyArm(SimbodyArm&&) noexcept;
   SimbodyArm& operator=(SimbodyArm&&) noexcept;

@@ -49,8 +49,8 @@ void pushTorque(const std::vector<JointPush>& pushes, double t, Eigen::Ref<Eigen
 class SimbodyPlant {
  public:
   /// Throws HarnessError for a bad URDF or a bad option (sizes, negative inertia or friction).
-  SimbodyPlant(const std::string& urdf_path, const BaseMotion& motion, const PlantOptions& options = {});
-  SimbodyPlant(const UrdfDocument& urdf, const BaseMotion& motion, const PlantOptions& options = {});
+  SimbodyPlant(const std::string& urdf_path, const BaseTrajectory& motion, const PlantOptions& options = {});
+  SimbodyPlant(const UrdfDocument& urdf, const BaseTrajectory& motion, const PlantOptions& options = {});
   ~SimbodyPlant();
 
   int jointCount() const;
