@@ -3,6 +3,7 @@
 // the base frame B. Call forwardKinematics() once per tick, then read what you need.
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -31,10 +32,17 @@ Status forwardKinematics(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
 }
 
 /// X_B_Li: link i's own frame (URDF link frame / DH frame i) in B. Needs forwardKinematics().
+/// All NaN for an index outside 0..n-1 or a workspace of another chain's size.
 template <typename Scalar, int N>
 typename Chain<Scalar, N>::Isometry linkPose(const Chain<Scalar, N>& chain,
                                              const Workspace<Scalar, N>& ws, int i) noexcept {
-  typename Chain<Scalar, N>::Isometry pose = Chain<Scalar, N>::Isometry::Identity();
+  using Isometry = typename Chain<Scalar, N>::Isometry;
+  if (i < 0 || i >= chain.size() || ws.size() != chain.size()) {
+    Isometry nan;
+    nan.matrix().setConstant(std::numeric_limits<Scalar>::quiet_NaN());
+    return nan;
+  }
+  Isometry pose = Isometry::Identity();
   pose.linear() = ws.rotation[i] * chain.linkRotation(i);
   pose.translation() = ws.position[i];
   return pose;
@@ -50,19 +58,26 @@ Status linkPoses(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws,
   return Status::Ok;
 }
 
-/// The tool point in B (m). Needs forwardKinematics().
+/// The tool point in B (m). Needs forwardKinematics(). All NaN for a workspace of another chain's size.
 template <typename Scalar, int N>
 Vector3<Scalar> toolPosition(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws) noexcept {
+  if (ws.size() != chain.size()) return Vector3<Scalar>::Constant(std::numeric_limits<Scalar>::quiet_NaN());
   const int last = chain.size() - 1;
   return ws.position[last] + ws.rotation[last] * chain.toolPointJoint();
 }
 
 /// Geometric Jacobian of the tool point in B: rows 0-2 linear velocity (m/s per rad/s or m/s),
-/// rows 3-5 angular velocity. Needs forwardKinematics(); jacobian must be 6 x n.
+/// rows 3-5 angular velocity. Needs forwardKinematics(); jacobian must be 6 x n. SizeMismatch for
+/// another width (jacobian untouched) or a workspace of another chain's size (jacobian zeroed, as
+/// every status-returning function does; linkPose() and toolPosition() have no status, so NaN).
 template <typename Scalar, int N>
 Status toolJacobian(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws,
                     typename Chain<Scalar, N>::Jacobian& jacobian) noexcept {
   if (jacobian.cols() != chain.size()) return Status::SizeMismatch;
+  if (ws.size() != chain.size()) {
+    jacobian.setZero();
+    return Status::SizeMismatch;
+  }
   const Vector3<Scalar> tool = toolPosition(chain, ws);
   for (int i = 0; i < chain.size(); ++i) {
     const Vector3<Scalar> axis = ws.rotation[i].col(2);
