@@ -1,6 +1,6 @@
 // forwardKinematics(), linkPose(), toolPosition() against the test's own 4x4 forward kinematics;
-// toolJacobian() against central differences of the tool position (linear rows) and of the last
-// link's rotation (angular rows: dR/dq_i R^T = [w_i]x).
+// toolJacobian() against fourth-order central differences, in long double, of that kinematics'
+// tool position (linear rows) and last link rotation (angular rows: dR/dq_i R^T = [w_i]x).
 
 #include <cstdint>
 #include <limits>
@@ -72,17 +72,35 @@ TEST(Kinematics, WorkspaceJointFramesCarryTheAxes) {
   }
 }
 
-Eigen::Matrix3d lastLinkRotation(const gravcomp::ChainSpec& spec, const Eigen::VectorXd& q) {
-  return gravcomp_test::linkTransforms<double>(spec, q).back().topLeftCorner<3, 3>();
+using LongVec = gravcomp_test::VecX<long double>;
+using LongVec3 = gravcomp_test::Vec3<long double>;
+using LongMat3 = gravcomp_test::Mat3<long double>;
+
+LongMat3 lastLinkRotation(const gravcomp::ChainSpec& spec, const LongVec& q) {
+  return gravcomp_test::linkTransforms<long double>(spec, q).back().topLeftCorner<3, 3>();
 }
 
-Eigen::Vector3d vee(const Eigen::Matrix3d& skew) {
-  return 0.5 * Eigen::Vector3d(skew(2, 1) - skew(1, 2), skew(0, 2) - skew(2, 0), skew(1, 0) - skew(0, 1));
+LongVec3 vee(const LongMat3& skew) {
+  return 0.5L * LongVec3(skew(2, 1) - skew(1, 2), skew(0, 2) - skew(2, 0), skew(1, 0) - skew(0, 1));
 }
 
+// d f / d q_i by the fourth-order central difference in long double, step h.
+template <typename F>
+auto derivative(const F& f, const LongVec& q, Eigen::Index i, long double h) {
+  const auto at = [&](long double offset) {
+    LongVec shifted = q;
+    shifted[i] += offset;
+    return f(shifted);
+  };
+  return ((8.0L * (at(h) - at(-h)) - (at(2.0L * h) - at(-2.0L * h))) / (12.0L * h)).eval();
+}
+
+// Both row blocks from the test's own forward kinematics in long double (h = 1e-3): the stencil's
+// truncation (h^4 / 30 of the fifth derivative) and rounding (1e-19 / h) are below 1e-13 of the
+// chains' lengths, so 1e-12 relative tests the library's double Jacobian itself.
 template <int N>
 void jacobianMatchesFiniteDifferences(std::uint64_t first_seed, int n) {
-  const double h = 1e-6;
+  const long double h = 1e-3L;
   for (std::uint64_t seed = first_seed; seed < first_seed + 10; ++seed) {
     SCOPED_TRACE(::testing::Message() << "seed " << seed << ", N = " << n);
     RandomChainGenerator random(seed);
@@ -95,22 +113,14 @@ void jacobianMatchesFiniteDifferences(std::uint64_t first_seed, int n) {
     ASSERT_EQ(gravcomp::forwardKinematics(chain, ws, q_n), Status::Ok);
     ASSERT_EQ(gravcomp::toolJacobian(chain, ws, jacobian), Status::Ok);
 
-    // Linear rows from the library's own toolPosition(); angular rows from the independent FK.
-    Eigen::MatrixXd numeric(6, n);
-    const Eigen::Matrix3d rotation = lastLinkRotation(spec, q);
+    const LongVec q_long = q.cast<long double>();
+    const LongMat3 rotation = lastLinkRotation(spec, q_long);
+    Eigen::Matrix<long double, 6, Eigen::Dynamic> numeric(6, n);
     for (int i = 0; i < n; ++i) {
-      gravcomp::JointVector<double, N> plus = q_n, minus = q_n;
-      plus[i] += h;
-      minus[i] -= h;
-      ASSERT_EQ(gravcomp::forwardKinematics(chain, ws, plus), Status::Ok);
-      const Eigen::Vector3d tool_plus = gravcomp::toolPosition(chain, ws);
-      ASSERT_EQ(gravcomp::forwardKinematics(chain, ws, minus), Status::Ok);
-      const Eigen::Vector3d tool_minus = gravcomp::toolPosition(chain, ws);
-      numeric.block<3, 1>(0, i) = (tool_plus - tool_minus) / (2 * h);
-      const Eigen::Matrix3d r_plus = lastLinkRotation(spec, plus), r_minus = lastLinkRotation(spec, minus);
-      numeric.block<3, 1>(3, i) = vee((r_plus - r_minus) / (2 * h) * rotation.transpose());
+      numeric.block<3, 1>(0, i) = derivative([&](const LongVec& x) { return gravcomp_test::toolPoint<long double>(spec, x); }, q_long, i, h);
+      numeric.block<3, 1>(3, i) = vee(derivative([&](const LongVec& x) { return lastLinkRotation(spec, x); }, q_long, i, h) * rotation.transpose());
     }
-    EXPECT_TRUE(gravcomp_test::matricesAgree(jacobian, numeric, 1e-7));
+    EXPECT_TRUE(gravcomp_test::matricesAgree(jacobian, numeric, 1e-12));
   }
 }
 
@@ -129,6 +139,28 @@ TEST(Kinematics, BadInputIsReported) {
   EXPECT_EQ(gravcomp::forwardKinematics(chain, ws, q), Status::NonFiniteInput);
   Chain<double, Dynamic>::Jacobian wrong(6, 4);
   EXPECT_EQ(gravcomp::toolJacobian(chain, ws, wrong), Status::SizeMismatch);
+}
+
+// The readers after forwardKinematics() check what they index: a workspace of another chain's
+// size or a link index outside 0..n-1 gives NaN (or a status), never a read past the end.
+TEST(Kinematics, ReadersRefuseAWorkspaceOfAnotherSizeOrABadIndex) {
+  RandomChainGenerator random(2810);
+  const Chain<double, Dynamic> chain(random.chain(5));
+  Workspace<double, Dynamic> ws(chain);
+  ASSERT_EQ(gravcomp::forwardKinematics(chain, ws, Eigen::VectorXd::Zero(5)), Status::Ok);
+  EXPECT_TRUE(gravcomp::linkPose(chain, ws, 4).matrix().allFinite());
+  for (int bad : {-1, 5, 1000}) EXPECT_TRUE(gravcomp::linkPose(chain, ws, bad).matrix().array().isNaN().all()) << bad;
+
+  const Chain<double, Dynamic> shorter(random.chain(3));
+  Workspace<double, Dynamic> small(shorter);
+  EXPECT_TRUE(gravcomp::toolPosition(chain, small).array().isNaN().all());
+  EXPECT_TRUE(gravcomp::linkPose(chain, small, 0).matrix().array().isNaN().all());
+  Chain<double, Dynamic>::Jacobian jacobian = Chain<double, Dynamic>::Jacobian::Ones(6, 5);
+  EXPECT_EQ(gravcomp::toolJacobian(chain, small, jacobian), Status::SizeMismatch);
+  EXPECT_EQ(jacobian.cwiseAbs().maxCoeff(), 0.0) << "a right-width Jacobian is zeroed with the status";
+  Workspace<double, Dynamic> empty;
+  EXPECT_TRUE(gravcomp::toolPosition(chain, empty).array().isNaN().all());
+  EXPECT_EQ(gravcomp::toolJacobian(chain, empty, jacobian), Status::SizeMismatch);
 }
 
 }  // namespace
