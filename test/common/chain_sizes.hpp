@@ -18,8 +18,8 @@ struct ChainSize {
   static constexpr std::uint64_t kSeed = 1000u + 37u * static_cast<std::uint64_t>(Links) + (N == gravcomp::Dynamic ? 7u : 0u);
 };
 
-/// The sizes the library compiles in (3, 7, Dynamic) and a long Dynamic chain.
-using CompiledSizes = ::testing::Types<ChainSize<3>, ChainSize<7>, ChainSize<gravcomp::Dynamic, 9>,
+/// The sizes the library compiles in (3, 6, 7, Dynamic) and a long Dynamic chain.
+using CompiledSizes = ::testing::Types<ChainSize<3>, ChainSize<6>, ChainSize<7>, ChainSize<gravcomp::Dynamic, 9>,
                                        ChainSize<gravcomp::Dynamic, 50>>;
 
 /// Names the sizes in test names: N3, N7, Dynamic9, ...

@@ -3,9 +3,11 @@
 gravcomp_add_test(gravcomp_core_test
   SOURCES
     axis_to_z_test.cpp
+    chain_conversion_test.cpp
     closed_form_test.cpp
     compensation_properties_test.cpp
     dh_test.cpp
+    envelope_test.cpp
     exact_compensation_test.cpp
     fast_single_call_test.cpp
     fast_trig_test.cpp

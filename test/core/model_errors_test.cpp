@@ -162,9 +162,8 @@ TEST(ModelErrors, FixedSizeMismatchNamesBothCounts) {
     Chain<double, 3> chain(spec);
     FAIL() << "no exception";
   } catch (const ModelError& e) {
-    const std::string text = e.what();
-    EXPECT_NE(text.find('4'), std::string::npos) << text;
-    EXPECT_NE(text.find('3'), std::string::npos) << text;
+    // Word for word the message chain.hpp quotes for checkJointCount().
+    EXPECT_STREQ(e.what(), "the chain has 4 movable joints but the model is fixed at N = 3");
   }
   EXPECT_THROW((Chain<double, 7>(spec)), ModelError);
   EXPECT_THROW((Chain<float, 3>(spec)), ModelError);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,6 +18,27 @@
 #include "gravcomp/types.hpp"
 
 namespace gravcomp {
+
+namespace detail {
+// A folded body, compiled: its joint's placement in the parent body's frame (the chain link's
+// own frame L_i, or the parent folded body's child frame), and its pose in J_i (kept current).
+template <typename Scalar>
+struct FoldedBody {
+  using Mat3 = Matrix3<Scalar>;
+  using Vec3 = Vector3<Scalar>;
+  std::string name;
+  JointType type = JointType::Revolute;
+  int chain_link = 0, parent = -1, mimic_of = -1;
+  Scalar multiplier = Scalar(1), offset = Scalar(0), value = Scalar(0);
+  Mat3 placement_rotation = Mat3::Identity();
+  Vec3 placement_position = Vec3::Zero(), axis = Vec3::UnitZ();
+  Scalar mass = Scalar(0);
+  Vec3 com = Vec3::Zero();
+  Mat3 inertia = Mat3::Zero();
+  Mat3 rotation_in_link = Mat3::Identity();  // child frame in J_{chain_link}
+  Vec3 position_in_link = Vec3::Zero();
+};
+}  // namespace detail
 
 template <typename Scalar, int N>
 class Chain {
@@ -34,6 +56,12 @@ class Chain {
   /// Compiles a spec. Throws ModelError when the spec is not physical (see validate()) or,
   /// for a fixed N, when its joint count differs from N.
   explicit Chain(const ChainSpec& spec);
+
+  /// A fixed-size chain as a Dynamic one: the same model, payloads and folded joints as they are
+  /// now, so the same torques. For the layers that take Chain<double, Dynamic> (control, the
+  /// envelope, identification). Allocates: build it at start-up, not per tick.
+  template <int M, typename = std::enable_if_t<N == Dynamic && M != Dynamic>>
+  explicit Chain(const Chain<Scalar, M>& fixed);
 
   int size() const noexcept { return n_; }
   const std::vector<std::string>& jointNames() const noexcept { return joint_names_; }
@@ -93,21 +121,9 @@ class Chain {
   const Vec3& toolPointJoint() const noexcept { return tool_point_; }
 
  private:
-  // A folded body, compiled: its joint's placement in the parent body's frame (the chain link's
-  // own frame L_i, or the parent folded body's child frame), and its pose in J_i (kept current).
-  struct FoldedBody {
-    std::string name;
-    JointType type = JointType::Revolute;
-    int chain_link = 0, parent = -1, mimic_of = -1;
-    Scalar multiplier = Scalar(1), offset = Scalar(0), value = Scalar(0);
-    Mat3 placement_rotation = Mat3::Identity();
-    Vec3 placement_position = Vec3::Zero(), axis = Vec3::UnitZ();
-    Scalar mass = Scalar(0);
-    Vec3 com = Vec3::Zero();
-    Mat3 inertia = Mat3::Zero();
-    Mat3 rotation_in_link = Mat3::Identity();  // child frame in J_{chain_link}
-    Vec3 position_in_link = Vec3::Zero();
-  };
+  using FoldedBody = detail::FoldedBody<Scalar>;
+  template <typename, int>
+  friend class Chain;  // the Dynamic chain copies a fixed one
 
   void refreshLink(int i) noexcept;
   void placeFolded(FoldedBody& body) noexcept;
@@ -131,7 +147,7 @@ Eigen::Vector3d unitAxis(const Eigen::Vector3d& axis);
 /// The rotation R with R * axis = z for a unit axis (identity for +z, exact for +-x, +-y, -z).
 Eigen::Matrix3d rotationTakingAxisToZ(const Eigen::Vector3d& unit_axis);
 
-/// Throws ModelError "the URDF/spec has M joints but this model is fixed at N" when they differ.
+/// Throws ModelError "the chain has M movable joints but the model is fixed at N = K" when they differ.
 void checkJointCount(int expected, int found);
 
 // ------------------------------------------------------------------------------------------------
@@ -204,6 +220,28 @@ Chain<Scalar, N>::Chain(const ChainSpec& spec) {
   for (FoldedBody& body : folded_)
     if (body.mimic_of >= 0) body.value = body.multiplier * folded_[static_cast<std::size_t>(body.mimic_of)].value + body.offset;
   for (int i = 0; i < n_; ++i) refreshLink(i);
+}
+
+template <typename Scalar, int N>
+template <int M, typename>
+Chain<Scalar, N>::Chain(const Chain<Scalar, M>& fixed)
+    : n_(fixed.n_), base_name_(fixed.base_name_), joint_names_(fixed.joint_names_), link_names_(fixed.link_names_),
+      lower_(fixed.lower_), upper_(fixed.upper_), effort_(fixed.effort_), velocity_(fixed.velocity_),
+      tool_point_(fixed.tool_point_), folded_(fixed.folded_) {
+  const auto copy = [](auto& to, const auto& from) { to.assign(from.begin(), from.end()); };
+  copy(type_, fixed.type_);
+  copy(fixed_rotation_, fixed.fixed_rotation_);
+  copy(link_rotation_, fixed.link_rotation_);
+  copy(link_inertia_, fixed.link_inertia_);
+  copy(inertia_, fixed.inertia_);
+  copy(fixed_position_, fixed.fixed_position_);
+  copy(first_moment_, fixed.first_moment_);
+  copy(link_com_, fixed.link_com_);
+  copy(payload_com_, fixed.payload_com_);
+  copy(com_, fixed.com_);
+  copy(mass_, fixed.mass_);
+  copy(link_mass_, fixed.link_mass_);
+  copy(payload_mass_, fixed.payload_mass_);
 }
 
 template <typename Scalar, int N>
