@@ -1,5 +1,8 @@
 // G(q, g_B) = +dV/dq, V(q) = -sum_j m_j (g_B . r_j(q)), with r_j from the test's own forward
 // kinematics (reference_model.hpp) and dV/dq by fourth-order central differences in long double.
+// To 1e-10 relative: the stencil's truncation (h^4 / 30 of V's fifth derivative, h = 1e-3) and
+// its rounding (long double's 1e-19 over h) are far below that; what remains is double rounding
+// in the library.
 // The sign is the point: the compensation is the opposite of the gravity load, which is -dV/dq.
 
 #include <cstdint>
@@ -38,7 +41,7 @@ TEST_P(PotentialEnergyGradient, CompensationIsPlusTheGradient) {
       ASSERT_EQ(gravcomp::compensation(chain, ws, q, g, tau), gravcomp::Status::Ok);
       const LongVec gradient = gravcomp_test::potentialGradient<long double>(
           spec, q.cast<long double>(), g.cast<long double>(), 1e-3L);
-      EXPECT_TRUE(gravcomp_test::torquesAgree(tau, gradient, 1e-7)) << "pose " << pose;
+      EXPECT_TRUE(gravcomp_test::torquesAgree(tau, gradient, 1e-10)) << "pose " << pose;
     }
   }
 }

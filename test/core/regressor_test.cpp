@@ -1,10 +1,11 @@
 // gravityRegressor(): Y(q, g) times the chain's mass parameters is the compensation, on random
-// chains with payloads, on the RAVEN arms, at fixed and Dynamic N; Y is linear in g; rows are zero
+// chains with payloads, on the RAVEN arms (with the parameters of the thesis's Table 2.3), at fixed and Dynamic N; Y is linear in g; rows are zero
 // before their joint; bad inputs zero Y with a status.
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -58,17 +59,45 @@ TEST(Regressor, ReproducesCompensationDynamic) {
   for (int n : {1, 2, 5, 12}) regressorReproducesCompensation<Dynamic>(300 + 17 * static_cast<std::uint64_t>(n), n);
 }
 
+// The thesis's Table 2.3, typed from the thesis: link masses (g) and centres of mass in each
+// link's own DH frame (m), left (gold) and right (green) arm, as printed.
+struct ThesisRow {
+  double grams;
+  Eigen::Vector3d left, right;
+};
+const ThesisRow kTable23[3] = {{494, {0.007, 0.097, -0.138}, {-0.007, -0.097, 0.138}},
+                               {750, {-0.002, -0.183, -0.231}, {0.002, -0.183, 0.231}},
+                               {231, {0, 0, 0}, {0, 0, 0}}};
+
+// theta = (m_j, m_j c_j) per link, from the table; `mirrored` takes the right arm's link-2 x as the
+// mirror of the left arm's (-0.002), as raven.hpp's ComSource::Thesis documents.
+gravcomp::ParameterVector<double, 3> thesisParameters(gravcomp::raven::Arm arm, bool mirrored) {
+  gravcomp::ParameterVector<double, 3> theta;
+  for (int j = 0; j < 3; ++j) {
+    const ThesisRow& row = kTable23[j];
+    Eigen::Vector3d com = arm == gravcomp::raven::Arm::Left ? row.left : row.right;
+    if (mirrored && arm == gravcomp::raven::Arm::Right && j == 1) com.x() = -row.left.x();
+    theta[4 * j] = row.grams / 1000.0;
+    theta.segment<3>(4 * j + 1) = row.grams / 1000.0 * com;
+  }
+  return theta;
+}
+
 TEST(Regressor, RavenArmsInTheirOwnFrames) {
-  for (const auto arm : {gravcomp::raven::Arm::Left, gravcomp::raven::Arm::Right}) {
-    const Chain<double, 3> chain(gravcomp::raven::spec(arm));
+  using gravcomp::raven::Arm;
+  using gravcomp::raven::ComSource;
+  for (const auto& [arm, source, mirrored] : {std::tuple{Arm::Left, ComSource::Thesis, false}, std::tuple{Arm::Right, ComSource::Thesis, true},
+                                             std::tuple{Arm::Right, ComSource::ThesisLiteral, false}}) {
+    SCOPED_TRACE(::testing::Message() << (arm == Arm::Left ? "left" : "right") << (mirrored ? ", mirrored" : ""));
+    const Chain<double, 3> chain(gravcomp::raven::spec(arm, source));
     Workspace<double, 3> ws(chain);
     gravcomp::RegressorMatrix<double, 3> y;
     const Eigen::Vector3d q = gravcomp::raven::home();
     const Eigen::Vector3d g(1.2, -0.7, -9.6);
     ASSERT_EQ(gravcomp::gravityRegressor(chain, ws, q, g, y), Status::Ok);
-    // The parameters are in each link's own frame: link 0's first moment is m c from the thesis's table.
-    const gravcomp::ParameterVector<double, 3> theta = gravcomp::massParameters(chain);
-    EXPECT_NEAR(theta[0], chain.mass(0), 0.0);
+    // The parameters are in each link's own frame, as the table gives them.
+    const gravcomp::ParameterVector<double, 3> theta = thesisParameters(arm, mirrored);
+    EXPECT_TRUE(gravcomp_test::matricesAgree(gravcomp::massParameters(chain), theta, 1e-15));
     EXPECT_TRUE(gravcomp_test::torquesAgree(Eigen::VectorXd(y * theta), gravcomp::compensation(chain, q, g), 1e-13));
   }
 }

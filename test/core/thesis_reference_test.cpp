@@ -1,7 +1,8 @@
 // The library's O(N) backward recursion against a plain transcription of the thesis's O(N^2) method
 // (thesis §2.1; reference_model.hpp): for each joint, every distal COM transformed into its frame,
 // sum m_j C_j, crossed with the gravity in that frame, component along the axis, negated.
-// docs/design.md §2: agree to 1e-9 relative, max_i |tau_i - ref_i| <= 1e-9 max(1, max_i |ref_i|).
+// The reference runs in long double, so what is left is the library's double rounding: agree to
+// 1e-12 relative (docs/design.md §2's comparison), max_i |tau_i - ref_i| <= 1e-12 max(1, max_i |ref_i|).
 
 #include <cstdint>
 
@@ -29,8 +30,9 @@ void compareWithThesis(int n, std::uint64_t seed, const gravcomp_test::RandomCha
     const Eigen::VectorXd q = random.jointPositions(spec);
     const Eigen::Vector3d g = random.gravity();
     ASSERT_EQ(gravcomp::compensation(chain, ws, q, g, tau), gravcomp::Status::Ok);
-    const Eigen::VectorXd reference = gravcomp_test::seedCompensation<double>(spec, q, g);
-    EXPECT_TRUE(gravcomp_test::torquesAgree(tau, reference, 1e-9)) << "pose " << pose;
+    const gravcomp_test::VecX<long double> reference =
+        gravcomp_test::seedCompensation<long double>(spec, q.cast<long double>(), g.cast<long double>());
+    EXPECT_TRUE(gravcomp_test::torquesAgree(tau, reference, 1e-12)) << "pose " << pose;
   }
 }
 

@@ -1,7 +1,7 @@
-// gravcomp-envelope as a user runs it, against an independent brute force: random configurations
-// in the joint ranges times random base states built from the bounds' own description (a tilt
-// about a random horizontal axis, vertical and horizontal accelerations), for the RAVEN and a
-// random 6-joint URDF. The reported configuration and apparent gravity reproduce the reported
+// gravcomp-envelope as a user runs it, against an independent brute force: compensation() at
+// random configurations in the joint ranges times random base states built from the bounds' own
+// description (a tilt about a random horizontal axis, vertical and horizontal accelerations), for
+// the RAVEN and a random 6-joint URDF (closed forms of envelope.hpp: test/core/envelope_test.cpp). The reported configuration and apparent gravity reproduce the reported
 // torque, the reported base state is one the bounds allow and gives that gravity, and no brute
 // force sample beats the report. Bad arguments are one line and exit 2.
 #include <cmath>
@@ -118,11 +118,11 @@ void confirm(const Chain<double, Dynamic>& chain, const std::string& json, const
     ASSERT_EQ(gravcomp::compensation(chain, ws, e.array("level_q"), Eigen::Vector3d(0, 0, -kG), tau), gravcomp::Status::Ok);
     EXPECT_NEAR(std::abs(tau[i]), level, 1e-9 * std::max(1.0, level));
   }
-  // The brute force: nothing it finds is above the report.
+  // The brute force: nothing it finds is above the report. The compensation itself at each
+  // sampled apparent gravity, not the tool's split into unit axes.
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Eigen::VectorXd brute = Eigen::VectorXd::Zero(chain.size());
-  Eigen::MatrixXd a(chain.size(), 3);
   for (int k = 0; k < configurations; ++k) {
     Eigen::VectorXd q(chain.size());
     for (int j = 0; j < chain.size(); ++j) {
@@ -130,11 +130,10 @@ void confirm(const Chain<double, Dynamic>& chain, const std::string& json, const
       const double hi = std::isfinite(chain.upperLimits()[j]) ? chain.upperLimits()[j] : M_PI;
       q[j] = lo + (hi - lo) * unit(rng);
     }
-    for (int axis = 0; axis < 3; ++axis) {
-      ASSERT_EQ(gravcomp::compensation(chain, ws, q, Eigen::Vector3d::Unit(axis), tau), gravcomp::Status::Ok);
-      a.col(axis) = tau;
+    for (int s = 0; s < states; ++s) {
+      ASSERT_EQ(gravcomp::compensation(chain, ws, q, randomGravity(rng, b), tau), gravcomp::Status::Ok);
+      brute = brute.cwiseMax(tau.cwiseAbs());
     }
-    for (int s = 0; s < states; ++s) brute = brute.cwiseMax((a * randomGravity(rng, b)).cwiseAbs());
   }
   for (int i = 0; i < chain.size(); ++i) {
     const double worst = entries[static_cast<std::size_t>(i)].number("worst_torque");
