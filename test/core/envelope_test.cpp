@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gravcomp/envelope.hpp"
 #include "gravcomp/gravcomp.hpp"
 
 namespace {
