@@ -40,14 +40,15 @@ std::string jsonArray(const Eigen::VectorXd& v) {
 std::string describeState(const WorstBaseState& s) {
   std::ostringstream t;
   if (s.tilt > 1e-9) {
-    t << "base tilted " << fmt("%.2f", s.tilt / kDeg) << " deg about " << vec(s.tilt_axis, "%.3f") << " in B";
+    t << "base tilted " << fmt("%.2f", s.tilt / kDeg) << " deg about " << vec(s.tilt_axis_B, "%.3f") << " in B";
   } else {
     t << "base level";
   }
   t << ", vertical acceleration " << fmt("%+.3g", s.vertical) << " m/s^2";
-  if (s.horizontal.norm() > 1e-12)
-    t << ", horizontal " << fmt("%.3g", s.horizontal.norm()) << " m/s^2 along " << vec(s.horizontal.normalized(), "%.3f") << " in B";
-  t << "; apparent gravity in B " << vec(s.gravity_base, "%.4f") << " m/s^2";
+  const Eigen::Vector3d& horizontal = s.horizontal_acceleration_B;
+  if (horizontal.norm() > 1e-12)
+    t << ", horizontal " << fmt("%.3g", horizontal.norm()) << " m/s^2 along " << vec(horizontal.normalized(), "%.3f") << " in B";
+  t << "; apparent gravity in B " << vec(s.g_B, "%.4f") << " m/s^2";
   return t.str();
 }
 
@@ -64,10 +65,11 @@ std::string outputText(const std::string& title, const std::string& units, const
 std::string outputJson(const std::string& name, const std::string& units, const OutputWorstCase& o, const std::vector<double>& tilts) {
   std::ostringstream j;
   j << "{\"name\": " << cli::jsonString(name) << ", \"worst_torque\": " << jsonNumber(o.worst) << ", \"q\": " << jsonArray(o.q)
-    << ", \"gravity_base\": " << jsonArray(o.state.gravity_base) << ", \"unit\": " << cli::jsonString(units)
+    << ", \"gravity_base\": " << jsonArray(o.state.g_B) << ", \"unit\": " << cli::jsonString(units)
     << ", \"signed_torque\": " << jsonNumber(o.signed_value) << ", \"payload_kg\": " << jsonNumber(o.payload_mass)
-    << ", \"tilt_deg\": " << jsonNumber(o.state.tilt / kDeg) << ", \"tilt_axis\": " << jsonArray(o.state.tilt_axis)
-    << ", \"vertical_acceleration\": " << jsonNumber(o.state.vertical) << ", \"horizontal_acceleration\": " << jsonArray(o.state.horizontal)
+    << ", \"tilt_deg\": " << jsonNumber(o.state.tilt / kDeg) << ", \"tilt_axis\": " << jsonArray(o.state.tilt_axis_B)
+    << ", \"vertical_acceleration\": " << jsonNumber(o.state.vertical)
+    << ", \"horizontal_acceleration\": " << jsonArray(o.state.horizontal_acceleration_B)
     << ", \"level_torque\": " << jsonNumber(o.level) << ", \"level_q\": " << jsonArray(o.level_q) << ", \"curve\": [";
   for (std::size_t k = 0; k < o.curve.size() && k < tilts.size(); ++k)
     j << (k ? ", " : "") << "[" << jsonNumber(tilts[k] / kDeg) << ", " << jsonNumber(o.curve[k]) << "]";

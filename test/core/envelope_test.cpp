@@ -63,10 +63,10 @@ TEST(EnvelopeClosedForm, TiltAloneTurnsGravityByUpToTheLimit) {
   const gravcomp::WorstBaseState s = gravcomp::maximizeOverBaseMotion(Eigen::Vector3d::UnitX(), limits(tilt, 0, 0, 0));
   EXPECT_NEAR(s.value, kG * 0.5, 1e-13);
   EXPECT_NEAR(s.tilt, tilt, 1e-13);
-  EXPECT_LT((s.gravity_base - Eigen::Vector3d(kG * 0.5, 0, -kG * std::sqrt(0.75))).norm(), 1e-13);
-  EXPECT_LT((s.tilt_axis - Eigen::Vector3d::UnitY()).norm(), 1e-13);  // u x z, u = (-sin T, 0, cos T)
+  EXPECT_LT((s.g_B - Eigen::Vector3d(kG * 0.5, 0, -kG * std::sqrt(0.75))).norm(), 1e-13);
+  EXPECT_LT((s.tilt_axis_B - Eigen::Vector3d::UnitY()).norm(), 1e-13);  // u x z, u = (-sin T, 0, cos T)
   EXPECT_NEAR(s.vertical, 0.0, 1e-13);
-  EXPECT_LT(s.horizontal.norm(), 1e-13);
+  EXPECT_LT(s.horizontal_acceleration_B.norm(), 1e-13);
   EXPECT_NEAR(gravcomp::worstMagnitude(Eigen::Vector3d(0, -2, 0), limits(tilt, 0, 0, 0)), 2 * kG * 0.5, 1e-13);
 }
 
@@ -88,7 +88,7 @@ TEST(EnvelopeClosedForm, HorizontalAccelerationAddsAcrossGravity) {
   EXPECT_NEAR(gravcomp::maximizeOverBaseMotion(Eigen::Vector3d(1, 0, 1), b).value, 3.0 - kG, 1e-13);
   EXPECT_NEAR(gravcomp::worstMagnitude(Eigen::Vector3d(1, 0, 1), b), kG + 3.0, 1e-13);
   const gravcomp::WorstBaseState s = gravcomp::maximizeOverBaseMotion(Eigen::Vector3d(0, 1, 0), b);
-  EXPECT_LT((s.horizontal - Eigen::Vector3d(0, -3, 0)).norm(), 1e-13) << "the base accelerates away from where g_B leans";
+  EXPECT_LT((s.horizontal_acceleration_B - Eigen::Vector3d(0, -3, 0)).norm(), 1e-13) << "the base accelerates away from where g_B leans";
 }
 
 TEST(EnvelopeClosedForm, TiltAndHorizontalPushTogether) {
@@ -131,7 +131,7 @@ TEST(EnvelopePendulum, AboutTheVerticalTheWorstCaseIsTheTiltAndPush) {
   EXPECT_NEAR(std::abs(j.signed_value), j.worst, 0.0);
   EXPECT_NEAR(j.state.tilt, tilt, 1e-12);
   EXPECT_NEAR(j.state.vertical, 3.0, 1e-12);
-  EXPECT_NEAR(j.state.horizontal.norm(), h, 1e-12);
+  EXPECT_NEAR(j.state.horizontal_acceleration_B.norm(), h, 1e-12);
   EXPECT_NEAR(j.level, 0.0, 1e-15);
   ASSERT_EQ(e.curve_tilts.size(), 5u);
   ASSERT_EQ(j.curve.size(), 5u);

@@ -65,9 +65,9 @@ TEST(Kinematics, WorkspaceJointFramesCarryTheAxes) {
     for (int i = 0; i < 8; ++i) {
       const Eigen::Matrix4d& x = reference[static_cast<std::size_t>(i)];
       const Eigen::Vector3d axis = x.topLeftCorner<3, 3>() * spec.joints[static_cast<std::size_t>(i)].axis.normalized();
-      EXPECT_TRUE(gravcomp_test::matricesAgree(ws.rotation[static_cast<std::size_t>(i)].col(2), axis, 1e-12)) << i;
-      EXPECT_TRUE(gravcomp_test::matricesAgree(ws.position[static_cast<std::size_t>(i)], x.topRightCorner<3, 1>(), 1e-12)) << i;
-      EXPECT_NEAR(ws.rotation[static_cast<std::size_t>(i)].determinant(), 1.0, 1e-12) << i;
+      EXPECT_TRUE(gravcomp_test::matricesAgree(ws.R_BJ[static_cast<std::size_t>(i)].col(2), axis, 1e-12)) << i;
+      EXPECT_TRUE(gravcomp_test::matricesAgree(ws.p_BJo_B[static_cast<std::size_t>(i)], x.topRightCorner<3, 1>(), 1e-12)) << i;
+      EXPECT_NEAR(ws.R_BJ[static_cast<std::size_t>(i)].determinant(), 1.0, 1e-12) << i;
     }
   }
 }

@@ -73,13 +73,13 @@ WorstBaseState stateFor(const Eigen::Vector3d& a, const BaseMotionLimits& b, dou
   const Eigen::Vector3d across = a - along * u;
   const Eigen::Vector3d lateral = across.norm() > 1e-12 * std::max(length, 1e-300) ? Eigen::Vector3d(b.horizontal_max * across.normalized())
                                                                                      : Eigen::Vector3d::Zero();
-  s.gravity_base = vertical_component * u + lateral;
-  s.value = a.dot(s.gravity_base);
+  s.g_B = vertical_component * u + lateral;
+  s.value = a.dot(s.g_B);
   s.tilt = std::acos(std::clamp(u.z(), -1.0, 1.0));
   const Eigen::Vector3d axis = u.cross(z);
-  s.tilt_axis = axis.norm() > 1e-12 ? Eigen::Vector3d(axis.normalized()) : Eigen::Vector3d::UnitX();
+  s.tilt_axis_B = axis.norm() > 1e-12 ? Eigen::Vector3d(axis.normalized()) : Eigen::Vector3d::UnitX();
   s.vertical = -b.gravity_magnitude - vertical_component;
-  s.horizontal = -lateral;
+  s.horizontal_acceleration_B = -lateral;
   return s;
 }
 
@@ -429,7 +429,7 @@ OutputWorstCase worstCaseOf(Refiner& refiner, int o, const BaseMotionLimits& bou
   const Eigen::Vector3d a = refiner.arm().col(o) + mass * refiner.perKg().col(o);
   const BestLean up = bestLean(a, bounds), down = bestLean(-a, bounds);
   result.state = up.value >= down.value ? stateFor(a, bounds, up.c) : stateFor(-a, bounds, down.c);
-  result.signed_value = a.dot(result.state.gravity_base);
+  result.signed_value = a.dot(result.state.g_B);
   result.worst = std::abs(result.signed_value);
   result.payload_mass = mass;
   result.level_q = refiner.bestOf(objectives.level, o, best.level[out], result.level);

@@ -73,19 +73,19 @@ Status compensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
   Scalar mass = Scalar(0);
   Vector3<Scalar> turned;
   for (int k = 0; k < n; ++k) {
-    turned.noalias() = ws.joint_rotation[k].transpose() * g;
+    turned.noalias() = ws.R_PJ[k].transpose() * g;
     g = turned;
-    ws.gravity[k] = g;
+    ws.g_J[k] = g;
     const int j = n - 1 - k;
-    if (j + 1 < n) h = ws.joint_rotation[j + 1] * h + mass * ws.joint_position[j + 1];
+    if (j + 1 < n) h = ws.R_PJ[j + 1] * h + mass * ws.p_PJo_P[j + 1];
     h += chain.firstMoment(j);
     mass += chain.mass(j);
-    ws.distal_moment[j] = h;
+    ws.distal_moment_J[j] = h;
     ws.distal_mass[j] = mass;
   }
   for (int i = 0; i < n; ++i) {
-    const Vector3<Scalar>& gi = ws.gravity[i];
-    const Vector3<Scalar>& hi = ws.distal_moment[i];
+    const Vector3<Scalar>& gi = ws.g_J[i];
+    const Vector3<Scalar>& hi = ws.distal_moment_J[i];
     const Scalar load = chain.jointType(i) == JointType::Revolute ? hi.x() * gi.y() - hi.y() * gi.x()
                                                                  : ws.distal_mass[i] * gi.z();
     tau[i] = -load;

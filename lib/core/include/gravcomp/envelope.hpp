@@ -38,11 +38,11 @@ std::string checkBounds(const BaseMotionLimits& bounds);
 /// The largest value of a . g_B over the bounds' set of apparent gravities, and where it is.
 struct WorstBaseState {
   double value = 0.0;
-  Eigen::Vector3d gravity_base = Eigen::Vector3d::Zero();  ///< g_B attaining it (m/s^2)
-  double tilt = 0.0;                                      ///< rad
-  Eigen::Vector3d tilt_axis = Eigen::Vector3d::UnitX();   ///< unit, horizontal: the base turned about it
-  double vertical = 0.0;                                  ///< m/s^2, up positive
-  Eigen::Vector3d horizontal = Eigen::Vector3d::Zero();   ///< the base's horizontal acceleration, in B (m/s^2)
+  Eigen::Vector3d g_B = Eigen::Vector3d::Zero();                        ///< the apparent gravity in B attaining it (m/s^2)
+  double tilt = 0.0;                                                    ///< rad
+  Eigen::Vector3d tilt_axis_B = Eigen::Vector3d::UnitX();               ///< unit, horizontal: the base turned about it, in B
+  double vertical = 0.0;                                                ///< m/s^2, up positive
+  Eigen::Vector3d horizontal_acceleration_B = Eigen::Vector3d::Zero();  ///< the base's horizontal acceleration, in B (m/s^2)
 };
 /// Closed form (see the header comment); the bounds must pass checkBounds().
 WorstBaseState maximizeOverBaseMotion(const Eigen::Vector3d& a, const BaseMotionLimits& bounds) noexcept;
@@ -66,7 +66,7 @@ struct OutputWorstCase {
   double worst = 0.0;        ///< the largest |compensation| found (N m or N)
   double signed_value = 0.0; ///< the compensation there (its sign: the direction the actuator pushes)
   Eigen::VectorXd q;         ///< the configuration (rad, m)
-  WorstBaseState state;      ///< the base state (state.gravity_base reproduces signed_value at q)
+  WorstBaseState state;      ///< the base state (state.g_B reproduces signed_value at q)
   double payload_mass = 0.0; ///< kg at the worst case
   double level = 0.0;        ///< the largest |compensation| with the base level and still, over the range
   Eigen::VectorXd level_q;

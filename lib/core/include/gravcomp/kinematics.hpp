@@ -13,20 +13,20 @@
 
 namespace gravcomp {
 
-/// Fills ws.rotation / ws.position with the joint frames' poses in B (and the cos/sin cache).
+/// Fills ws.R_BJ / ws.p_BJo_B with the joint frames' poses in B (and the cos/sin cache).
 template <typename Scalar, int N>
 Status forwardKinematics(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
                          const typename Chain<Scalar, N>::ConstJointRef& q) noexcept {
   if (!detail::sizesMatch(chain, ws, q.size(), q.size())) return Status::SizeMismatch;
   if (!q.allFinite()) return Status::NonFiniteInput;
   detail::cacheJoints(chain, ws, q);
-  Matrix3<Scalar> parent_rotation = Matrix3<Scalar>::Identity();
-  Vector3<Scalar> parent_position = Vector3<Scalar>::Zero();
+  Matrix3<Scalar> R_BP = Matrix3<Scalar>::Identity();
+  Vector3<Scalar> p_BPo_B = Vector3<Scalar>::Zero();
   for (int i = 0; i < chain.size(); ++i) {
-    ws.position[i] = parent_position + parent_rotation * ws.joint_position[i];
-    ws.rotation[i] = parent_rotation * ws.joint_rotation[i];
-    parent_rotation = ws.rotation[i];
-    parent_position = ws.position[i];
+    ws.p_BJo_B[i] = p_BPo_B + R_BP * ws.p_PJo_P[i];
+    ws.R_BJ[i] = R_BP * ws.R_PJ[i];
+    R_BP = ws.R_BJ[i];
+    p_BPo_B = ws.p_BJo_B[i];
   }
   return Status::Ok;
 }
@@ -43,8 +43,8 @@ typename Chain<Scalar, N>::Isometry linkPose(const Chain<Scalar, N>& chain,
     return nan;
   }
   Isometry pose = Isometry::Identity();
-  pose.linear() = ws.rotation[i] * chain.linkRotation(i);
-  pose.translation() = ws.position[i];
+  pose.linear() = ws.R_BJ[i] * chain.linkRotation(i);
+  pose.translation() = ws.p_BJo_B[i];
   return pose;
 }
 
@@ -63,7 +63,7 @@ template <typename Scalar, int N>
 Vector3<Scalar> toolPosition(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws) noexcept {
   if (ws.size() != chain.size()) return Vector3<Scalar>::Constant(std::numeric_limits<Scalar>::quiet_NaN());
   const int last = chain.size() - 1;
-  return ws.position[last] + ws.rotation[last] * chain.toolPointJoint();
+  return ws.p_BJo_B[last] + ws.R_BJ[last] * chain.toolPointJoint();
 }
 
 /// Geometric Jacobian of the tool point in B: rows 0-2 linear velocity (m/s per rad/s or m/s),
@@ -80,9 +80,9 @@ Status toolJacobian(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& w
   }
   const Vector3<Scalar> tool = toolPosition(chain, ws);
   for (int i = 0; i < chain.size(); ++i) {
-    const Vector3<Scalar> axis = ws.rotation[i].col(2);
+    const Vector3<Scalar> axis = ws.R_BJ[i].col(2);
     if (chain.jointType(i) == JointType::Revolute) {
-      jacobian.template block<3, 1>(0, i) = axis.cross(tool - ws.position[i]);
+      jacobian.template block<3, 1>(0, i) = axis.cross(tool - ws.p_BJo_B[i]);
       jacobian.template block<3, 1>(3, i) = axis;
     } else {
       jacobian.template block<3, 1>(0, i) = axis;

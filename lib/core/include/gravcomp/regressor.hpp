@@ -55,7 +55,7 @@ Status gravityRegressor(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
   y.setZero();
   using Vec3 = Vector3<Scalar>;
   for (int i = 0; i < n; ++i) {
-    const Vec3 axis = ws.rotation[i].col(2);
+    const Vec3 axis = ws.R_BJ[i].col(2);
     if (chain.jointType(i) == JointType::Prismatic) {
       // G_i = -axis . (M_i g): every distal mass, no first moment.
       const Scalar per_kg = -axis.dot(gravity_base);
@@ -65,8 +65,8 @@ Status gravityRegressor(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
     // G_i = -H_i . (g x axis), H_i the distal first moment about joint i's origin, in B.
     const Vec3 lever = gravity_base.cross(axis);
     for (int j = i; j < n; ++j) {
-      y(i, kParametersPerLink * j) = -(ws.position[j] - ws.position[i]).dot(lever);
-      const Vec3 per_moment = -(ws.rotation[j] * chain.linkRotation(j)).transpose() * lever;
+      y(i, kParametersPerLink * j) = -(ws.p_BJo_B[j] - ws.p_BJo_B[i]).dot(lever);
+      const Vec3 per_moment = -(ws.R_BJ[j] * chain.linkRotation(j)).transpose() * lever;
       y.template block<1, 3>(i, kParametersPerLink * j + 1) = per_moment.transpose();
     }
   }

@@ -49,35 +49,35 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
   using Vec3 = Vector3<Scalar>;
   using Mat3 = Matrix3<Scalar>;
   // Forward: w, alpha and the specific force of each joint frame's origin, in that frame.
-  // ws.specific_force[i] holds the origin's specific force.
+  // ws.specific_force_J[i] holds the origin's specific force.
   Vec3 w = base.angular_velocity, alpha = base.angular_acceleration;
   const Vec3 base_origin_offset = -base.sensor_position;
   Vec3 origin_force = base.specific_force + alpha.cross(base_origin_offset) + w.cross(w.cross(base_origin_offset));
   detail::cacheJoints(chain, ws, q);
   for (int i = 0; i < chain.size(); ++i) {
-    const Mat3& rotation = ws.joint_rotation[i];
-    const Vec3& position = ws.joint_position[i];
+    const Mat3& rotation = ws.R_PJ[i];
+    const Vec3& position = ws.p_PJo_P[i];
     origin_force += alpha.cross(position) + w.cross(w.cross(position));
     origin_force = rotation.transpose() * origin_force;
     w = rotation.transpose() * w;
     alpha = rotation.transpose() * alpha;
-    ws.specific_force[i] = origin_force;
-    ws.angular_velocity[i] = w;
-    ws.angular_acceleration[i] = alpha;
+    ws.specific_force_J[i] = origin_force;
+    ws.angular_velocity_J[i] = w;
+    ws.angular_acceleration_J[i] = alpha;
   }
   // Backward: force F and moment N (about J_i's origin) that links i..n-1 need, in J_i.
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
   for (int i = chain.size() - 1; i >= 0; --i) {
     if (i + 1 < chain.size()) {
-      force = ws.joint_rotation[i + 1] * force;
-      moment = ws.joint_rotation[i + 1] * moment + ws.joint_position[i + 1].cross(force);
+      force = ws.R_PJ[i + 1] * force;
+      moment = ws.R_PJ[i + 1] * moment + ws.p_PJo_P[i + 1].cross(force);
     }
-    const Vec3& wi = ws.angular_velocity[i];
-    const Vec3& alphai = ws.angular_acceleration[i];
+    const Vec3& wi = ws.angular_velocity_J[i];
+    const Vec3& alphai = ws.angular_acceleration_J[i];
     const Vec3& com = chain.centerOfMass(i);
     const Mat3& inertia = chain.inertia(i);
     const Vec3 link_force =
-        chain.mass(i) * (ws.specific_force[i] + alphai.cross(com) + wi.cross(wi.cross(com)));
+        chain.mass(i) * (ws.specific_force_J[i] + alphai.cross(com) + wi.cross(wi.cross(com)));
     force += link_force;
     moment += com.cross(link_force) + inertia * alphai + wi.cross(inertia * wi);
     tau[i] = chain.jointType(i) == JointType::Revolute ? moment.z() : force.z();

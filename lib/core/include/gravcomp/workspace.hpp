@@ -25,30 +25,31 @@ struct Workspace {
     detail::sizePerJoint<Scalar, N>(cos_q, n);
     detail::sizePerJoint<Scalar, N>(sin_q, n);
     detail::sizePerJoint<Scalar, N>(q, n);
-    detail::sizePerJoint<Mat3, N>(joint_rotation, n);
-    detail::sizePerJoint<Vec3, N>(joint_position, n);
-    detail::sizePerJoint<Vec3, N>(gravity, n);
-    detail::sizePerJoint<Vec3, N>(distal_moment, n);
+    detail::sizePerJoint<Mat3, N>(R_PJ, n);
+    detail::sizePerJoint<Vec3, N>(p_PJo_P, n);
+    detail::sizePerJoint<Vec3, N>(g_J, n);
+    detail::sizePerJoint<Vec3, N>(distal_moment_J, n);
     detail::sizePerJoint<Scalar, N>(distal_mass, n);
-    detail::sizePerJoint<Vec3, N>(specific_force, n);
-    detail::sizePerJoint<Mat3, N>(rotation, n);
-    detail::sizePerJoint<Vec3, N>(position, n);
-    detail::sizePerJoint<Vec3, N>(angular_velocity, n);
-    detail::sizePerJoint<Vec3, N>(angular_acceleration, n);
+    detail::sizePerJoint<Vec3, N>(specific_force_J, n);
+    detail::sizePerJoint<Mat3, N>(R_BJ, n);
+    detail::sizePerJoint<Vec3, N>(p_BJo_B, n);
+    detail::sizePerJoint<Vec3, N>(angular_velocity_J, n);
+    detail::sizePerJoint<Vec3, N>(angular_acceleration_J, n);
   }
   int size() const noexcept { return N == Dynamic ? n_ : N; }
 
-  // Filled by the algorithms; readable by the caller afterwards.
-  detail::PerJoint<Scalar, N> cos_q{}, sin_q{}, q{};   ///< per joint: cos, sin (revolute), value
-  detail::PerJoint<Mat3, N> joint_rotation{};           ///< R_{J_{i-1}}J_i: J_i in its parent at q_i
-  detail::PerJoint<Vec3, N> joint_position{};           ///< J_i's origin in its parent at q_i (m)
-  detail::PerJoint<Vec3, N> gravity{};                  ///< apparent gravity in J_i, after compensation()
-  detail::PerJoint<Vec3, N> distal_moment{};            ///< first moment of links i..n-1 in J_i (kg m), after compensation()
-  detail::PerJoint<Scalar, N> distal_mass{};            ///< mass of links i..n-1 (kg), after compensation()
-  detail::PerJoint<Vec3, N> specific_force{};           ///< J_i origin's specific force, after exactCompensation()
-  detail::PerJoint<Mat3, N> rotation{};                 ///< R_B_Ji after forwardKinematics()
-  detail::PerJoint<Vec3, N> position{};                 ///< p_B_Ji (m) after forwardKinematics()
-  detail::PerJoint<Vec3, N> angular_velocity{}, angular_acceleration{};  ///< base w, alpha in J_i
+  // Filled by the algorithms; readable by the caller afterwards. Index i is joint/link i; frames
+  // in the names (docs/design.md §2): B the base, J = J_i, P = its parent J_{i-1} (J_{-1} = B).
+  detail::PerJoint<Scalar, N> cos_q{}, sin_q{}, q{};  ///< per joint: cos, sin (revolute), value
+  detail::PerJoint<Mat3, N> R_PJ{};                    ///< J_i's axes in J_{i-1} at q_i
+  detail::PerJoint<Vec3, N> p_PJo_P{};                 ///< J_i's origin from J_{i-1}'s, in J_{i-1}, at q_i (m)
+  detail::PerJoint<Vec3, N> g_J{};                     ///< apparent gravity in J_i, after compensation()
+  detail::PerJoint<Vec3, N> distal_moment_J{};         ///< first moment of links i..n-1 about J_i's origin, in J_i (kg m), after compensation()
+  detail::PerJoint<Scalar, N> distal_mass{};           ///< mass of links i..n-1 (kg), after compensation()
+  detail::PerJoint<Vec3, N> specific_force_J{};        ///< J_i origin's specific force in J_i, after exactCompensation()
+  detail::PerJoint<Mat3, N> R_BJ{};                    ///< J_i's axes in B, after forwardKinematics()
+  detail::PerJoint<Vec3, N> p_BJo_B{};                 ///< J_i's origin in B (m), after forwardKinematics()
+  detail::PerJoint<Vec3, N> angular_velocity_J{}, angular_acceleration_J{};  ///< the base's w, alpha in J_i
 
  private:
   int n_ = N == Dynamic ? 0 : N;
@@ -80,18 +81,18 @@ void cacheJoints(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
   for (int i = 0; i < n; ++i) {
     ws.q[i] = q[i];
     const Matrix3<Scalar>& fixed = chain.fixedRotation(i);
-    Matrix3<Scalar>& rotation = ws.joint_rotation[i];
+    Matrix3<Scalar>& rotation = ws.R_PJ[i];
     if (chain.jointType(i) == JointType::Revolute) {
       const Scalar c = ws.cos_q[i], s = ws.sin_q[i];
       rotation.col(0) = c * fixed.col(0) + s * fixed.col(1);
       rotation.col(1) = c * fixed.col(1) - s * fixed.col(0);
       rotation.col(2) = fixed.col(2);
-      ws.joint_position[i] = chain.fixedPosition(i);
+      ws.p_PJo_P[i] = chain.fixedPosition(i);
     } else {
       ws.cos_q[i] = Scalar(1);
       ws.sin_q[i] = Scalar(0);
       rotation = fixed;
-      ws.joint_position[i] = chain.fixedPosition(i) + fixed.col(2) * q[i];
+      ws.p_PJo_P[i] = chain.fixedPosition(i) + fixed.col(2) * q[i];
     }
   }
 }
