@@ -69,14 +69,14 @@ const ThesisRow kTable23[3] = {{494, {0.007, 0.097, -0.138}, {-0.007, -0.097, 0.
                                {750, {-0.002, -0.183, -0.231}, {0.002, -0.183, 0.231}},
                                {231, {0, 0, 0}, {0, 0, 0}}};
 
-// theta = (m_j, m_j c_j) per link, from the table; `mirrored` takes the right arm's link-2 x as the
-// mirror of the left arm's (-0.002), as raven.hpp's ComSource::Thesis documents.
+// theta = (m_j, m_j c_j) per link, from the table; `mirrored` takes the right arm's link-2 x as
+// -0.002 m instead of the printed +0.002, as raven.hpp's ComSource::Thesis documents.
 gravcomp::ParameterVector<double, 3> thesisParameters(gravcomp::raven::Arm arm, bool mirrored) {
   gravcomp::ParameterVector<double, 3> theta;
   for (int j = 0; j < 3; ++j) {
     const ThesisRow& row = kTable23[j];
     Eigen::Vector3d com = arm == gravcomp::raven::Arm::Left ? row.left : row.right;
-    if (mirrored && arm == gravcomp::raven::Arm::Right && j == 1) com.x() = -row.left.x();
+    if (mirrored && arm == gravcomp::raven::Arm::Right && j == 1) com.x() = -0.002;
     theta[4 * j] = row.grams / 1000.0;
     theta.segment<3>(4 * j + 1) = row.grams / 1000.0 * com;
   }
