@@ -40,14 +40,15 @@ std::string jsonArray(const Eigen::VectorXd& v) {
 std::string describeState(const WorstBaseState& s) {
   std::ostringstream t;
   if (s.tilt > 1e-9) {
-    t << "base tilted " << fmt("%.2f", s.tilt / kDeg) << " deg about " << vec(s.tilt_axis, "%.3f") << " in B";
+    t << "base tilted " << fmt("%.2f", s.tilt / kDeg) << " deg about " << vec(s.tilt_axis_B, "%.3f") << " in B";
   } else {
     t << "base level";
   }
   t << ", vertical acceleration " << fmt("%+.3g", s.vertical) << " m/s^2";
-  if (s.horizontal.norm() > 1e-12)
-    t << ", horizontal " << fmt("%.3g", s.horizontal.norm()) << " m/s^2 along " << vec(s.horizontal.normalized(), "%.3f") << " in B";
-  t << "; apparent gravity in B " << vec(s.gravity_base, "%.4f") << " m/s^2";
+  const Eigen::Vector3d& horizontal = s.horizontal_acceleration_B;
+  if (horizontal.norm() > 1e-12)
+    t << ", horizontal " << fmt("%.3g", horizontal.norm()) << " m/s^2 along " << vec(horizontal.normalized(), "%.3f") << " in B";
+  t << "; apparent gravity in B " << vec(s.g_B, "%.4f") << " m/s^2";
   return t.str();
 }
 
@@ -64,10 +65,11 @@ std::string outputText(const std::string& title, const std::string& units, const
 std::string outputJson(const std::string& name, const std::string& units, const OutputWorstCase& o, const std::vector<double>& tilts) {
   std::ostringstream j;
   j << "{\"name\": " << jsonString(name) << ", \"worst_torque\": " << jsonNumber(o.worst) << ", \"q\": " << jsonArray(o.q)
-    << ", \"gravity_base\": " << jsonArray(o.state.gravity_base) << ", \"unit\": " << jsonString(units)
+    << ", \"gravity_base\": " << jsonArray(o.state.g_B) << ", \"unit\": " << jsonString(units)
     << ", \"signed_torque\": " << jsonNumber(o.signed_value) << ", \"payload_kg\": " << jsonNumber(o.payload_mass)
-    << ", \"tilt_deg\": " << jsonNumber(o.state.tilt / kDeg) << ", \"tilt_axis\": " << jsonArray(o.state.tilt_axis)
-    << ", \"vertical_acceleration\": " << jsonNumber(o.state.vertical) << ", \"horizontal_acceleration\": " << jsonArray(o.state.horizontal)
+    << ", \"tilt_deg\": " << jsonNumber(o.state.tilt / kDeg) << ", \"tilt_axis\": " << jsonArray(o.state.tilt_axis_B)
+    << ", \"vertical_acceleration\": " << jsonNumber(o.state.vertical)
+    << ", \"horizontal_acceleration\": " << jsonArray(o.state.horizontal_acceleration_B)
     << ", \"level_torque\": " << jsonNumber(o.level) << ", \"level_q\": " << jsonArray(o.level_q) << ", \"curve\": [";
   for (std::size_t k = 0; k < o.curve.size() && k < tilts.size(); ++k)
     j << (k ? ", " : "") << "[" << jsonNumber(tilts[k] / kDeg) << ", " << jsonNumber(o.curve[k]) << "]";
@@ -96,14 +98,14 @@ fig.tight_layout(); fig.savefig(sys.argv[2], dpi=110)
 
 }  // namespace
 
-std::string textReport(const std::string& model, const Chain<double, Dynamic>& chain, const BaseMotionBounds& b,
+std::string textReport(const std::string& model, const Chain<double, Dynamic>& chain, const BaseMotionLimits& b,
                        const EnvelopeOptions& options, const Envelope& envelope) {
   std::ostringstream t;
   const bool payload = options.payload_link >= 0 && options.payload_mass_max > 0;
   t << "gravcomp-envelope: " << model << ", " << chain.size() << " joints\n";
   t << "base motion: tilt up to " << fmt("%.3g", b.tilt_max / kDeg) << " deg about any horizontal axis, vertical acceleration "
     << fmt("%.3g", b.vertical_min) << " to " << fmt("%.3g", b.vertical_max) << " m/s^2 (up positive), horizontal up to "
-    << fmt("%.3g", b.horizontal_max) << " m/s^2, g = " << fmt("%.4g", b.gravity) << " m/s^2\n";
+    << fmt("%.3g", b.horizontal_max) << " m/s^2, g = " << fmt("%.4g", b.gravity_magnitude) << " m/s^2\n";
   if (payload)
     t << "payload: 0 to " << fmt("%.4g", options.payload_mass_max) << " kg at " << vec(options.payload_com) << " m in link '"
       << printable(chain.linkNames()[static_cast<std::size_t>(options.payload_link)]) << "'\n";
@@ -123,7 +125,7 @@ std::string textReport(const std::string& model, const Chain<double, Dynamic>& c
   return t.str();
 }
 
-std::string jsonReport(const Chain<double, Dynamic>& chain, const BaseMotionBounds& b, const EnvelopeOptions& options,
+std::string jsonReport(const Chain<double, Dynamic>& chain, const BaseMotionLimits& b, const EnvelopeOptions& options,
                        const Envelope& envelope) {
   std::ostringstream j;
   j << "{\"joints\": [";
@@ -135,7 +137,7 @@ std::string jsonReport(const Chain<double, Dynamic>& chain, const BaseMotionBoun
     j << (m ? ", " : "") << outputJson("motor " + std::to_string(m + 1), "N m", envelope.motors[m], envelope.curve_tilts);
   j << "], \"bounds\": {\"tilt_max_deg\": " << jsonNumber(b.tilt_max / kDeg) << ", \"vertical_min\": " << jsonNumber(b.vertical_min)
     << ", \"vertical_max\": " << jsonNumber(b.vertical_max) << ", \"horizontal_max\": " << jsonNumber(b.horizontal_max)
-    << ", \"gravity\": " << jsonNumber(b.gravity) << "}, \"payload\": ";
+    << ", \"gravity\": " << jsonNumber(b.gravity_magnitude) << "}, \"payload\": ";
   if (options.payload_link >= 0)
     j << "{\"link\": " << jsonString(chain.linkNames()[static_cast<std::size_t>(options.payload_link)]) << ", \"kg_max\": "
       << jsonNumber(options.payload_mass_max) << ", \"position_in_link\": " << jsonArray(options.payload_com) << "}";
@@ -151,7 +153,7 @@ bool plot(const Chain<double, Dynamic>& chain, const Envelope& envelope, const s
   const std::string data = png + ".json.tmp";
   {
     std::ofstream out(data);
-    out << jsonReport(chain, BaseMotionBounds{}, EnvelopeOptions{}, envelope);
+    out << jsonReport(chain, BaseMotionLimits{}, EnvelopeOptions{}, envelope);
     if (!out) return false;
   }
   const bool ok = cli::runPythonScript(kPlotScript, {data, png});

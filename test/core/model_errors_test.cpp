@@ -164,13 +164,8 @@ TEST(ModelErrors, FixedSizeMismatchNamesBothCounts) {
     Chain<double, 3> chain(spec);
     FAIL() << "no exception";
   } catch (const ModelError& e) {
-    // The whole numbers of the message, in order: the joints found, then the size it is fixed at.
-    const std::string text = e.what();
-    std::vector<long> numbers;
-    const std::regex whole_number(R"(\b\d+\b)");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), whole_number); it != std::sregex_iterator(); ++it)
-      numbers.push_back(std::stol(it->str()));
-    EXPECT_EQ(numbers, (std::vector<long>{static_cast<long>(spec.joints.size()), 3})) << text;
+    // Word for word the message chain.hpp quotes for checkJointCount().
+    EXPECT_STREQ(e.what(), "the chain has 4 movable joints but the model is fixed at N = 3");
   }
   EXPECT_THROW((Chain<double, 7>(spec)), ModelError);
   EXPECT_THROW((Chain<float, 3>(spec)), ModelError);

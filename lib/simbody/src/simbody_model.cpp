@@ -182,7 +182,7 @@ void SimbodyModel::checkSameChain(const ChainSpec& spec, const HarnessChain& own
     fail("the harness reads the folded joints " + joinedNames(own_folded) + " where the loader reads " + joinedNames(loader_folded));
 }
 
-void SimbodyModel::build(const UrdfDocument& document, const BaseMotion& base_motion, const ChainChoice& choice, double g) {
+void SimbodyModel::build(const UrdfDocument& document, const BaseTrajectory& base_motion, const ChainChoice& choice, double g) {
   if (!std::isfinite(g) || g < 0) throw HarnessError("harness: gravity must be a finite, non-negative magnitude in m/s^2");
   gravity_magnitude = g;
   motion = base_motion;

@@ -3,6 +3,7 @@
 // the base frame B. Call forwardKinematics() once per tick, then read what you need.
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -12,31 +13,38 @@
 
 namespace gravcomp {
 
-/// Fills ws.rotation / ws.position with the joint frames' poses in B (and the cos/sin cache).
+/// Fills ws.R_BJ / ws.p_BJo_B with the joint frames' poses in B (and the cos/sin cache).
 template <typename Scalar, int N>
 Status forwardKinematics(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
                          const typename Chain<Scalar, N>::ConstJointRef& q) noexcept {
   if (!detail::sizesMatch(chain, ws, q.size(), q.size())) return Status::SizeMismatch;
   if (!q.allFinite()) return Status::NonFiniteInput;
   detail::cacheJoints(chain, ws, q);
-  Matrix3<Scalar> parent_rotation = Matrix3<Scalar>::Identity();
-  Vector3<Scalar> parent_position = Vector3<Scalar>::Zero();
+  Matrix3<Scalar> R_BP = Matrix3<Scalar>::Identity();
+  Vector3<Scalar> p_BPo_B = Vector3<Scalar>::Zero();
   for (int i = 0; i < chain.size(); ++i) {
-    ws.position[i] = parent_position + parent_rotation * ws.joint_position[i];
-    ws.rotation[i] = parent_rotation * ws.joint_rotation[i];
-    parent_rotation = ws.rotation[i];
-    parent_position = ws.position[i];
+    ws.p_BJo_B[i] = p_BPo_B + R_BP * ws.p_PJo_P[i];
+    ws.R_BJ[i] = R_BP * ws.R_PJ[i];
+    R_BP = ws.R_BJ[i];
+    p_BPo_B = ws.p_BJo_B[i];
   }
   return Status::Ok;
 }
 
 /// X_B_Li: link i's own frame (URDF link frame / DH frame i) in B. Needs forwardKinematics().
+/// All NaN for an index outside 0..n-1 or a workspace of another chain's size.
 template <typename Scalar, int N>
 typename Chain<Scalar, N>::Isometry linkPose(const Chain<Scalar, N>& chain,
                                              const Workspace<Scalar, N>& ws, int i) noexcept {
-  typename Chain<Scalar, N>::Isometry pose = Chain<Scalar, N>::Isometry::Identity();
-  pose.linear() = ws.rotation[i] * chain.linkRotation(i);
-  pose.translation() = ws.position[i];
+  using Isometry = typename Chain<Scalar, N>::Isometry;
+  if (i < 0 || i >= chain.size() || ws.size() != chain.size()) {
+    Isometry nan;
+    nan.matrix().setConstant(std::numeric_limits<Scalar>::quiet_NaN());
+    return nan;
+  }
+  Isometry pose = Isometry::Identity();
+  pose.linear() = ws.R_BJ[i] * chain.linkRotation(i);
+  pose.translation() = ws.p_BJo_B[i];
   return pose;
 }
 
@@ -50,24 +58,31 @@ Status linkPoses(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws,
   return Status::Ok;
 }
 
-/// The tool point in B (m). Needs forwardKinematics().
+/// The tool point in B (m). Needs forwardKinematics(). All NaN for a workspace of another chain's size.
 template <typename Scalar, int N>
 Vector3<Scalar> toolPosition(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws) noexcept {
+  if (ws.size() != chain.size()) return Vector3<Scalar>::Constant(std::numeric_limits<Scalar>::quiet_NaN());
   const int last = chain.size() - 1;
-  return ws.position[last] + ws.rotation[last] * chain.toolPointJoint();
+  return ws.p_BJo_B[last] + ws.R_BJ[last] * chain.toolPointJoint();
 }
 
 /// Geometric Jacobian of the tool point in B: rows 0-2 linear velocity (m/s per rad/s or m/s),
-/// rows 3-5 angular velocity. Needs forwardKinematics(); jacobian must be 6 x n.
+/// rows 3-5 angular velocity. Needs forwardKinematics(); jacobian must be 6 x n. SizeMismatch for
+/// another width (jacobian untouched) or a workspace of another chain's size (jacobian zeroed, as
+/// every status-returning function does; linkPose() and toolPosition() have no status, so NaN).
 template <typename Scalar, int N>
 Status toolJacobian(const Chain<Scalar, N>& chain, const Workspace<Scalar, N>& ws,
                     typename Chain<Scalar, N>::Jacobian& jacobian) noexcept {
   if (jacobian.cols() != chain.size()) return Status::SizeMismatch;
+  if (ws.size() != chain.size()) {
+    jacobian.setZero();
+    return Status::SizeMismatch;
+  }
   const Vector3<Scalar> tool = toolPosition(chain, ws);
   for (int i = 0; i < chain.size(); ++i) {
-    const Vector3<Scalar> axis = ws.rotation[i].col(2);
+    const Vector3<Scalar> axis = ws.R_BJ[i].col(2);
     if (chain.jointType(i) == JointType::Revolute) {
-      jacobian.template block<3, 1>(0, i) = axis.cross(tool - ws.position[i]);
+      jacobian.template block<3, 1>(0, i) = axis.cross(tool - ws.p_BJo_B[i]);
       jacobian.template block<3, 1>(3, i) = axis;
     } else {
       jacobian.template block<3, 1>(0, i) = axis;

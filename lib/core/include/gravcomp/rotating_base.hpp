@@ -22,18 +22,20 @@ namespace gravcomp {
 
 /// What the base's sensors say, all expressed in the base frame B.
 template <typename Scalar>
-struct BaseMotionState {
+struct BaseSensorReadings {
   Vector3<Scalar> specific_force = Vector3<Scalar>(Scalar(0), Scalar(0), Scalar(kStandardGravity));  ///< f_s, m/s^2
   Vector3<Scalar> sensor_position = Vector3<Scalar>::Zero();       ///< s, m: where f_s is measured
   Vector3<Scalar> angular_velocity = Vector3<Scalar>::Zero();      ///< w, rad/s
   Vector3<Scalar> angular_acceleration = Vector3<Scalar>::Zero();  ///< alpha, rad/s^2
 };
+template <typename Scalar>
+using BaseMotionState [[deprecated("use BaseSensorReadings")]] = BaseSensorReadings<Scalar>;
 
 /// The exact hold torque on a moving base. noexcept and allocation-free; zero tau and a status on
 /// a size mismatch or a non-finite input.
 template <typename Scalar, int N>
 Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws,
-                         const typename Chain<Scalar, N>::ConstJointRef& q, const BaseMotionState<Scalar>& base,
+                         const typename Chain<Scalar, N>::ConstJointRef& q, const BaseSensorReadings<Scalar>& base,
                          typename Chain<Scalar, N>::JointRef tau) noexcept {
   if (!detail::sizesMatch(chain, ws, q.size(), tau.size())) {
     if (tau.size() == chain.size()) tau.setZero();
@@ -47,35 +49,35 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
   using Vec3 = Vector3<Scalar>;
   using Mat3 = Matrix3<Scalar>;
   // Forward: w, alpha and the specific force of each joint frame's origin, in that frame.
-  // ws.specific_force[i] holds the origin's specific force.
+  // ws.specific_force_J[i] holds the origin's specific force.
   Vec3 w = base.angular_velocity, alpha = base.angular_acceleration;
   const Vec3 base_origin_offset = -base.sensor_position;
   Vec3 origin_force = base.specific_force + alpha.cross(base_origin_offset) + w.cross(w.cross(base_origin_offset));
   detail::cacheJoints(chain, ws, q);
   for (int i = 0; i < chain.size(); ++i) {
-    const Mat3& rotation = ws.joint_rotation[i];
-    const Vec3& position = ws.joint_position[i];
+    const Mat3& rotation = ws.R_PJ[i];
+    const Vec3& position = ws.p_PJo_P[i];
     origin_force += alpha.cross(position) + w.cross(w.cross(position));
     origin_force = rotation.transpose() * origin_force;
     w = rotation.transpose() * w;
     alpha = rotation.transpose() * alpha;
-    ws.specific_force[i] = origin_force;
-    ws.angular_velocity[i] = w;
-    ws.angular_acceleration[i] = alpha;
+    ws.specific_force_J[i] = origin_force;
+    ws.angular_velocity_J[i] = w;
+    ws.angular_acceleration_J[i] = alpha;
   }
   // Backward: force F and moment N (about J_i's origin) that links i..n-1 need, in J_i.
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
   for (int i = chain.size() - 1; i >= 0; --i) {
     if (i + 1 < chain.size()) {
-      force = ws.joint_rotation[i + 1] * force;
-      moment = ws.joint_rotation[i + 1] * moment + ws.joint_position[i + 1].cross(force);
+      force = ws.R_PJ[i + 1] * force;
+      moment = ws.R_PJ[i + 1] * moment + ws.p_PJo_P[i + 1].cross(force);
     }
-    const Vec3& wi = ws.angular_velocity[i];
-    const Vec3& alphai = ws.angular_acceleration[i];
+    const Vec3& wi = ws.angular_velocity_J[i];
+    const Vec3& alphai = ws.angular_acceleration_J[i];
     const Vec3& com = chain.centerOfMass(i);
     const Mat3& inertia = chain.inertia(i);
     const Vec3 link_force =
-        chain.mass(i) * (ws.specific_force[i] + alphai.cross(com) + wi.cross(wi.cross(com)));
+        chain.mass(i) * (ws.specific_force_J[i] + alphai.cross(com) + wi.cross(wi.cross(com)));
     force += link_force;
     moment += com.cross(link_force) + inertia * alphai + wi.cross(inertia * wi);
     tau[i] = chain.jointType(i) == JointType::Revolute ? moment.z() : force.z();
@@ -86,7 +88,7 @@ Status exactCompensation(const Chain<Scalar, N>& chain, Workspace<Scalar, N>& ws
 #define GRAVCOMP_EXTERN_ROTATING(N)                                                             \
   extern template Status exactCompensation<double, N>(                                         \
       const Chain<double, N>&, Workspace<double, N>&, const Chain<double, N>::ConstJointRef&,  \
-      const BaseMotionState<double>&, Chain<double, N>::JointRef) noexcept;
+      const BaseSensorReadings<double>&, Chain<double, N>::JointRef) noexcept;
 GRAVCOMP_EXTERN_ROTATING(3)
 GRAVCOMP_EXTERN_ROTATING(6)
 GRAVCOMP_EXTERN_ROTATING(7)

@@ -80,8 +80,8 @@ class SimbodyArm {
   /// Throws HarnessError (bad URDF, unsupported joint, negative or non-finite mass, bad gravity).
   /// An unphysical rotational inertia gets the nearest physical one, by the rule of
   /// gravcomp::nearestPhysicalInertia() (the harness's own code).
-  SimbodyArm(const std::string& urdf_path, const BaseMotion& motion, const HarnessOptions& options = {});
-  SimbodyArm(const UrdfDocument& urdf, const BaseMotion& motion, const HarnessOptions& options = {});
+  SimbodyArm(const std::string& urdf_path, const BaseTrajectory& motion, const HarnessOptions& options = {});
+  SimbodyArm(const UrdfDocument& urdf, const BaseTrajectory& motion, const HarnessOptions& options = {});
   ~SimbodyArm();
   SimbodyArm(SimbodyArm&&) noexcept;
   SimbodyArm& operator=(SimbodyArm&&) noexcept;
