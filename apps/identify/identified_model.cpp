@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "gravcomp/gravcomp.hpp"
+#include "gravcomp/identification/cross_validation.hpp"
 #include "gravcomp/urdf_inertials.hpp"
-#include "predictor.hpp"
 
 namespace gravcomp::identify {
 
@@ -37,14 +37,15 @@ WrittenModel writeIdentifiedUrdf(const std::string& nominal_xml, const std::stri
   // Loaded back, the file must give the identified torques (offsets apart: a URDF has none).
   Chain<double, Dynamic> written(specFromUrdfString(out.xml, options, source + " (identified)"));
   Chain<double, Dynamic> nominal(spec);
-  Predictor predicted(nominal, rotation, bias);
+  identification::HoldPredictor predicted(nominal, rotation, bias);
   Eigen::VectorXd links_only = theta;
   links_only.tail(nominal.size()).setZero();
   for (const identification::Hold& hold : holds) {
     for (const auto& [index, value] : hold.folded) (void)written.setFoldedJoint(index, value);
     const Eigen::Vector3d g = identification::apparentGravity(rotation, bias, hold.specific_force);
     const Eigen::VectorXd got = compensation(written, hold.q, g);
-    out.worst_mismatch = std::max(out.worst_mismatch, (got - predicted(links_only, hold)).cwiseAbs().maxCoeff());
+    const double mismatch = (got - predicted(links_only, hold)).cwiseAbs().maxCoeff();
+    out.worst_mismatch = std::isfinite(mismatch) ? std::max(out.worst_mismatch, mismatch) : HUGE_VAL;  // NaN is no match
   }
   return out;
 }

@@ -84,6 +84,20 @@ std::string jointTable(const ReportData& d) {
 
 }  // namespace
 
+std::string physicalFixText(const identification::PhysicalFix& fix, const std::vector<std::string>& link_names) {
+  const std::string& link = link_names.at(static_cast<std::size_t>(fix.link));
+  const bool negative = fix.cause == identification::PhysicalFix::Cause::NegativeMass;
+  if (!fix.changes_fit)
+    return "link '" + link + "': the smallest change from nominal gave it " + (negative ? "a negative mass" : "a first moment without mass") +
+           "; moved to 0 kg with no first moment along combinations the holds cannot see (the fit is unchanged)";
+  char text[260];
+  std::snprintf(text, sizeof text,
+                "link '%s': the holds themselves give it a mass of %.4g kg%s, which no body has; held at 0 kg with no "
+                "first moment and the rest refitted",
+                link.c_str(), fix.unconstrained_mass, negative ? "" : " with a first moment");
+  return text;
+}
+
 std::string writeReport(const std::string& path, const ReportData& d) {
   const identification::Result& r = d.result;
   const std::string stem = withoutExtension(path);
@@ -159,7 +173,7 @@ std::string writeReport(const std::string& path, const ReportData& d) {
           "nominal model is kept.\n";
   md << "\n## Physical masses\n\n";
   if (r.fixes.empty()) md << "Every identified mass is zero or positive without help.\n";
-  for (const auto& f : r.fixes) md << "- " << printable(f.reason) << "\n";
+  for (const auto& f : r.fixes) md << "- " << printable(physicalFixText(f, d.link_names)) << "\n";
 
   md << "\n## Side branches\n\n";
   if (d.cleared_links.empty()) md << "No link is rigidly fixed to a chain link.\n";

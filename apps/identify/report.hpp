@@ -15,7 +15,7 @@ namespace gravcomp::identify {
 struct ReportData {
   std::string urdf, out_urdf;
   std::vector<std::string> holds_files;
-  std::vector<std::string> joint_names;
+  std::vector<std::string> joint_names, link_names;
   identification::Result result;
   Eigen::VectorXd rms_before, rms_after;  ///< per joint, N m or N
   Eigen::VectorXd largest_torque;         ///< per joint, over the holds
@@ -27,6 +27,9 @@ struct ReportData {
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
   std::vector<std::string> cleared_links, folded_joints, warnings;
 };
+
+/// What was done to keep a link's mass physical, and why, in one line (stdout and the report).
+std::string physicalFixText(const identification::PhysicalFix& fix, const std::vector<std::string>& link_names);
 
 /// Writes `path` (markdown), its .json and, when python3 with matplotlib runs, its .png. Returns
 /// a note for the user when the PNG could not be drawn (empty otherwise). Throws std::runtime_error

@@ -1,5 +1,6 @@
 # Identification of the mass parameters and the sensor's mounting from static holds (Eigen only).
 add_library(gravcomp_identification
+  src/cross_validation.cpp
   src/exciting_poses.cpp
   src/mounting.cpp
   src/solve.cpp)

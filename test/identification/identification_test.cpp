@@ -87,7 +87,7 @@ TEST(Identification, NoiseFreeHoldsPredictHeldOutHoldsExactly) {
     // From the normal equations, whose sums lose about half the digits.
     EXPECT_LT(result.residual_rms, 1e-6 * gravcomp_test::largestTorque(training));
     EXPECT_GT(result.residual_rms_nominal, 100 * result.residual_rms);
-    for (const auto& fix : result.fixes) EXPECT_FALSE(fix.changes_fit) << fix.reason;
+    for (const auto& fix : result.fixes) EXPECT_FALSE(fix.changes_fit) << "link " << fix.link;
     for (int j = 0; j < n; ++j) EXPECT_GE(result.theta[4 * j], 0.0);
   }
 }
@@ -209,7 +209,7 @@ TEST(Identification, NegativeMassesAreHeldAtZeroAndSaid) {
   EXPECT_EQ(result.fixes[0].link, 3);
   EXPECT_LT(result.fixes[0].unconstrained_mass, -0.2);
   EXPECT_TRUE(result.fixes[0].changes_fit);
-  EXPECT_NE(result.fixes[0].reason.find(nominal.linkNames()[3]), std::string::npos);
+  EXPECT_EQ(result.fixes[0].cause, gravcomp::identification::PhysicalFix::Cause::NegativeMass);
   EXPECT_EQ(result.theta[12], 0.0);
   EXPECT_EQ(result.theta.segment<3>(13).norm(), 0.0);
   for (int j = 0; j < 4; ++j) EXPECT_GE(result.theta[4 * j], 0.0);
@@ -295,7 +295,11 @@ TEST(Identification, BadHoldsAreRefusedAndNotCounted) {
   identifier.reset();
   EXPECT_EQ(identifier.holdCount(), 0);
   Chain<double, Dynamic> chain(gravcomp::raven::spec(gravcomp::raven::Arm::Left));
-  EXPECT_THROW(gravcomp::identification::estimateMounting(chain, {}, Settings{}, {}), std::invalid_argument);
+  EXPECT_THROW(gravcomp::identification::estimateMounting(chain, {}, Settings{}, {}), gravcomp::ArgumentError);
+  Hold short_hold;
+  short_hold.q = Eigen::Vector2d(0.1, 0.2);
+  short_hold.tau = Eigen::Vector2d(0.1, 0.2);
+  EXPECT_THROW(gravcomp::identification::estimateMounting(chain, {short_hold}, Settings{}, {}), gravcomp::ArgumentError);
 }
 
 TEST(Identification, FixedSizeAndDynamicAgree) {

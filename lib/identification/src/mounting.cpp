@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -57,24 +56,24 @@ class Problem {
     Eigen::MatrixXd q(n_, count), units(n_, per_hold * count);
     Eigen::Matrix3Xd g(3, count);
     for (std::size_t h = 0; h < holds.size(); ++h) {
-      if (holds[h].q.size() != n_ || holds[h].tau.size() != n_) throw std::invalid_argument("a hold has the wrong number of joints");
+      if (holds[h].q.size() != n_ || holds[h].tau.size() != n_) throw ArgumentError("a hold has the wrong number of joints");
       for (int a = 0; a < 3; ++a) {
         q.col(3 * static_cast<Eigen::Index>(h) + a) = holds[h].q;
         g.col(3 * static_cast<Eigen::Index>(h) + a) = Eigen::Vector3d::Unit(a);
       }
     }
     BatchWorkspace<double> batch(chain);
-    if (regressorBatch(chain, batch, q, g, units) != Status::Ok) throw std::invalid_argument("a hold has a non-finite joint position");
+    if (regressorBatch(chain, batch, q, g, units) != Status::Ok) throw ArgumentError("a hold has a non-finite joint position");
     for (std::size_t h = 0; h < holds.size(); ++h) {
       const Hold& hold = holds[h];
       for (const auto& [index, value] : hold.folded)
-        if (chain.setFoldedJoint(index, value) != Status::Ok) throw std::invalid_argument("a hold sets a folded joint it cannot");
+        if (chain.setFoldedJoint(index, value) != Status::Ok) throw ArgumentError("a hold sets a folded joint it cannot");
       PreparedHold prepared;
       for (int a = 0; a < 3; ++a) prepared.unit[a] = units.middleCols(per_hold * (3 * static_cast<Eigen::Index>(h) + a), per_hold);
       prepared.folded = massParameters(chain) - nominal_.head(kPerLink * n_);
       prepared.tau = hold.tau;
       prepared.force = hold.specific_force;
-      if (!prepared.tau.allFinite() || !prepared.force.allFinite()) throw std::invalid_argument("a hold has a non-finite value");
+      if (!prepared.tau.allFinite() || !prepared.force.allFinite()) throw ArgumentError("a hold has a non-finite value");
       holds_.push_back(std::move(prepared));
     }
   }
@@ -242,7 +241,7 @@ std::vector<Eigen::Matrix3d> quarterTurns() {
 
 MountingResult estimateMounting(Chain<double, Dynamic>& chain, const std::vector<Hold>& holds, const Settings& settings,
                                 const MountingSettings& mounting) {
-  if (holds.empty()) throw std::invalid_argument("no holds to estimate the mounting from");
+  if (holds.empty()) throw ArgumentError("no holds to estimate the mounting from");
   std::vector<Hold> subset;
   const std::size_t most = static_cast<std::size_t>(std::max(mounting.max_holds, 1));
   if (holds.size() > most)

@@ -1,6 +1,6 @@
-// The identification's solver: an eigendecomposition of the length-scaled normal equations
-// (equivalent to an SVD of the stacked regressor), minimum-norm updates from nominal, and an
-// active set that holds negative masses at zero (docs/design.md §8).
+// The identification's solver: an SVD of the length-scaled least-squares factor (the stacked
+// regressor's R, so the condition number is not squared), minimum-norm updates from nominal, and
+// an active set that holds negative masses at zero (docs/design.md §8).
 
 #include "gravcomp/identification/normal_equations.hpp"
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <numeric>
+#include <string>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
@@ -21,45 +21,281 @@ namespace {
 
 constexpr int kPerLink = kParametersPerLink;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Givens rotations of m rows leave rounding of about sqrt(m) eps of the largest singular value in
+// each direction; below this many times that, a direction is rounding whatever the tolerance.
+constexpr double kRoundingMargin = 64.0;
+// A link's mass and first moment are "none" within this share of the nominal total mass (and
+// that times the length scale); a move along blind directions that misses zero by more than this
+// share of the values it moves has been asked of the data.
+constexpr double kNegligibleShare = 1e-12, kMissedShare = 1e-9;
 
-// theta = scale .* theta_scaled: masses are compared as m * L, offsets as offset / g.
-Eigen::VectorXd scaling(const ProblemDescription& problem) {
-  const int n = problem.links;
-  Eigen::VectorXd d = Eigen::VectorXd::Ones((kPerLink + 1) * n);
-  for (int j = 0; j < n; ++j) d[kPerLink * j] = 1.0 / problem.length_scale;
-  d.tail(n).setConstant(problem.gravity);
-  return d;
-}
-
-// The eigenpairs of a scaled normal matrix above the rank threshold, largest first.
-struct Spectrum {
-  Eigen::MatrixXd vectors;  // identified directions (columns)
-  Eigen::VectorXd values;
-  Eigen::MatrixXd null_vectors;
+// One least-squares problem: |r theta - z|^2 + residual_square over `rows` joint rows.
+struct Stacked {
+  Eigen::MatrixXd r;
+  Eigen::VectorXd z;
+  double residual_square = 0.0;
+  int rows = 0;
+  double rss(const Eigen::VectorXd& theta) const { return (r * theta - z).squaredNorm() + residual_square; }
 };
 
-Spectrum decompose(const Eigen::MatrixXd& scaled, double threshold) {
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scaled);
-  const Eigen::Index p = scaled.rows();
-  std::vector<Eigen::Index> kept, dropped;
-  for (Eigen::Index k = p - 1; k >= 0; --k) (eigen.eigenvalues()[k] > threshold ? kept : dropped).push_back(k);
-  Spectrum s;
-  s.vectors.resize(p, static_cast<Eigen::Index>(kept.size()));
-  s.values.resize(static_cast<Eigen::Index>(kept.size()));
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    s.vectors.col(static_cast<Eigen::Index>(k)) = eigen.eigenvectors().col(kept[k]);
-    s.values[static_cast<Eigen::Index>(k)] = eigen.eigenvalues()[kept[k]];
+// Level and tilted factors one above the other, padded with zero rows to at least p rows.
+Stacked stack(const LeastSquaresFactor& level, const LeastSquaresFactor& tilted, int p) {
+  for (const LeastSquaresFactor* f : {&level, &tilted})
+    if ((f->r.rows() > 0 && f->r.cols() != p) || f->z.size() != f->r.rows())
+      throw ArgumentError("identification::solve: a factor is " + std::to_string(f->r.rows()) + " x " + std::to_string(f->r.cols()) +
+                          " with " + std::to_string(f->z.size()) + " right-hand sides; expected " + std::to_string(p) + " columns");
+  Stacked s;
+  const Eigen::Index upper = level.r.rows(), lower = tilted.r.rows();
+  s.r.setZero(std::max<Eigen::Index>(upper + lower, p), p);
+  s.z.setZero(s.r.rows());
+  if (upper > 0) {
+    s.r.topRows(upper) = level.r;
+    s.z.head(upper) = level.z;
   }
-  s.null_vectors.resize(p, static_cast<Eigen::Index>(dropped.size()));
-  for (std::size_t k = 0; k < dropped.size(); ++k) s.null_vectors.col(static_cast<Eigen::Index>(k)) = eigen.eigenvectors().col(dropped[k]);
+  if (lower > 0) {
+    s.r.middleRows(upper, lower) = tilted.r;
+    s.z.segment(upper, lower) = tilted.z;
+  }
+  s.residual_square = level.residual_square + tilted.residual_square;
+  s.rows = level.rows + tilted.rows;
   return s;
 }
 
-double conditionOf(const Spectrum& s) {
-  if (s.values.size() == 0) return 0.0;
-  return std::sqrt(s.values[0] / s.values[s.values.size() - 1]);
+// What every phase needs: the scaling theta = d .* theta_scaled (masses compared as m * L,
+// offsets as offset / g), which parameters are estimated, their names and the rank threshold.
+struct Context {
+  int n = 0, p = 0;
+  Eigen::VectorXd d;
+  std::vector<bool> enabled;
+  std::vector<std::string> names;
+  double threshold = 0.0;  // on singular values of the scaled factor
+};
+
+Eigen::MatrixXd scaledFactor(const Eigen::MatrixXd& r, const Eigen::VectorXd& d, const std::vector<bool>& free) {
+  Eigen::MatrixXd s = r * d.asDiagonal();
+  for (Eigen::Index k = 0; k < s.cols(); ++k)
+    if (!free[static_cast<std::size_t>(k)]) s.col(k).setZero();
+  return s;
 }
 
+// The directions a scaled factor identifies (singular value above the threshold), largest first.
+struct Spectrum {
+  Eigen::MatrixXd vectors;       // right singular vectors (columns)
+  Eigen::VectorXd singular;      // their singular values
+  Eigen::MatrixXd left;          // the matching left singular vectors
+  Eigen::MatrixXd null_vectors;  // the blind rest
+};
+
+Spectrum decompose(const Eigen::MatrixXd& scaled, double threshold) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinU | Eigen::ComputeFullV);
+  const Eigen::Index p = scaled.cols();
+  Eigen::Index kept = 0;
+  while (kept < p && svd.singularValues()[kept] > threshold) ++kept;
+  Spectrum s;
+  s.vectors = svd.matrixV().leftCols(kept);
+  s.singular = svd.singularValues().head(kept);
+  s.left = svd.matrixU().leftCols(kept);
+  s.null_vectors = svd.matrixV().rightCols(p - kept);
+  return s;
+}
+
+double conditionOf(const Spectrum& s) { return s.singular.size() == 0 ? 0.0 : s.singular[0] / s.singular[s.singular.size() - 1]; }
+
+Context contextOf(const Stacked& all, const ProblemDescription& problem, const Settings& settings) {
+  Context c;
+  c.n = problem.links;
+  c.p = (kPerLink + 1) * c.n;
+  c.d = Eigen::VectorXd::Ones(c.p);
+  for (int j = 0; j < c.n; ++j) c.d[kPerLink * j] = 1.0 / problem.length_scale;
+  c.d.tail(c.n).setConstant(problem.gravity);
+  c.enabled.assign(static_cast<std::size_t>(c.p), true);
+  if (!settings.offsets)
+    for (int k = kPerLink * c.n; k < c.p; ++k) c.enabled[static_cast<std::size_t>(k)] = false;
+  c.names = parameterNames(problem);
+  const Eigen::VectorXd values = Eigen::JacobiSVD<Eigen::MatrixXd>(scaledFactor(all.r, c.d, c.enabled)).singularValues();
+  const double largest = values.size() > 0 ? values[0] : 0.0;
+  const double rounding = kRoundingMargin * std::numeric_limits<double>::epsilon() * std::sqrt(static_cast<double>(std::max(all.rows, 1)) * c.p);
+  c.threshold = std::max(largest * std::max(settings.rank_tolerance, rounding), std::sqrt(std::numeric_limits<double>::min()));
+  return c;
+}
+
+// The least-squares fit from `start` with the smallest change in the scaled parameters.
+Eigen::VectorXd fitFrom(const Stacked& all, const Spectrum& s, const Context& c, const Eigen::VectorXd& start) {
+  const Eigen::VectorXd coords = s.left.transpose() * (all.z - all.r * start);
+  return start + c.d.cwiseProduct(s.vectors * coords.cwiseQuotient(s.singular));
+}
+
+// --- Keeping masses physical -----------------------------------------------------------------
+
+struct Negligible {
+  double mass = 0.0, moment = 0.0;  // kg, kg m
+};
+
+// Not a body: a negative mass, or (next to) no mass with a first moment (a URDF cannot say it).
+std::vector<int> unphysicalLinks(const Eigen::VectorXd& theta, const std::vector<bool>& free, const Negligible& tiny, int n) {
+  std::vector<int> out;
+  for (int j = 0; j < n; ++j) {
+    if (!free[static_cast<std::size_t>(kPerLink * j)]) continue;
+    const double mass = theta[kPerLink * j];
+    if (!(mass >= -tiny.mass) || (mass <= tiny.mass && !(theta.segment<3>(kPerLink * j + 1).norm() <= tiny.moment))) out.push_back(j);
+  }
+  return out;
+}
+
+// theta moved along the blind directions of free parameters only, so that every unphysical link
+// has no mass and no first moment (adding links as the move makes others unphysical). False when
+// the data themselves ask for one of them.
+bool movedAlongBlind(const Eigen::VectorXd& theta, const Spectrum& s, const Context& c, const std::vector<bool>& free,
+                     const Negligible& tiny, Eigen::VectorXd& moved, std::vector<int>& zeroed) {
+  Eigen::MatrixXd blind = c.d.asDiagonal() * s.null_vectors;
+  for (int k = 0; k < c.p; ++k)
+    if (!free[static_cast<std::size_t>(k)]) blind.row(k).setZero();
+  moved = theta;
+  for (int pass = 0; pass < c.n; ++pass) {
+    bool added = false;
+    for (int j : unphysicalLinks(moved, free, tiny, c.n))
+      if (std::find(zeroed.begin(), zeroed.end(), j) == zeroed.end()) {
+        zeroed.push_back(j);
+        added = true;
+      }
+    if (!added) return true;
+    Eigen::MatrixXd select = Eigen::MatrixXd::Zero(kPerLink * static_cast<Eigen::Index>(zeroed.size()), c.p);
+    for (std::size_t z = 0; z < zeroed.size(); ++z)
+      for (int k = 0; k < kPerLink; ++k) select(kPerLink * static_cast<Eigen::Index>(z) + k, kPerLink * zeroed[z] + k) = 1.0;
+    const Eigen::VectorXd shift = (select * blind).completeOrthogonalDecomposition().solve(-(select * theta));
+    moved = theta + blind * shift;
+    const double missed = (select * moved).norm(), wanted = (select * theta).norm();
+    if (!std::isfinite(missed) || !(missed <= kMissedShare * (1.0 + wanted))) return false;
+  }
+  return true;
+}
+
+PhysicalFix fixOf(int link, const Eigen::VectorXd& theta, bool changes_fit) {
+  PhysicalFix fix;
+  fix.link = link;
+  fix.unconstrained_mass = theta[kPerLink * link];
+  fix.changes_fit = changes_fit;
+  fix.cause = fix.unconstrained_mass < 0 ? PhysicalFix::Cause::NegativeMass : PhysicalFix::Cause::FirstMomentWithoutMass;
+  return fix;
+}
+
+struct Physical {
+  Eigen::VectorXd theta;
+  Spectrum spectrum;        // of the last fit
+  std::vector<bool> free;   // estimated and not held at zero
+  std::vector<PhysicalFix> fixes;
+};
+
+// Masses stay physical in two steps. A link whose mass comes out negative (or zero with a first
+// moment) is first moved, along the data's blind directions only (no change in fit), to no mass
+// and no first moment; where the data themselves ask for it, the worst such link is pinned there
+// and the rest refitted.
+Physical physicalFit(const Stacked& all, const Context& c, const ProblemDescription& problem) {
+  double nominal_mass = 0.0;
+  for (int j = 0; j < c.n; ++j) nominal_mass += std::abs(problem.nominal[kPerLink * j]);
+  Negligible tiny;
+  tiny.mass = kNegligibleShare * std::max(nominal_mass, 1.0);
+  tiny.moment = tiny.mass * problem.length_scale;
+  Physical out;
+  out.free = c.enabled;
+  Eigen::VectorXd start = problem.nominal;
+  for (int round = 0; round <= c.n; ++round) {
+    out.spectrum = decompose(scaledFactor(all.r, c.d, out.free), c.threshold);
+    out.theta = fitFrom(all, out.spectrum, c, start);
+    Eigen::VectorXd moved;
+    std::vector<int> zeroed;
+    if (movedAlongBlind(out.theta, out.spectrum, c, out.free, tiny, moved, zeroed)) {
+      for (int j : zeroed) {
+        out.fixes.push_back(fixOf(j, out.theta, false));
+        moved.segment(kPerLink * j, kPerLink).setZero();
+      }
+      out.theta = moved;
+      break;
+    }
+    std::vector<int> candidates = unphysicalLinks(out.theta, out.free, tiny, c.n);
+    if (candidates.empty()) candidates = zeroed;
+    int worst = candidates.front();
+    for (int j : candidates)
+      if (out.theta[kPerLink * j] < out.theta[kPerLink * worst]) worst = j;
+    out.fixes.push_back(fixOf(worst, out.theta, true));
+    for (int k = 0; k < kPerLink; ++k) {
+      out.free[static_cast<std::size_t>(kPerLink * worst + k)] = false;
+      start[kPerLink * worst + k] = 0.0;
+    }
+  }
+  for (int j = 0; j < c.n; ++j) out.theta[kPerLink * j] = std::max(out.theta[kPerLink * j], 0.0);  // rounding below zero
+  return out;
+}
+
+// --- Statistics ------------------------------------------------------------------------------
+
+// The residual's variance (NaN without a degree of freedom) and the covariance of the scaled
+// parameters over the identified directions.
+struct Uncertainty {
+  double variance = kNaN;
+  Eigen::MatrixXd covariance;
+};
+
+Uncertainty uncertaintyOf(const Stacked& all, const Physical& fit) {
+  Uncertainty u;
+  const int dof = all.rows - static_cast<int>(fit.spectrum.singular.size());
+  if (dof > 0) u.variance = all.rss(fit.theta) / dof;
+  const Eigen::VectorXd inverse_square = fit.spectrum.singular.cwiseAbs2().cwiseInverse();
+  u.covariance = u.variance * fit.spectrum.vectors * inverse_square.asDiagonal() * fit.spectrum.vectors.transpose();
+  return u;
+}
+
+Combination combinationOf(const Eigen::VectorXd& direction, const Eigen::VectorXd& theta, const Context& c, const Uncertainty& u);
+
+void addParameters(Result& result, const Physical& fit, const Context& c, const Uncertainty& u, const ProblemDescription& problem) {
+  for (int k = 0; k < c.p; ++k) {
+    if (!c.enabled[static_cast<std::size_t>(k)]) continue;
+    ParameterEstimate e;
+    e.name = c.names[static_cast<std::size_t>(k)];
+    e.nominal = problem.nominal[k];
+    e.value = fit.theta[k];
+    e.sigma = c.d[k] * std::sqrt(std::max(0.0, u.covariance(k, k)));
+    e.determined = fit.spectrum.vectors.row(k).squaredNorm();
+    if (!std::isfinite(u.variance) || e.determined < 1e-9) e.sigma = kNaN;  // nothing measured it
+    result.parameters.push_back(e);
+  }
+}
+
+void addStatistics(Result& result, const Stacked& all, const Physical& fit, const Context& c, const Uncertainty& u,
+                   const ProblemDescription& problem) {
+  result.rank = static_cast<int>(fit.spectrum.singular.size());
+  result.condition = conditionOf(fit.spectrum);
+  result.residual_rms_nominal = all.rows > 0 ? std::sqrt(all.rss(problem.nominal) / all.rows) : 0.0;
+  result.residual_rms = all.rows > 0 ? std::sqrt(all.rss(fit.theta) / all.rows) : 0.0;
+  result.sigma_residual = std::sqrt(u.variance);
+  addParameters(result, fit, c, u, problem);
+  for (Eigen::Index k = 0; k < fit.spectrum.vectors.cols(); ++k)
+    result.identified.push_back(combinationOf(fit.spectrum.vectors.col(k), fit.theta, c, u));
+  for (Eigen::Index k = 0; k < fit.spectrum.null_vectors.cols(); ++k) {
+    const Eigen::VectorXd direction = fit.spectrum.null_vectors.col(k);
+    double weight = 0.0;  // directions of disabled or pinned parameters are not news
+    for (int r = 0; r < c.p; ++r)
+      if (fit.free[static_cast<std::size_t>(r)]) weight += direction[r] * direction[r];
+    if (weight > 0.5) result.kept_nominal.push_back(combinationOf(direction, fit.theta, c, u));
+  }
+}
+
+// --- What only the tilted holds identify -----------------------------------------------------
+
+void addTiltOnly(Result& result, const LeastSquaresFactor& level, const Physical& fit, const Context& c, const Uncertainty& u) {
+  const Stacked level_only = stack(level, LeastSquaresFactor{}, c.p);
+  const Spectrum level_spectrum = decompose(scaledFactor(level_only.r, c.d, fit.free), c.threshold);
+  result.rank_level = static_cast<int>(level_spectrum.singular.size());
+  result.condition_level = conditionOf(level_spectrum);
+  if (result.rank <= result.rank_level) return;
+  const Eigen::MatrixXd& all = fit.spectrum.vectors;
+  const Eigen::MatrixXd beyond = all - level_spectrum.vectors * (level_spectrum.vectors.transpose() * all);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(beyond, Eigen::ComputeThinU);
+  for (Eigen::Index k = 0; k < svd.singularValues().size(); ++k)
+    if (svd.singularValues()[k] > 0.5) result.tilt_only.push_back(combinationOf(svd.matrixU().col(k), fit.theta, c, u));
+}
+
+// "+0.71 l2.mcy -0.70 l3.mcx": a direction's largest terms (at most 4, down to a tenth of the largest).
 std::string describe(const Eigen::VectorXd& direction, const std::vector<std::string>& names, const std::vector<bool>& enabled) {
   std::vector<Eigen::Index> order;
   for (Eigen::Index k = 0; k < direction.size(); ++k)
@@ -76,6 +312,31 @@ std::string describe(const Eigen::VectorXd& direction, const std::vector<std::st
   return text.empty() ? "(none)" : text;
 }
 
+Combination combinationOf(const Eigen::VectorXd& direction, const Eigen::VectorXd& theta, const Context& c, const Uncertainty& u) {
+  Combination out;
+  out.direction = direction;
+  out.value = direction.dot(theta.cwiseQuotient(c.d));
+  out.sigma = std::isfinite(u.variance) ? std::sqrt(std::max(0.0, direction.dot(u.covariance * direction))) : kNaN;
+  out.text = describe(direction, c.names, c.enabled);
+  return out;
+}
+
+// A factor of normal equations: r = sqrt(Lambda) V^T, z = Lambda^-1/2 V^T b where Lambda > 0.
+LeastSquaresFactor factorOf(const NormalEquations& sums) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(sums.a);
+  const Eigen::VectorXd root = eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  const Eigen::VectorXd projected = eigen.eigenvectors().transpose() * sums.b;
+  LeastSquaresFactor f;
+  f.r = root.asDiagonal() * eigen.eigenvectors().transpose();
+  f.z = Eigen::VectorXd::Zero(root.size());
+  for (Eigen::Index k = 0; k < root.size(); ++k)
+    if (root[k] > 0.0) f.z[k] = projected[k] / root[k];
+  f.residual_square = std::max(0.0, sums.c - f.z.squaredNorm());
+  f.holds = sums.holds;
+  f.rows = sums.rows;
+  return f;
+}
+
 }  // namespace
 
 std::vector<std::string> parameterNames(const ProblemDescription& problem) {
@@ -86,187 +347,28 @@ std::vector<std::string> parameterNames(const ProblemDescription& problem) {
   return names;
 }
 
-Result solve(const NormalEquations& level, const NormalEquations& tilted, const ProblemDescription& problem,
+Result solve(const LeastSquaresFactor& level, const LeastSquaresFactor& tilted, const ProblemDescription& problem,
              const Settings& settings) {
-  const int n = problem.links, p = (kPerLink + 1) * n;
-  const Eigen::VectorXd d = scaling(problem);
-  const Eigen::MatrixXd a_all = level.a + tilted.a;
-  const Eigen::VectorXd b_all = level.b + tilted.b;
-  const double c_all = level.c + tilted.c;
-  const int rows = level.rows + tilted.rows;
-  std::vector<bool> enabled(static_cast<std::size_t>(p), true);
-  if (!settings.offsets)
-    for (int k = kPerLink * n; k < p; ++k) enabled[static_cast<std::size_t>(k)] = false;
-  const std::vector<std::string> names = parameterNames(problem);
-
-  const auto scaledMatrix = [&](const Eigen::MatrixXd& a, const std::vector<bool>& free) {
-    Eigen::MatrixXd s = d.asDiagonal() * a * d.asDiagonal();
-    for (int k = 0; k < p; ++k)
-      if (!free[static_cast<std::size_t>(k)]) {
-        s.row(k).setZero();
-        s.col(k).setZero();
-      }
-    return s;
-  };
-  // Singular values of the stacked regressor are square roots of these eigenvalues.
-  const Eigen::VectorXd all_values = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaledMatrix(a_all, enabled), Eigen::EigenvaluesOnly).eigenvalues();
-  const double largest = all_values.size() > 0 ? std::max(all_values.maxCoeff(), 0.0) : 0.0;
-  const double threshold = std::max(largest * settings.rank_tolerance * settings.rank_tolerance, std::numeric_limits<double>::min());
-
-  // Masses stay physical in two steps. A link whose mass comes out negative (or zero with a first
-  // moment) is first moved, along the data's blind directions only (no change in fit), to no mass
-  // and no first moment; where the data themselves ask for it, the link is pinned there and the
-  // rest refitted.
-  std::vector<bool> free = enabled;
-  Eigen::VectorXd start = problem.nominal;
+  const int p = (kPerLink + 1) * problem.links;
+  const Stacked all = stack(level, tilted, p);
+  const Context c = contextOf(all, problem, settings);
+  const Physical fit = physicalFit(all, c, problem);
+  const Uncertainty u = uncertaintyOf(all, fit);
   Result result;
-  Spectrum spectrum;
-  Eigen::VectorXd theta;
-  double nominal_mass = 0.0;
-  for (int j = 0; j < n; ++j) nominal_mass += std::abs(problem.nominal[kPerLink * j]);
-  const double negligible = 1e-12 * std::max(nominal_mass, 1.0), negligible_moment = negligible * problem.length_scale;
-  // Not a body: a negative mass, or (next to) no mass with a first moment (a URDF cannot say it).
-  const auto unphysicalLinks = [&](const Eigen::VectorXd& t) {
-    std::vector<int> out;
-    for (int j = 0; j < n; ++j) {
-      if (!free[static_cast<std::size_t>(kPerLink * j)]) continue;
-      const double mass = t[kPerLink * j];
-      if (!(mass >= -negligible) || (mass <= negligible && !(t.segment<3>(kPerLink * j + 1).norm() <= negligible_moment))) out.push_back(j);
-    }
-    return out;
-  };
-  for (int round = 0; round <= n; ++round) {
-    spectrum = decompose(scaledMatrix(a_all, free), threshold);
-    // Normal equations in the scaled update: (D A D) delta = D (b - A start); delta min-norm.
-    Eigen::VectorXd rhs = d.cwiseProduct(b_all - a_all * start);
-    for (int k = 0; k < p; ++k)
-      if (!free[static_cast<std::size_t>(k)]) rhs[k] = 0.0;
-    const Eigen::VectorXd coords = spectrum.vectors.transpose() * rhs;
-    const Eigen::VectorXd delta = spectrum.vectors * coords.cwiseQuotient(spectrum.values);
-    theta = start + d.cwiseProduct(delta);
-
-    // Along the blind directions of free parameters only: each unphysical link to no mass and no
-    // first moment, adding links as the move makes others unphysical.
-    Eigen::MatrixXd blind = d.asDiagonal() * spectrum.null_vectors;
-    for (int k = 0; k < p; ++k)
-      if (!free[static_cast<std::size_t>(k)]) blind.row(k).setZero();
-    std::vector<int> zeroed;
-    Eigen::VectorXd moved = theta;
-    bool fits = true;
-    for (int pass = 0; pass < n; ++pass) {
-      bool added = false;
-      for (int j : unphysicalLinks(moved))
-        if (std::find(zeroed.begin(), zeroed.end(), j) == zeroed.end()) {
-          zeroed.push_back(j);
-          added = true;
-        }
-      if (!added) break;
-      Eigen::MatrixXd select = Eigen::MatrixXd::Zero(kPerLink * static_cast<Eigen::Index>(zeroed.size()), p);
-      for (std::size_t z = 0; z < zeroed.size(); ++z)
-        for (int k = 0; k < kPerLink; ++k) select(kPerLink * static_cast<Eigen::Index>(z) + k, kPerLink * zeroed[z] + k) = 1.0;
-      const Eigen::MatrixXd reach = select * blind;
-      const Eigen::VectorXd shift = reach.completeOrthogonalDecomposition().solve(-(select * theta));
-      moved = theta + blind * shift;
-      const double missed = (select * moved).norm(), wanted = (select * theta).norm();
-      if (!std::isfinite(missed) || !(missed <= 1e-9 * (1.0 + wanted))) {  // the data ask for it
-        fits = false;
-        break;
-      }
-    }
-    if (fits) {
-      for (int j : zeroed) {
-        PhysicalFix fix;
-        fix.link = j;
-        fix.unconstrained_mass = theta[kPerLink * j];
-        fix.changes_fit = false;
-        fix.reason = "link '" + problem.link_names[static_cast<std::size_t>(j)] +
-                     "': the smallest change from nominal gave it " +
-                     (theta[kPerLink * j] < 0 ? "a negative mass" : "a first moment without mass") +
-                     "; moved to 0 kg with no first moment along combinations the holds cannot see (the fit is unchanged)";
-        result.fixes.push_back(fix);
-        moved.segment(kPerLink * j, kPerLink).setZero();
-      }
-      theta = moved;
-      break;
-    }
-    std::vector<int> candidates = unphysicalLinks(theta);
-    if (candidates.empty()) candidates = zeroed;
-    int worst = candidates.front();
-    for (int j : candidates)
-      if (theta[kPerLink * j] < theta[kPerLink * worst]) worst = j;
-    PhysicalFix fix;
-    fix.link = worst;
-    fix.unconstrained_mass = theta[kPerLink * worst];
-    char text[260];
-    std::snprintf(text, sizeof text,
-                  "link '%s': the holds themselves give it a mass of %.4g kg%s, which no body has; held at 0 kg with no "
-                  "first moment and the rest refitted",
-                  problem.link_names[static_cast<std::size_t>(worst)].c_str(), fix.unconstrained_mass,
-                  fix.unconstrained_mass >= 0 ? " with a first moment" : "");
-    fix.reason = text;
-    result.fixes.push_back(fix);
-    for (int k = 0; k < kPerLink; ++k) {
-      free[static_cast<std::size_t>(kPerLink * worst + k)] = false;
-      start[kPerLink * worst + k] = 0.0;
-    }
-  }
-  for (int j = 0; j < n; ++j) theta[kPerLink * j] = std::max(theta[kPerLink * j], 0.0);  // rounding below zero
-
-  result.theta = theta;
+  result.theta = fit.theta;
+  result.fixes = fit.fixes;
   result.holds = level.holds + tilted.holds;
   result.tilted_holds = tilted.holds;
-  result.parameter_count = static_cast<int>(std::count(enabled.begin(), enabled.end(), true));
-  result.rank = static_cast<int>(spectrum.values.size());
-  result.condition = conditionOf(spectrum);
+  result.parameter_count = static_cast<int>(std::count(c.enabled.begin(), c.enabled.end(), true));
   result.length_scale = problem.length_scale;
-  const auto rss = [&](const Eigen::VectorXd& t) { return std::max(0.0, t.dot(a_all * t) - 2.0 * b_all.dot(t) + c_all); };
-  result.residual_rms_nominal = rows > 0 ? std::sqrt(rss(problem.nominal) / rows) : 0.0;
-  result.residual_rms = rows > 0 ? std::sqrt(rss(theta) / rows) : 0.0;
-  const int dof = rows - result.rank;
-  const double variance = dof > 0 ? rss(theta) / dof : kNaN;
-  result.sigma_residual = std::sqrt(variance);
-
-  // Covariance of the scaled parameters over the identified directions.
-  const Eigen::MatrixXd covariance = variance * spectrum.vectors * spectrum.values.cwiseInverse().asDiagonal() * spectrum.vectors.transpose();
-  for (int k = 0; k < p; ++k) {
-    if (!enabled[static_cast<std::size_t>(k)]) continue;
-    ParameterEstimate e;
-    e.name = names[static_cast<std::size_t>(k)];
-    e.nominal = problem.nominal[k];
-    e.value = theta[k];
-    e.sigma = d[k] * std::sqrt(std::max(0.0, covariance(k, k)));
-    e.determined = spectrum.vectors.row(k).squaredNorm();
-    if (!std::isfinite(variance) || e.determined < 1e-9) e.sigma = kNaN;  // nothing measured it
-    result.parameters.push_back(e);
-  }
-  const auto combination = [&](const Eigen::VectorXd& u) {
-    Combination c;
-    c.direction = u;
-    c.value = u.dot(theta.cwiseQuotient(d));
-    c.sigma = std::isfinite(variance) ? std::sqrt(std::max(0.0, u.dot(covariance * u))) : kNaN;
-    c.text = describe(u, names, enabled);
-    return c;
-  };
-  for (Eigen::Index k = 0; k < spectrum.vectors.cols(); ++k) result.identified.push_back(combination(spectrum.vectors.col(k)));
-  for (Eigen::Index k = 0; k < spectrum.null_vectors.cols(); ++k) {
-    const Eigen::VectorXd u = spectrum.null_vectors.col(k);
-    double weight = 0.0;  // directions of disabled or pinned parameters are not news
-    for (int r = 0; r < p; ++r)
-      if (free[static_cast<std::size_t>(r)]) weight += u[r] * u[r];
-    if (weight > 0.5) result.kept_nominal.push_back(combination(u));
-  }
-
-  // What the level holds alone identify, and what only the tilted ones add.
-  const Spectrum level_spectrum = decompose(scaledMatrix(level.a, free), threshold);
-  result.rank_level = static_cast<int>(level_spectrum.values.size());
-  result.condition_level = conditionOf(level_spectrum);
-  if (result.rank > result.rank_level) {
-    const Eigen::MatrixXd beyond = spectrum.vectors - level_spectrum.vectors * (level_spectrum.vectors.transpose() * spectrum.vectors);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(beyond, Eigen::ComputeThinU);
-    for (Eigen::Index k = 0; k < svd.singularValues().size(); ++k)
-      if (svd.singularValues()[k] > 0.5) result.tilt_only.push_back(combination(svd.matrixU().col(k)));
-  }
+  addStatistics(result, all, fit, c, u, problem);
+  addTiltOnly(result, level, fit, c, u);
   return result;
+}
+
+Result solve(const NormalEquations& level, const NormalEquations& tilted, const ProblemDescription& problem,
+             const Settings& settings) {
+  return solve(factorOf(level), factorOf(tilted), problem, settings);
 }
 
 }  // namespace gravcomp::identification

@@ -44,6 +44,12 @@ class ModelError : public Error {
   using Error::Error;
 };
 
+/// An argument outside what a function accepts (a bad size, bound or option), found before any work.
+class ArgumentError : public Error {
+ public:
+  using Error::Error;
+};
+
 template <typename Scalar>
 using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
 template <typename Scalar>

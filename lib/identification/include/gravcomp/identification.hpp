@@ -1,6 +1,7 @@
 #pragma once
 // Identification of a chain's mass parameters and its accelerometer's mounting from static holds
 // (target gravcomp::identification, Eigen only).
+#include "gravcomp/identification/cross_validation.hpp"
 #include "gravcomp/identification/exciting_poses.hpp"
 #include "gravcomp/identification/mass_identifier.hpp"
 #include "gravcomp/identification/mounting.hpp"

@@ -3,8 +3,10 @@
 // offset per joint) from static holds: poses the arm held still, the torque that held each one
 // and the apparent gravity in the base frame at the time (docs/design.md §8).
 //
-// addHold() folds a hold into fixed-size normal equations: noexcept, and allocation-free after
-// construction, so a controller can keep refining online (after a tool change, say). solve() may
+// addHold() rotates a hold's rows into a fixed-size orthogonal factor (normal_equations.hpp):
+// noexcept, and allocation-free after construction, so a controller can keep refining online
+// (after a tool change, say). A hold added a million times weighs a million, and reads as the
+// same rank as once. solve() may
 // allocate; call it off the control thread. The chain is held by reference: its folded joints
 // may move between holds (their bodies are known, and subtracted); its payloads belong to the
 // links being identified.
@@ -35,6 +37,7 @@ class MassIdentifier {
  public:
   static constexpr int kParameters = N == Dynamic ? Dynamic : (kParametersPerLink + 1) * N;
   using Matrix = Eigen::Matrix<double, kParameters, kParameters>;
+  using RowMajorMatrix = Eigen::Matrix<double, kParameters, kParameters, Eigen::RowMajor>;  // rows rotated whole
   using Vector = Eigen::Matrix<double, kParameters, 1>;
   using ConstJointRef = typename Chain<double, N>::ConstJointRef;
 
@@ -45,9 +48,10 @@ class MassIdentifier {
     regressor_.resize(n, kParametersPerLink * n);
     folded_.resize(kParametersPerLink * n);
     tau_.resize(n);
+    row_.resize(p);
     for (Part* part : {&level_, &tilted_}) {
-      part->a.setZero(p, p);
-      part->b.setZero(p);
+      part->r.setZero(p, p);
+      part->z.setZero(p);
     }
     nominal_.setZero(p);
     for (int j = 0; j < n; ++j) {
@@ -58,7 +62,7 @@ class MassIdentifier {
   }
 
   /// The largest torque and regressor entry a hold may have: their squares summed over many holds
-  /// must not overflow.
+  /// (inside the factor's rotations) must not overflow.
   static constexpr double kLargestValue = 1e100;
 
   /// Adds one hold: joint positions, the apparent gravity in B (m/s^2) and the torques that held
@@ -87,9 +91,9 @@ class MassIdentifier {
   /// Forgets every hold (after a tool change, say); the nominal model stays.
   void reset() noexcept {
     for (Part* part : {&level_, &tilted_}) {
-      part->a.setZero();
-      part->b.setZero();
-      part->c = 0.0;
+      part->r.setZero();
+      part->z.setZero();
+      part->residual_square = 0.0;
       part->holds = 0;
     }
   }
@@ -110,7 +114,7 @@ class MassIdentifier {
   }
 
  private:
-  // Folds the hold whose regressor is in regressor_ into the normal equations.
+  // Folds the hold whose regressor is in regressor_ into the factor.
   Status accumulate(const Vector3<double>& gravity_base, const ConstJointRef& tau) noexcept {
     const int n = chain_.size();
     if (!(tau.cwiseAbs().maxCoeff() <= kLargestValue) || !(regressor_.cwiseAbs().maxCoeff() <= kLargestValue)) return Status::BadValue;
@@ -124,23 +128,12 @@ class MassIdentifier {
     const double tilt = std::atan2(std::hypot(gravity_base.x(), gravity_base.y()), -gravity_base.z());
     Part& part = tilt > settings_.tilt_threshold ? tilted_ : level_;
     const int per_link = kParametersPerLink * n;
-    // Row by row: A += y^T y with y = [Y, I] (the identity only with offsets), b += y^T tau.
+    // Row by row: y = [Y_i, e_i] (the unit entry only with offsets), rotated into the factor.
     for (int i = 0; i < n; ++i) {
-      for (int r = 0; r < per_link; ++r) {
-        const double yr = regressor_(i, r);
-        if (yr == 0.0) continue;
-        for (int s = 0; s < per_link; ++s) part.a(r, s) += yr * regressor_(i, s);
-        if (settings_.offsets) {
-          part.a(r, per_link + i) += yr;
-          part.a(per_link + i, r) += yr;
-        }
-        part.b[r] += yr * tau_[i];
-      }
-      if (settings_.offsets) {
-        part.a(per_link + i, per_link + i) += 1.0;
-        part.b[per_link + i] += tau_[i];
-      }
-      part.c += tau_[i] * tau_[i];
+      row_.head(per_link) = regressor_.row(i).transpose();
+      row_.tail(n).setZero();
+      if (settings_.offsets) row_[per_link + i] = 1.0;
+      foldRow(part.r, part.z, part.residual_square, row_, tau_[i]);
     }
     part.holds += 1;
     return Status::Ok;
@@ -148,16 +141,16 @@ class MassIdentifier {
 
 
   struct Part {
-    Matrix a;
-    Vector b;
-    double c = 0.0;
+    RowMajorMatrix r;
+    Vector z;
+    double residual_square = 0.0;
     int holds = 0;
   };
-  NormalEquations dynamic(const Part& part) const {
-    NormalEquations out;
-    out.a = part.a;
-    out.b = part.b;
-    out.c = part.c;
+  LeastSquaresFactor dynamic(const Part& part) const {
+    LeastSquaresFactor out;
+    out.r = part.r;
+    out.z = part.z;
+    out.residual_square = part.residual_square;
     out.holds = part.holds;
     out.rows = part.holds * chain_.size();
     return out;
@@ -169,6 +162,7 @@ class MassIdentifier {
   RegressorMatrix<double, N> regressor_;
   ParameterVector<double, N> folded_;
   JointVector<double, N> tau_;
+  Vector row_;
   Part level_, tilted_;
   Vector nominal_;
 };

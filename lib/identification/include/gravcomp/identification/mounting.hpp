@@ -50,8 +50,8 @@ inline Eigen::Vector3d apparentGravity(const Eigen::Matrix3d& rotation, const Ei
 
 /// Gauss-Newton on the mass parameters, the mounting rotation and the bias jointly, started from
 /// the 24 quarter-turn rotations of the initial one (any mounting is reachable). Sets the chain's
-/// folded joints hold by hold. Throws std::invalid_argument for holds of the wrong size or an
-/// empty list.
+/// folded joints hold by hold. Throws gravcomp::ArgumentError (before any iteration) for an empty
+/// list, a hold of the wrong size, a non-finite value or a folded joint it cannot set.
 MountingResult estimateMounting(Chain<double, Dynamic>& chain, const std::vector<Hold>& holds, const Settings& settings,
                                 const MountingSettings& mounting);
 

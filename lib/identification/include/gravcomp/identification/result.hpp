@@ -39,14 +39,16 @@ struct Combination {
   std::string text;           ///< its largest terms, e.g. "+0.71 l2.mcy -0.70 l3.mcx"
 };
 
-/// A link whose mass came out negative: moved to zero mass and first moment, and why. Where the
-/// holds cannot see the change, the fit is the same; where they ask for a negative mass
-/// themselves, the rest is refitted without it.
+/// A link whose mass came out negative (or zero with a first moment): moved to zero mass and first
+/// moment. Where the holds cannot see the change, the fit is the same (changes_fit false); where
+/// they ask for it themselves, the link is held there and the rest refitted. The numbers say why;
+/// gravcomp-identify's report words them.
 struct PhysicalFix {
+  enum class Cause { NegativeMass, FirstMomentWithoutMass };
   int link = 0;
   double unconstrained_mass = 0.0;  ///< kg, before the fix
   bool changes_fit = true;
-  std::string reason;
+  Cause cause = Cause::NegativeMass;  ///< NegativeMass exactly when unconstrained_mass < 0
 };
 
 struct Result {
