@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
+
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/identification.hpp"
 #include "torque_compare.hpp"
@@ -35,7 +37,8 @@ Result identify(const Chain<double, Dynamic>& nominal, const std::vector<Hold>& 
   return identifier.solve();
 }
 
-// The largest prediction error on `holds`, per joint RMS error.
+// The largest prediction error on `holds`, per joint RMS error. A prediction that is not finite
+// (predict() gives NaN when the regressor fails) is a failure here and makes `worst` infinite.
 struct Prediction {
   double worst = 0.0;
   Eigen::VectorXd rms;
@@ -47,11 +50,28 @@ Prediction predictionError(const Chain<double, Dynamic>& nominal, const Result& 
   for (std::size_t k = 0; k < holds.size(); ++k) {
     const Eigen::Vector3d g = -holds[k].specific_force;
     const Eigen::VectorXd e = gravcomp_test::predict(nominal, result.theta, holds[k].q, g) - truth[k];
-    p.worst = std::max(p.worst, e.cwiseAbs().maxCoeff());
+    EXPECT_TRUE(e.allFinite()) << "hold " << k;
+    p.worst = e.allFinite() ? std::max(p.worst, e.cwiseAbs().maxCoeff()) : INFINITY;
     p.rms += e.cwiseAbs2();
   }
   p.rms = (p.rms / static_cast<double>(holds.size())).cwiseSqrt();
   return p;
+}
+
+// The rank of the holds' stacked regressor in the length-scaled parameters (masses times the
+// chain's reach), from its singular values: an SVD of every row, not the identifier's factor.
+int stackedRank(const Chain<double, Dynamic>& chain, const std::vector<Hold>& holds, double tolerance = 1e-6) {
+  const int n = chain.size();
+  Eigen::MatrixXd stacked(n * static_cast<Eigen::Index>(holds.size()), 4 * n);
+  gravcomp::Workspace<double, Dynamic> ws(chain);
+  Eigen::MatrixXd y(n, 4 * n);
+  for (std::size_t k = 0; k < holds.size(); ++k) {
+    EXPECT_EQ(gravcomp::gravityRegressor(chain, ws, holds[k].q, -holds[k].specific_force, y), Status::Ok);
+    stacked.middleRows(n * static_cast<Eigen::Index>(k), n) = y;
+  }
+  for (int j = 0; j < n; ++j) stacked.col(4 * j) /= gravcomp::identification::lengthScale(chain);
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(stacked).singularValues();
+  return static_cast<int>((s.array() > tolerance * s[0]).count());
 }
 
 std::vector<Eigen::VectorXd> torques(const std::vector<Hold>& holds) {
@@ -74,10 +94,10 @@ TEST(Identification, NoiseFreeHoldsPredictHeldOutHoldsExactly) {
     const Result result = identify(nominal, training);
     const Prediction p = predictionError(nominal, result, held_out, torques(held_out));
     EXPECT_LE(p.worst, 1e-6 * gravcomp_test::largestTorque(training));
-    EXPECT_GT(p.worst, -1.0);
     EXPECT_EQ(result.holds, 40 * n);
     EXPECT_GT(result.tilted_holds, 30 * n);
-    EXPECT_GT(result.rank, 0);
+    EXPECT_EQ(result.rank, stackedRank(nominal, training));
+    EXPECT_LT(result.rank, result.parameter_count);  // the first link's mass, at least
     // The first link's mass sits on joint 1's axis: it never loads a joint, so it stays nominal.
     EXPECT_EQ(result.parameters[0].name, nominal.linkNames()[0] + ".m");
     if (nominal.jointType(0) == gravcomp::JointType::Revolute) {
@@ -148,6 +168,12 @@ TEST(Identification, LevelOnlyDataIsReportedRankDeficientAndTiltsAddCombinations
   const Chain<double, Dynamic> truth(gravcomp_test::perturbedSpec(verticalFirstAxisArm(), random));
   const auto level = gravcomp_test::makeHolds(truth, random, 60, 0.0);
   const Result level_only = identify(nominal, level);
+  // Level: joint 1 (vertical) carries nothing, and the upper and forearm swing in a vertical plane
+  // about parallel axes, which sees each one's first moment in that plane, the forearm's mass at
+  // the elbow folded into the upper arm's: 4 combinations. Tilts load joint 1 too: the turret's
+  // first moment across its axis, and one sum of the moments along the arm's axes (with the
+  // masses offset along them): 6 of 12.
+  EXPECT_EQ(level_only.rank, 4);
   EXPECT_TRUE(level_only.rankDeficient());
   EXPECT_EQ(level_only.tilted_holds, 0);
   EXPECT_EQ(level_only.rank, level_only.rank_level);
@@ -164,11 +190,15 @@ TEST(Identification, LevelOnlyDataIsReportedRankDeficientAndTiltsAddCombinations
   const auto tilted = gravcomp_test::makeHolds(truth, random, 60, 25 * kDeg);
   both.insert(both.end(), tilted.begin(), tilted.end());
   const Result with_tilts = identify(nominal, both);
-  EXPECT_GT(with_tilts.rank, with_tilts.rank_level);
+  EXPECT_EQ(with_tilts.rank, 6);
+  EXPECT_EQ(with_tilts.rank_level, 4);
   EXPECT_EQ(with_tilts.rank_level, level_only.rank);
   EXPECT_EQ(static_cast<int>(with_tilts.tilt_only.size()), with_tilts.rank - with_tilts.rank_level);
   ASSERT_EQ(static_cast<int>(with_tilts.identified.size()), with_tilts.rank);
-  for (const auto& c : with_tilts.identified) EXPECT_GT(c.sigma, -1.0);  // noise-free: zero, but a number
+  for (const auto& c : with_tilts.identified) {  // noise-free: rounding, but a number
+    ASSERT_TRUE(std::isfinite(c.sigma));
+    EXPECT_LT(c.sigma, 1e-9);
+  }
   EXPECT_GT(with_tilts.condition, 0.0);
   EXPECT_LE(predictionError(nominal, with_tilts, tilted_check, torques(tilted_check)).worst, 1e-9);
   for (const auto& c : with_tilts.tilt_only) EXPECT_NE(c.text, "(none)");
@@ -180,7 +210,7 @@ TEST(Identification, FewerHoldsThanParametersIsRankDeficientNotAnError) {
   const auto holds = gravcomp_test::makeHolds(nominal, random, 1, 20 * kDeg);
   const Result result = identify(nominal, holds);
   EXPECT_TRUE(result.rankDeficient());
-  EXPECT_LE(result.rank, 3);
+  EXPECT_EQ(result.rank, 3);  // one pose: its three rows (repeated_holds_test.cpp says why exactly 3)
   EXPECT_TRUE(std::isnan(result.sigma_residual));
   const Result none = identify(nominal, {});
   EXPECT_EQ(none.rank, 0);
