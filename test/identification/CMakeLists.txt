@@ -1,9 +1,15 @@
 # gravcomp::identification against truth models it was not told.
 gravcomp_add_test(test_identification
-  SOURCES identification_test.cpp closed_form_identification_test.cpp repeated_holds_test.cpp
+  SOURCES identification_test.cpp closed_form_identification_test.cpp cross_validation_test.cpp repeated_holds_test.cpp
   LIBS gravcomp::identification)
 gravcomp_add_test(test_identification_allocation SOURCES add_hold_allocation_test.cpp
   LIBS gravcomp::identification gravcomp_allocation_counter)
+
+# Holds from the Simbody harness (inverse dynamics on tilted, still bases), not from compensation().
+if(TARGET gravcomp_simbody)
+  gravcomp_add_test(test_identification_vs_simbody SOURCES identification_vs_simbody_test.cpp
+    LIBS gravcomp::identification gravcomp::simbody gravcomp::urdf)
+endif()
 
 # The tool, as processes.
 if(TARGET gravcomp-identify)

@@ -9,8 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/SVD>
-
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/identification.hpp"
 #include "torque_compare.hpp"
@@ -58,22 +56,6 @@ Prediction predictionError(const Chain<double, Dynamic>& nominal, const Result& 
   return p;
 }
 
-// The rank of the holds' stacked regressor in the length-scaled parameters (masses times the
-// chain's reach), from its singular values: an SVD of every row, not the identifier's factor.
-int stackedRank(const Chain<double, Dynamic>& chain, const std::vector<Hold>& holds, double tolerance = 1e-6) {
-  const int n = chain.size();
-  Eigen::MatrixXd stacked(n * static_cast<Eigen::Index>(holds.size()), 4 * n);
-  gravcomp::Workspace<double, Dynamic> ws(chain);
-  Eigen::MatrixXd y(n, 4 * n);
-  for (std::size_t k = 0; k < holds.size(); ++k) {
-    EXPECT_EQ(gravcomp::gravityRegressor(chain, ws, holds[k].q, -holds[k].specific_force, y), Status::Ok);
-    stacked.middleRows(n * static_cast<Eigen::Index>(k), n) = y;
-  }
-  for (int j = 0; j < n; ++j) stacked.col(4 * j) /= gravcomp::identification::lengthScale(chain);
-  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(stacked).singularValues();
-  return static_cast<int>((s.array() > tolerance * s[0]).count());
-}
-
 std::vector<Eigen::VectorXd> torques(const std::vector<Hold>& holds) {
   std::vector<Eigen::VectorXd> out;
   for (const Hold& h : holds) out.push_back(h.tau);
@@ -96,7 +78,7 @@ TEST(Identification, NoiseFreeHoldsPredictHeldOutHoldsExactly) {
     EXPECT_LE(p.worst, 1e-6 * gravcomp_test::largestTorque(training));
     EXPECT_EQ(result.holds, 40 * n);
     EXPECT_GT(result.tilted_holds, 30 * n);
-    EXPECT_EQ(result.rank, stackedRank(nominal, training));
+    EXPECT_EQ(result.rank, gravcomp_test::stackedRank(nominal, training));
     EXPECT_LT(result.rank, result.parameter_count);  // the first link's mass, at least
     // The first link's mass sits on joint 1's axis: it never loads a joint, so it stays nominal.
     EXPECT_EQ(result.parameters[0].name, nominal.linkNames()[0] + ".m");

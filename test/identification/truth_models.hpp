@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/identification.hpp"
@@ -76,6 +77,24 @@ inline Eigen::VectorXd predict(const gravcomp::Chain<double, gravcomp::Dynamic>&
   Eigen::MatrixXd y(n, 4 * n);
   if (gravcomp::gravityRegressor(nominal, ws, q, g, y) != gravcomp::Status::Ok) return Eigen::VectorXd::Constant(n, NAN);
   return y * theta.head(4 * n) + theta.tail(n);
+}
+
+/// The rank of the holds' stacked regressor in the length-scaled parameters (masses divided by
+/// the chain's reach, as the identifier compares them), from the singular values of every row: an
+/// SVD of the stack, not the identifier's factor.
+inline int stackedRank(const gravcomp::Chain<double, gravcomp::Dynamic>& chain,
+                       const std::vector<gravcomp::identification::Hold>& holds, double tolerance = 1e-6) {
+  const int n = chain.size();
+  Eigen::MatrixXd stacked(n * static_cast<Eigen::Index>(holds.size()), 4 * n);
+  gravcomp::Workspace<double, gravcomp::Dynamic> ws(chain);
+  Eigen::MatrixXd y(n, 4 * n);
+  for (std::size_t k = 0; k < holds.size(); ++k) {
+    if (gravcomp::gravityRegressor(chain, ws, holds[k].q, -holds[k].specific_force, y) != gravcomp::Status::Ok) return -1;
+    stacked.middleRows(n * static_cast<Eigen::Index>(k), n) = y;
+  }
+  for (int j = 0; j < n; ++j) stacked.col(4 * j) /= gravcomp::identification::lengthScale(chain);
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(stacked).singularValues();
+  return static_cast<int>((s.array() > tolerance * s[0]).count());
 }
 
 /// Largest |tau| over the holds.
