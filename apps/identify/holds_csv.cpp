@@ -70,10 +70,109 @@ bool readLine(std::istream& in, std::string& line, bool& too_long) {
 // 100 m where there are none), torques below 1e7 N m or N.
 constexpr double kLargestTorque = 1e7;
 
+// Throws the file's HoldsError: one line naming the file.
+struct Failure {
+  std::string path;
+  [[noreturn]] void operator()(const std::string& why) const { throw HoldsError("holds file '" + printable(path) + "': " + why); }
+};
+
+// Which column feeds what: q of chain joint i, tau of chain joint i, f axis a, folded joint k.
+struct Columns {
+  std::vector<int> q, tau;
+  int force[3] = {-1, -1, -1};
+  std::vector<std::pair<int, int>> folded;  // (column, folded index)
+};
+
+Columns mapColumns(const std::vector<std::string>& names, const Chain<double, Dynamic>& chain, const Failure& fail) {
+  const int n = chain.size();
+  Columns columns;
+  columns.q.assign(static_cast<std::size_t>(n), -1);
+  columns.tau.assign(static_cast<std::size_t>(n), -1);
+  std::map<std::string, int> used;
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    const std::string& name = names[c];
+    if (used.count(name) && !name.empty()) fail("column '" + printable(name) + "' appears twice");
+    used[name] = static_cast<int>(c);
+    const int column = static_cast<int>(c);
+    if (name == "f_x" || name == "f_y" || name == "f_z") {
+      columns.force[name[2] - 'x'] = column;
+      continue;
+    }
+    const bool is_q = name.rfind("q_", 0) == 0, is_tau = name.rfind("tau_", 0) == 0;
+    if (!is_q && !is_tau) continue;  // other columns are ignored
+    const std::string joint = name.substr(is_q ? 2 : 4);
+    int index = -1;
+    for (int i = 0; i < n; ++i)
+      if (chain.jointNames()[static_cast<std::size_t>(i)] == joint) index = i;
+    if (index >= 0) {
+      (is_q ? columns.q : columns.tau)[static_cast<std::size_t>(index)] = column;
+      continue;
+    }
+    const int folded = chain.foldedIndex(joint);
+    if (is_q && folded >= 0 && !chain.foldedIsMimic(folded)) {
+      columns.folded.emplace_back(column, folded);
+      continue;
+    }
+    std::string known;
+    for (const std::string& j : chain.jointNames()) known += (known.empty() ? "" : ", ") + printable(j);
+    fail("column '" + printable(name) + "' names no " + std::string(is_q ? "joint of the chain or folded joint" : "joint of the chain") +
+         " (chain joints: " + known + ")");
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::string& joint = chain.jointNames()[static_cast<std::size_t>(i)];
+    if (columns.q[static_cast<std::size_t>(i)] < 0) fail("no column q_" + printable(joint));
+    if (columns.tau[static_cast<std::size_t>(i)] < 0) fail("no column tau_" + printable(joint));
+  }
+  for (int a = 0; a < 3; ++a)
+    if (columns.force[a] < 0) fail(std::string("no column f_") + char('x' + a));
+  return columns;
+}
+
+// A static hold feels about 1 g, a vehicle's a little more or less; nothing holds still at 3 g.
+constexpr double kLeastStaticG = 0.2, kMostStaticG = 3.0;
+
+// One row of the file (line `number`) as a hold, each value checked.
+identification::Hold parseRow(const std::vector<std::string>& row, const std::vector<std::string>& names, const Columns& columns,
+                              const Chain<double, Dynamic>& chain, int number, const Failure& fail) {
+  const auto value = [&](int column) {
+    double v = 0.0;
+    if (!finiteNumber(row[static_cast<std::size_t>(column)], v))
+      fail("line " + std::to_string(number) + ", column '" + printable(names[static_cast<std::size_t>(column)]) + "': '" +
+           printable(row[static_cast<std::size_t>(column)].substr(0, 40)) + "' is not a finite number");
+    return v;
+  };
+  const int n = chain.size();
+  identification::Hold hold;
+  hold.q.resize(n);
+  hold.tau.resize(n);
+  for (int i = 0; i < n; ++i) {
+    hold.q[i] = value(columns.q[static_cast<std::size_t>(i)]);
+    hold.tau[i] = value(columns.tau[static_cast<std::size_t>(i)]);
+    const bool revolute = chain.jointType(i) == JointType::Revolute;
+    const double margin = revolute ? 1.0 : 0.2, unlimited = revolute ? 1000.0 : 100.0;
+    const double lo = std::isfinite(chain.lowerLimits()[i]) ? chain.lowerLimits()[i] - margin : -unlimited;
+    const double hi = std::isfinite(chain.upperLimits()[i]) ? chain.upperLimits()[i] + margin : unlimited;
+    const std::string& joint = chain.jointNames()[static_cast<std::size_t>(i)];
+    if (hold.q[i] < lo || hold.q[i] > hi)
+      fail("line " + std::to_string(number) + ": q_" + printable(joint) + " = " + shortNumber(hold.q[i]) +
+           " is far outside the joint's range (" + shortNumber(lo) + " to " + shortNumber(hi) + " with the margin)");
+    if (std::abs(hold.tau[i]) > kLargestTorque)
+      fail("line " + std::to_string(number) + ": tau_" + printable(joint) + " = " + shortNumber(hold.tau[i]) +
+           " is beyond any actuator (1e7 N m or N)");
+  }
+  for (int a = 0; a < 3; ++a) hold.specific_force[a] = value(columns.force[a]);
+  const double magnitude = hold.specific_force.norm();
+  if (magnitude < kLeastStaticG * kStandardGravity || magnitude > kMostStaticG * kStandardGravity)
+    fail("line " + std::to_string(number) + ": the accelerometer read |f| = " + shortNumber(magnitude) +
+         " m/s^2, which is no static hold (expected about 9.81)");
+  for (const auto& [column, folded] : columns.folded) hold.folded.emplace_back(folded, value(column));
+  return hold;
+}
+
 }  // namespace
 
 std::vector<identification::Hold> readHolds(const std::string& path, const Chain<double, Dynamic>& chain) {
-  const auto fail = [&](const std::string& why) -> void { throw HoldsError("holds file '" + printable(path) + "': " + why); };
+  const Failure fail{path};
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored)) fail("is a directory");
   std::ifstream in(path, std::ios::binary);
@@ -84,49 +183,7 @@ std::vector<identification::Hold> readHolds(const std::string& path, const Chain
   if (too_long) fail("has a header longer than 1 MiB");
   if (header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);  // a UTF-8 byte order mark
   const std::vector<std::string> names = fields(header);
-
-  // Which column feeds what: q of chain joint i, tau of chain joint i, f axis a, folded joint k.
-  const int n = chain.size();
-  std::vector<int> q_column(static_cast<std::size_t>(n), -1), tau_column(static_cast<std::size_t>(n), -1);
-  int force_column[3] = {-1, -1, -1};
-  std::vector<std::pair<int, int>> folded_columns;  // (column, folded index)
-  std::map<std::string, int> used;
-  for (std::size_t c = 0; c < names.size(); ++c) {
-    const std::string& name = names[c];
-    if (used.count(name) && !name.empty()) fail("column '" + printable(name) + "' appears twice");
-    used[name] = static_cast<int>(c);
-    const int column = static_cast<int>(c);
-    if (name == "f_x" || name == "f_y" || name == "f_z") {
-      force_column[name[2] - 'x'] = column;
-      continue;
-    }
-    const bool is_q = name.rfind("q_", 0) == 0, is_tau = name.rfind("tau_", 0) == 0;
-    if (!is_q && !is_tau) continue;  // other columns are ignored
-    const std::string joint = name.substr(is_q ? 2 : 4);
-    int index = -1;
-    for (int i = 0; i < n; ++i)
-      if (chain.jointNames()[static_cast<std::size_t>(i)] == joint) index = i;
-    if (index >= 0) {
-      (is_q ? q_column : tau_column)[static_cast<std::size_t>(index)] = column;
-      continue;
-    }
-    const int folded = chain.foldedIndex(joint);
-    if (is_q && folded >= 0 && !chain.foldedIsMimic(folded)) {
-      folded_columns.emplace_back(column, folded);
-      continue;
-    }
-    std::string known;
-    for (const std::string& j : chain.jointNames()) known += (known.empty() ? "" : ", ") + printable(j);
-    fail("column '" + printable(name) + "' names no " + std::string(is_q ? "joint of the chain or folded joint" : "joint of the chain") +
-         " (chain joints: " + known + ")");
-  }
-  for (int i = 0; i < n; ++i) {
-    const std::string& joint = chain.jointNames()[static_cast<std::size_t>(i)];
-    if (q_column[static_cast<std::size_t>(i)] < 0) fail("no column q_" + printable(joint));
-    if (tau_column[static_cast<std::size_t>(i)] < 0) fail("no column tau_" + printable(joint));
-  }
-  for (int a = 0; a < 3; ++a)
-    if (force_column[a] < 0) fail(std::string("no column f_") + char('x' + a));
+  const Columns columns = mapColumns(names, chain, fail);
 
   std::vector<identification::Hold> holds;
   std::string line;
@@ -139,39 +196,7 @@ std::vector<identification::Hold> readHolds(const std::string& path, const Chain
     const std::vector<std::string> row = fields(line);
     if (row.size() != names.size())
       fail("line " + std::to_string(number) + " has " + std::to_string(row.size()) + " fields, the header " + std::to_string(names.size()));
-    const auto value = [&](int column) {
-      double v = 0.0;
-      if (!finiteNumber(row[static_cast<std::size_t>(column)], v))
-        fail("line " + std::to_string(number) + ", column '" + printable(names[static_cast<std::size_t>(column)]) + "': '" +
-             printable(row[static_cast<std::size_t>(column)].substr(0, 40)) + "' is not a finite number");
-      return v;
-    };
-    identification::Hold hold;
-    hold.q.resize(n);
-    hold.tau.resize(n);
-    for (int i = 0; i < n; ++i) {
-      hold.q[i] = value(q_column[static_cast<std::size_t>(i)]);
-      hold.tau[i] = value(tau_column[static_cast<std::size_t>(i)]);
-      const bool revolute = chain.jointType(i) == JointType::Revolute;
-      const double margin = revolute ? 1.0 : 0.2, unlimited = revolute ? 1000.0 : 100.0;
-      const double lo = std::isfinite(chain.lowerLimits()[i]) ? chain.lowerLimits()[i] - margin : -unlimited;
-      const double hi = std::isfinite(chain.upperLimits()[i]) ? chain.upperLimits()[i] + margin : unlimited;
-      const std::string& joint = chain.jointNames()[static_cast<std::size_t>(i)];
-      if (hold.q[i] < lo || hold.q[i] > hi)
-        fail("line " + std::to_string(number) + ": q_" + printable(joint) + " = " + shortNumber(hold.q[i]) +
-             " is far outside the joint's range (" + shortNumber(lo) + " to " + shortNumber(hi) + " with the margin)");
-      if (std::abs(hold.tau[i]) > kLargestTorque)
-        fail("line " + std::to_string(number) + ": tau_" + printable(joint) + " = " + shortNumber(hold.tau[i]) +
-             " is beyond any actuator (1e7 N m or N)");
-    }
-    for (int a = 0; a < 3; ++a) hold.specific_force[a] = value(force_column[a]);
-    // A static hold feels about 1 g, a vehicle's a little more or less; nothing holds still at 3 g.
-    const double magnitude = hold.specific_force.norm();
-    if (magnitude < 0.2 * kStandardGravity || magnitude > 3.0 * kStandardGravity)
-      fail("line " + std::to_string(number) + ": the accelerometer read |f| = " + shortNumber(magnitude) +
-           " m/s^2, which is no static hold (expected about 9.81)");
-    for (const auto& [column, folded] : folded_columns) hold.folded.emplace_back(folded, value(column));
-    holds.push_back(std::move(hold));
+    holds.push_back(parseRow(row, names, columns, chain, number, fail));
   }
   if (holds.empty()) fail("has no row of holds after its header");
   return holds;

@@ -98,11 +98,11 @@ std::string physicalFixText(const identification::PhysicalFix& fix, const std::v
   return text;
 }
 
-std::string writeReport(const std::string& path, const ReportData& d) {
-  const identification::Result& r = d.result;
-  const std::string stem = withoutExtension(path);
-  const std::string json_path = stem + ".json", png_path = stem + ".png";
+namespace {
 
+// The numbers, for the plot and for scripts.
+void writeJson(const std::string& json_path, const ReportData& d) {
+  const identification::Result& r = d.result;
   std::ofstream js(json_path);
   js << "{\"joints\": [";
   for (std::size_t i = 0; i < d.joint_names.size(); ++i) js << (i ? ", " : "") << jsonString(d.joint_names[i]);
@@ -122,9 +122,10 @@ std::string writeReport(const std::string& path, const ReportData& d) {
   js << "]}\n";
   js.close();
   if (!js) throw std::runtime_error("cannot write '" + json_path + "'");
+}
 
-  const bool plotted = runPlot(json_path, png_path);
-  std::ostringstream md;
+void summarySection(std::ostream& md, const ReportData& d) {
+  const identification::Result& r = d.result;
   md << "# Identification report\n\n";
   md << "Nominal model `" << printable(d.urdf) << "`; identified model `" << printable(d.out_urdf) << "`; holds from";
   for (const std::string& f : d.holds_files) md << " `" << printable(f) << "`";
@@ -142,7 +143,9 @@ std::string writeReport(const std::string& path, const ReportData& d) {
      << ".\n";
   md << "- **Residual RMS**, all joints: " << fmt(r.residual_rms_nominal) << " nominal, " << fmt(r.residual_rms)
      << " identified (N m or N); residual standard deviation " << fmt(r.sigma_residual) << ".\n\n";
+}
 
+void holdsSection(std::ostream& md, const ReportData& d, bool plotted, const std::string& json_path, const std::string& png_path) {
   md << "## Hold torques per joint\n\n" << jointTable(d) << "\n";
   if (d.folds > 0)
     md << "Held out: each hold predicted by a model identified without it (" << d.folds << "-fold cross-validation); worst error "
@@ -151,14 +154,20 @@ std::string writeReport(const std::string& path, const ReportData& d) {
     md << "Too few holds for a held-out prediction (at least 10 are needed).\n\n";
   if (plotted) md << "![residuals and parameters](" << baseName(png_path) << ")\n\n";
   else md << "(No figure: python3 with matplotlib did not run here. The numbers are in `" << baseName(json_path) << "`.)\n\n";
+}
 
+void parametersSection(std::ostream& md, const ReportData& d) {
+  const identification::Result& r = d.result;
   md << "## Parameters\n\nFirst moments are in each link's own (URDF) frame. *Determined* is the share of the parameter the "
         "holds fix (1: by the data alone; 0: held at nominal).\n\n";
   md << "| parameter | nominal | identified | sigma | determined |\n|---|---|---|---|---|\n";
   for (const auto& p : r.parameters)
     md << "| " << printable(p.name) << " | " << fmt(p.nominal) << " | " << fmt(p.value) << " | " << fmt(p.sigma) << " | "
        << fmt(p.determined, "%.2f") << " |\n";
+}
 
+void combinationsSection(std::ostream& md, const ReportData& d) {
+  const identification::Result& r = d.result;
   md << "\n## Identified combinations\n\nEach a unit direction in the length-scaled parameters (masses as m·"
      << fmt(r.length_scale, "%.3g") << " m), its value and standard deviation in kg m, best determined first.\n\n";
   for (const auto& c : r.identified) md << "- " << c.text << " = " << fmt(c.value) << " ± " << fmt(c.sigma) << "\n";
@@ -174,7 +183,9 @@ std::string writeReport(const std::string& path, const ReportData& d) {
   md << "\n## Physical masses\n\n";
   if (r.fixes.empty()) md << "Every identified mass is zero or positive without help.\n";
   for (const auto& f : r.fixes) md << "- " << printable(physicalFixText(f, d.link_names)) << "\n";
+}
 
+void sideBranchesSection(std::ostream& md, const ReportData& d) {
   md << "\n## Side branches\n\n";
   if (d.cleared_links.empty()) md << "No link is rigidly fixed to a chain link.\n";
   else {
@@ -188,7 +199,9 @@ std::string writeReport(const std::string& path, const ReportData& d) {
     for (std::size_t k = 0; k < d.folded_joints.size(); ++k) md << (k ? ", " : "") << "`" << printable(d.folded_joints[k]) << "`";
     md << ") were taken as known: their load was subtracted from every hold and their `<inertial>` elements left as they were.\n";
   }
+}
 
+void accelerometerSection(std::ostream& md, const ReportData& d) {
   md << "\n## Accelerometer\n\n";
   if (d.mounting_estimated || d.bias_estimated) {
     md << "Estimated with the masses (Gauss-Newton, " << d.mounting.iterations << " iterations"
@@ -205,12 +218,32 @@ std::string writeReport(const std::string& path, const ReportData& d) {
     md << "Mounting as given: sensor-rpy " << fmt(d.rpy.x(), "%.6f") << "," << fmt(d.rpy.y(), "%.6f") << "," << fmt(d.rpy.z(), "%.6f")
        << " rad, no bias.\n";
   }
+}
+
+void closingSections(std::ostream& md, const ReportData& d) {
   if (!d.warnings.empty()) {
     md << "\n## Warnings\n\n";
     for (const auto& w : d.warnings) md << "- " << printable(w) << "\n";
   }
   md << "\n## What the model leaves out\n\nStatic holds measure gravity only: rotational inertia, friction and cable forces are "
         "not identified. Friction that held a pose biases its torque; approaching each pose from both sides lets it cancel.\n";
+}
+
+}  // namespace
+
+std::string writeReport(const std::string& path, const ReportData& d) {
+  const std::string stem = withoutExtension(path);
+  const std::string json_path = stem + ".json", png_path = stem + ".png";
+  writeJson(json_path, d);
+  const bool plotted = runPlot(json_path, png_path);
+  std::ostringstream md;
+  summarySection(md, d);
+  holdsSection(md, d, plotted, json_path, png_path);
+  parametersSection(md, d);
+  combinationsSection(md, d);
+  sideBranchesSection(md, d);
+  accelerometerSection(md, d);
+  closingSections(md, d);
   std::ofstream out(path);
   out << md.str();
   out.close();
