@@ -62,6 +62,228 @@ struct Stretch {
   bool open = false;
 };
 
+constexpr double kMicrosecondsPerSecond = 1e6, kSecondsPerMicrosecond = 1e-6;
+// A gap this long between joint states (us) ends a stretch, and a gyro reading older than this is
+// no evidence that the base is still.
+constexpr std::int64_t kLongestGap = 100000;
+// Readings and commands older than this before the open stretch (us) are dropped, once there are
+// more than these many.
+constexpr std::int64_t kKeptBeforeStretch = 1000000;
+constexpr std::size_t kReadingsBeforePruning = 4096, kCommandsBeforePruning = 65536;
+
+// Events in, holds out: the still stretches of the joint states, each averaged with the
+// accelerometer readings (and commands) stamped inside it.
+class HoldCollector {
+ public:
+  HoldCollector(const HoldOptions& options, std::FILE* err) : options_(options), err_(err), names_(options.joint_names) {}
+
+  std::vector<std::string> rows;  // CSV rows, one per hold
+  int joints = -1;                // from the first joint state
+  long malformed = 0;
+
+  void add(const std::string& channel, const void* data, int size) {
+    if (channel == ch::GRAVCOMP_DESCRIPTION && options_.joint_names.empty()) onDescription(data, size);
+    else if (channel == ch::GRAVCOMP_GYRO) onGyro(data, size);
+    else if (channel == ch::GRAVCOMP_COMMAND && options_.command_torque) onCommand(data, size);
+    else if (channel == ch::GRAVCOMP_ACCEL) onAccelerometer(data, size);
+    else if (channel == ch::GRAVCOMP_JOINT_STATE) onJointState(data, size);
+  }
+
+  // Ends the open stretch: a hold when enough of it is left after the trims.
+  void closeStretch() {
+    if (!stretch_.open) return;
+    stretch_.open = false;
+    // The first `settle` s are dropped (the arm still settling), and the last `trim_end` s (a move
+    // begins before the joints are fast enough to end the stretch).
+    const std::int64_t from = stretch_.first_utime + static_cast<std::int64_t>(options_.settle * kMicrosecondsPerSecond);
+    const std::int64_t to = stretch_.last_utime - static_cast<std::int64_t>(options_.trim_end * kMicrosecondsPerSecond);
+    if ((to - from) * kSecondsPerMicrosecond < options_.min_duration) return;
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(joints), tau = Eigen::VectorXd::Zero(joints);
+    int samples = 0;
+    for (std::size_t k = 0; k < stretch_.utimes.size(); ++k)
+      if (stretch_.utimes[k] >= from && stretch_.utimes[k] <= to) {
+        q += stretch_.q[k];
+        tau += stretch_.tau[k];
+        ++samples;
+      }
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (const auto& [utime, reading] : readings_)
+      if (utime >= from && utime <= to) {
+        f += reading;
+        ++count;
+      }
+    if (count == 0 || samples == 0) {
+      std::fprintf(err_, "gravcomp-log: a still stretch at %.3f s has no accelerometer reading; left out\n", from * kSecondsPerMicrosecond);
+      return;
+    }
+    q /= samples;
+    tau /= samples;
+    if (options_.command_torque && !commandedTorque(from, to, tau)) return;
+    rows.push_back(rowOf(q, tau, f / count, from, to, samples, count));
+  }
+
+  // The joint names head CSV columns: each usable and none twice, one per joint. Says why not.
+  bool namesUsable() const {
+    for (std::size_t k = 0; k < names_.size(); ++k) {
+      if (!usableName(names_[k])) {
+        std::fprintf(err_, "gravcomp-log: joint name '%s' cannot head a CSV column (empty, or a comma, quote or control character); give --joint-names\n",
+                     escaped(names_[k]).c_str());
+        return false;
+      }
+      for (std::size_t j = 0; j < k; ++j)
+        if (names_[j] == names_[k]) {
+          std::fprintf(err_, "gravcomp-log: joint name '%s' appears twice; give --joint-names\n", escaped(names_[k]).c_str());
+          return false;
+        }
+    }
+    if (static_cast<int>(names_.size()) != joints) {
+      std::fprintf(err_, "gravcomp-log: %s", names_.empty() ? "the log has no robot description (GRAVCOMP_DESCRIPTION); give --joint-names a,b,...\n"
+                                                             : "the joint names do not match the joint states' joint count\n");
+      return false;
+    }
+    return true;
+  }
+
+  // The holds file to `out`, the summary to err.
+  void write(std::FILE* out) const {
+    std::string header;
+    for (const std::string& n : names_) header += (header.empty() ? "q_" : ",q_") + n;
+    for (const std::string& n : names_) header += ",tau_" + n;
+    std::fprintf(out, "%s,f_x,f_y,f_z,t_start,t_end,states,readings\n", header.c_str());
+    for (const std::string& row : rows) std::fprintf(out, "%s\n", row.c_str());
+    char gyro[64] = "";
+    if (have_gyro_) std::snprintf(gyro, sizeof gyro, ", the gyro below %g rad/s", options_.max_rate);
+    std::fprintf(err_,
+                 "gravcomp-log: %zu holds from %ld joint states (every joint below %g rad/s or m/s%s; %g s kept of each still stretch "
+                 "after dropping its first %g s and last %g s)\n",
+                 rows.size(), states_, options_.max_velocity, gyro, options_.min_duration, options_.settle, options_.trim_end);
+    if (malformed > 0) std::fprintf(err_, "gravcomp-log: %ld malformed events were left out\n", malformed);
+  }
+
+ private:
+  void onDescription(const void* data, int size) {
+    gravcomp_lcm::lcmt_robot_description m;
+    if (!decodeExactly(m, data, size).empty()) { ++malformed; return; }
+    if (names_.empty()) names_ = m.joint_names;
+  }
+
+  void onGyro(const void* data, int size) {
+    gravcomp_lcm::lcmt_gyro m;
+    if (!decodeExactly(m, data, size).empty()) { ++malformed; return; }
+    const Eigen::Vector3d w(m.angular_velocity[0], m.angular_velocity[1], m.angular_velocity[2]);
+    if (!w.allFinite()) { ++malformed; return; }
+    have_gyro_ = true;
+    gyro_rate_ = w.norm();
+    last_gyro_utime_ = m.utime;
+  }
+
+  void onCommand(const void* data, int size) {
+    gravcomp_lcm::lcmt_torque_command m;
+    if (!decodeExactly(m, data, size).empty() || m.num_joints < 1 || m.num_joints > MAX_JOINTS) { ++malformed; return; }
+    const Eigen::Map<const Eigen::VectorXd> torque(m.torque, m.num_joints);
+    if (!torque.allFinite()) { ++malformed; return; }
+    commands_.emplace_back(m.state_utime, torque);
+  }
+
+  void onAccelerometer(const void* data, int size) {
+    gravcomp_lcm::lcmt_accelerometer m;
+    if (!decodeExactly(m, data, size).empty()) { ++malformed; return; }
+    const Eigen::Vector3d f(m.specific_force[0], m.specific_force[1], m.specific_force[2]);
+    if (!f.allFinite()) { ++malformed; return; }
+    readings_.emplace_back(m.utime, f);
+  }
+
+  void onJointState(const void* data, int size) {
+    gravcomp_lcm::lcmt_joint_state m;
+    if (!decodeExactly(m, data, size).empty() || m.num_joints < 1 || m.num_joints > MAX_JOINTS) { ++malformed; return; }
+    if (joints < 0) joints = m.num_joints;
+    const Eigen::Map<const Eigen::VectorXd> q(m.position, m.num_joints), v(m.velocity, m.num_joints), tau(m.torque, m.num_joints);
+    if (m.num_joints != joints || !q.allFinite() || !v.allFinite() || !tau.allFinite()) { ++malformed; return; }
+    ++states_;
+    const bool gyro_quiet = !have_gyro_ || (gyro_rate_ < options_.max_rate && std::abs(m.utime - last_gyro_utime_) < kLongestGap);
+    const bool still = v.cwiseAbs().maxCoeff() < options_.max_velocity && gyro_quiet;
+    const bool continues = stretch_.open && m.run_id == stretch_.run_id && m.utime > stretch_.last_utime &&
+                           m.utime - stretch_.last_utime < kLongestGap;
+    if (!still || !continues) closeStretch();
+    if (!still) return;
+    if (!stretch_.open) {
+      stretch_ = Stretch{};
+      stretch_.open = true;
+      stretch_.run_id = m.run_id;
+      stretch_.first_utime = m.utime;
+    }
+    stretch_.last_utime = m.utime;
+    stretch_.utimes.push_back(m.utime);
+    stretch_.q.push_back(q);
+    stretch_.tau.push_back(tau);
+    pruneBefore(readings_, kReadingsBeforePruning, stretch_.first_utime - kKeptBeforeStretch);
+    pruneBefore(commands_, kCommandsBeforePruning, stretch_.first_utime - kKeptBeforeStretch);
+  }
+
+  // Stamped values older than `oldest` are no longer needed, once there are more than `most`.
+  template <typename Value>
+  static void pruneBefore(std::vector<std::pair<std::int64_t, Value>>& stamped, std::size_t most, std::int64_t oldest) {
+    if (stamped.size() <= most || stamped.front().first >= oldest) return;
+    std::vector<std::pair<std::int64_t, Value>> recent;
+    for (const auto& entry : stamped)
+      if (entry.first >= oldest) recent.push_back(entry);
+    stamped.swap(recent);
+  }
+
+  // The commands that answered the states of the stretch, averaged into tau; false (and said) without one.
+  bool commandedTorque(std::int64_t from, std::int64_t to, Eigen::VectorXd& tau) const {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(joints);
+    int answered = 0;
+    for (const auto& [state_utime, command] : commands_)
+      if (state_utime >= from && state_utime <= to && command.size() == joints) {
+        sum += command;
+        ++answered;
+      }
+    if (answered == 0) {
+      std::fprintf(err_, "gravcomp-log: a still stretch at %.3f s has no command on %s; left out\n", from * kSecondsPerMicrosecond,
+                   ch::GRAVCOMP_COMMAND);
+      return false;
+    }
+    tau = sum / answered;
+    return true;
+  }
+
+  std::string rowOf(const Eigen::VectorXd& q, const Eigen::VectorXd& tau, const Eigen::Vector3d& f, std::int64_t from, std::int64_t to,
+                    int samples, int count) const {
+    std::string row;
+    char number[40];
+    for (int i = 0; i < joints; ++i) {
+      std::snprintf(number, sizeof number, "%s%.17g", i == 0 ? "" : ",", q[i]);
+      row += number;
+    }
+    for (int i = 0; i < joints; ++i) {
+      std::snprintf(number, sizeof number, ",%.17g", tau[i]);
+      row += number;
+    }
+    for (int a = 0; a < 3; ++a) {
+      std::snprintf(number, sizeof number, ",%.17g", f[a]);
+      row += number;
+    }
+    char tail[720];
+    std::snprintf(tail, sizeof tail, ",%.6f,%.6f,%d,%d", from * kSecondsPerMicrosecond, to * kSecondsPerMicrosecond, samples, count);
+    return row + tail;
+  }
+
+  const HoldOptions& options_;
+  std::FILE* err_;
+  std::vector<std::string> names_;
+  long states_ = 0;
+  bool have_gyro_ = false;
+  double gyro_rate_ = 0.0;
+  std::int64_t last_gyro_utime_ = 0;
+  Stretch stretch_;
+  // Accelerometer readings (and commands, by the stamp of the state they answer) wait here until
+  // the stretch they fall in is known.
+  std::vector<std::pair<std::int64_t, Eigen::Vector3d>> readings_;
+  std::vector<std::pair<std::int64_t, Eigen::VectorXd>> commands_;
+};
+
 }  // namespace
 
 HoldOptions parseHoldOptions(const std::vector<std::string>& args, std::string& log_path) {
@@ -106,184 +328,20 @@ int extractHolds(const std::string& log_path, const HoldOptions& options, std::F
     std::fprintf(err, "gravcomp-log: cannot open the log %s\n", escaped(log_path).c_str());
     return 2;
   }
-  std::vector<std::string> names = options.joint_names, problems;
+  HoldCollector collector(options, err);
+  std::vector<std::string> problems;
   std::string truncated;
-  std::vector<std::string> rows;
-  int joints = -1;
-  long malformed = 0, states = 0;
-  bool have_gyro = false;
-  double gyro_rate = 0.0;
-  std::int64_t last_gyro_utime = 0;
-  Stretch stretch;
-  // Accelerometer readings (and commands, by the stamp of the state they answer) wait here until
-  // the stretch they fall in is known.
-  std::vector<std::pair<std::int64_t, Eigen::Vector3d>> readings;
-  std::vector<std::pair<std::int64_t, Eigen::VectorXd>> commands;
-
-  const auto close = [&]() {
-    if (!stretch.open) return;
-    stretch.open = false;
-    // The first `settle` s are dropped (the arm still settling), and the last `trim_end` s (a move
-    // begins before the joints are fast enough to end the stretch).
-    const std::int64_t from = stretch.first_utime + static_cast<std::int64_t>(options.settle * 1e6);
-    const std::int64_t to = stretch.last_utime - static_cast<std::int64_t>(options.trim_end * 1e6);
-    if ((to - from) * 1e-6 < options.min_duration) return;
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(joints), tau = Eigen::VectorXd::Zero(joints);
-    int samples = 0;
-    for (std::size_t k = 0; k < stretch.utimes.size(); ++k)
-      if (stretch.utimes[k] >= from && stretch.utimes[k] <= to) {
-        q += stretch.q[k];
-        tau += stretch.tau[k];
-        ++samples;
-      }
-    Eigen::Vector3d f = Eigen::Vector3d::Zero();
-    int count = 0;
-    for (const auto& [utime, reading] : readings)
-      if (utime >= from && utime <= to) {
-        f += reading;
-        ++count;
-      }
-    if (count == 0 || samples == 0) {
-      std::fprintf(err, "gravcomp-log: a still stretch at %.3f s has no accelerometer reading; left out\n", from * 1e-6);
-      return;
-    }
-    q /= samples;
-    tau /= samples;
-    if (options.command_torque) {  // the commands that answered the states of the stretch instead
-      Eigen::VectorXd sum = Eigen::VectorXd::Zero(joints);
-      int answered = 0;
-      for (const auto& [state_utime, command] : commands)
-        if (state_utime >= from && state_utime <= to && command.size() == joints) {
-          sum += command;
-          ++answered;
-        }
-      if (answered == 0) {
-        std::fprintf(err, "gravcomp-log: a still stretch at %.3f s has no command on %s; left out\n", from * 1e-6, ch::GRAVCOMP_COMMAND);
-        return;
-      }
-      tau = sum / answered;
-    }
-    f /= count;
-    std::string row;
-    char number[40];
-    for (int i = 0; i < joints; ++i) {
-      std::snprintf(number, sizeof number, "%s%.17g", i == 0 ? "" : ",", q[i]);
-      row += number;
-    }
-    for (int i = 0; i < joints; ++i) {
-      std::snprintf(number, sizeof number, ",%.17g", tau[i]);
-      row += number;
-    }
-    for (int a = 0; a < 3; ++a) {
-      std::snprintf(number, sizeof number, ",%.17g", f[a]);
-      row += number;
-    }
-    char tail[720];
-    std::snprintf(tail, sizeof tail, ",%.6f,%.6f,%d,%d", from * 1e-6, to * 1e-6, samples, count);
-    rows.push_back(row + tail);
-  };
-
   LogReader::Event ev;
-  while (reader.next(ev, problems, truncated)) {
-    const std::string channel = ev.e->channel;
-    if (channel == ch::GRAVCOMP_DESCRIPTION && options.joint_names.empty()) {
-      gravcomp_lcm::lcmt_robot_description m;
-      if (!decodeExactly(m, ev.e->data, ev.e->datalen).empty()) { ++malformed; continue; }
-      if (names.empty()) names = m.joint_names;
-    } else if (channel == ch::GRAVCOMP_GYRO) {
-      gravcomp_lcm::lcmt_gyro m;
-      if (!decodeExactly(m, ev.e->data, ev.e->datalen).empty()) { ++malformed; continue; }
-      const Eigen::Vector3d w(m.angular_velocity[0], m.angular_velocity[1], m.angular_velocity[2]);
-      if (!w.allFinite()) { ++malformed; continue; }
-      have_gyro = true;
-      gyro_rate = w.norm();
-      last_gyro_utime = m.utime;
-    } else if (channel == ch::GRAVCOMP_COMMAND && options.command_torque) {
-      gravcomp_lcm::lcmt_torque_command m;
-      if (!decodeExactly(m, ev.e->data, ev.e->datalen).empty() || m.num_joints < 1 || m.num_joints > MAX_JOINTS) { ++malformed; continue; }
-      const Eigen::Map<const Eigen::VectorXd> torque(m.torque, m.num_joints);
-      if (!torque.allFinite()) { ++malformed; continue; }
-      commands.emplace_back(m.state_utime, torque);
-    } else if (channel == ch::GRAVCOMP_ACCEL) {
-      gravcomp_lcm::lcmt_accelerometer m;
-      if (!decodeExactly(m, ev.e->data, ev.e->datalen).empty()) { ++malformed; continue; }
-      const Eigen::Vector3d f(m.specific_force[0], m.specific_force[1], m.specific_force[2]);
-      if (!f.allFinite()) { ++malformed; continue; }
-      readings.emplace_back(m.utime, f);
-    } else if (channel == ch::GRAVCOMP_JOINT_STATE) {
-      gravcomp_lcm::lcmt_joint_state m;
-      if (!decodeExactly(m, ev.e->data, ev.e->datalen).empty() || m.num_joints < 1 || m.num_joints > MAX_JOINTS) { ++malformed; continue; }
-      if (joints < 0) joints = m.num_joints;
-      const Eigen::Map<const Eigen::VectorXd> q(m.position, m.num_joints), v(m.velocity, m.num_joints), tau(m.torque, m.num_joints);
-      if (m.num_joints != joints || !q.allFinite() || !v.allFinite() || !tau.allFinite()) { ++malformed; continue; }
-      ++states;
-      const bool gyro_quiet = !have_gyro || (gyro_rate < options.max_rate && std::abs(m.utime - last_gyro_utime) < 100000);
-      const bool still = v.cwiseAbs().maxCoeff() < options.max_velocity && gyro_quiet;
-      const bool continues = stretch.open && m.run_id == stretch.run_id && m.utime > stretch.last_utime &&
-                             m.utime - stretch.last_utime < 100000;  // a gap of 0.1 s ends a stretch
-      if (!still || !continues) close();
-      if (!still) continue;
-      if (!stretch.open) {
-        stretch = Stretch{};
-        stretch.open = true;
-        stretch.run_id = m.run_id;
-        stretch.first_utime = m.utime;
-      }
-      stretch.last_utime = m.utime;
-      stretch.utimes.push_back(m.utime);
-      stretch.q.push_back(q);
-      stretch.tau.push_back(tau);
-      // Readings older than the stretch are no longer needed.
-      if (readings.size() > 4096 && readings.front().first < stretch.first_utime - 1000000) {
-        std::vector<std::pair<std::int64_t, Eigen::Vector3d>> recent;
-        for (const auto& r : readings)
-          if (r.first >= stretch.first_utime - 1000000) recent.push_back(r);
-        readings.swap(recent);
-      }
-      if (commands.size() > 65536 && commands.front().first < stretch.first_utime - 1000000) {
-        std::vector<std::pair<std::int64_t, Eigen::VectorXd>> recent;
-        for (const auto& c : commands)
-          if (c.first >= stretch.first_utime - 1000000) recent.push_back(c);
-        commands.swap(recent);
-      }
-    }
-  }
-  close();
-  malformed += static_cast<long>(problems.size());
-  if (joints < 0) {
+  while (reader.next(ev, problems, truncated)) collector.add(ev.e->channel, ev.e->data, ev.e->datalen);
+  collector.closeStretch();
+  collector.malformed += static_cast<long>(problems.size());
+  if (collector.joints < 0) {
     std::fprintf(err, "gravcomp-log: %s has no joint state on %s\n", escaped(log_path).c_str(), ch::GRAVCOMP_JOINT_STATE);
     return 2;
   }
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    if (!usableName(names[k])) {
-      std::fprintf(err, "gravcomp-log: joint name '%s' cannot head a CSV column (empty, or a comma, quote or control character); give --joint-names\n",
-                   escaped(names[k]).c_str());
-      return 2;
-    }
-    for (std::size_t j = 0; j < k; ++j)
-      if (names[j] == names[k]) {
-        std::fprintf(err, "gravcomp-log: joint name '%s' appears twice; give --joint-names\n", escaped(names[k]).c_str());
-        return 2;
-      }
-  }
-  if (static_cast<int>(names.size()) != joints) {
-    std::fprintf(err, "gravcomp-log: %s", names.empty() ? "the log has no robot description (GRAVCOMP_DESCRIPTION); give --joint-names a,b,...\n"
-                                                          : "the joint names do not match the joint states' joint count\n");
-    return 2;
-  }
-  std::string header;
-  for (const std::string& n : names) header += (header.empty() ? "q_" : ",q_") + n;
-  for (const std::string& n : names) header += ",tau_" + n;
-  std::fprintf(out, "%s,f_x,f_y,f_z,t_start,t_end,states,readings\n", header.c_str());
-  for (const std::string& row : rows) std::fprintf(out, "%s\n", row.c_str());
-  char gyro[64] = "";
-  if (have_gyro) std::snprintf(gyro, sizeof gyro, ", the gyro below %g rad/s", options.max_rate);
-  std::fprintf(err,
-               "gravcomp-log: %zu holds from %ld joint states (every joint below %g rad/s or m/s%s; %g s kept of each still stretch "
-               "after dropping its first %g s and last %g s)\n",
-               rows.size(), states, options.max_velocity, gyro, options.min_duration, options.settle, options.trim_end);
-  if (malformed > 0) std::fprintf(err, "gravcomp-log: %ld malformed events were left out\n", malformed);
-  return rows.empty() || malformed > 0 ? 1 : 0;
+  if (!collector.namesUsable()) return 2;
+  collector.write(out);
+  return collector.rows.empty() || collector.malformed > 0 ? 1 : 0;
 }
 
 }  // namespace gravcomp::logtools
