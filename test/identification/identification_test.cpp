@@ -86,7 +86,7 @@ TEST(Identification, NoiseFreeHoldsPredictHeldOutHoldsExactly) {
       EXPECT_NEAR(result.parameters[0].determined, 0.0, 1e-9);
       EXPECT_DOUBLE_EQ(result.theta[0], nominal.linkMass(0));
     }
-    // From the normal equations, whose sums lose about half the digits.
+    // From the factor's residual, computed to rounding of the torques.
     EXPECT_LT(result.residual_rms, 1e-6 * gravcomp_test::largestTorque(training));
     EXPECT_GT(result.residual_rms_nominal, 100 * result.residual_rms);
     for (const auto& fix : result.fixes) EXPECT_FALSE(fix.changes_fit) << "link " << fix.link;
