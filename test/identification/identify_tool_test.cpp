@@ -165,6 +165,30 @@ TEST(IdentifyTool, MasslessTruthAndZeroTorquesWriteAPhysicalUrdf) {
   }
 }
 
+// The library says why a mass was held at zero in numbers; the tool words them, on stdout and in
+// the report.
+TEST(IdentifyTool, AMassTheHoldsMakeNegativeIsHeldAtZeroAndSaid) {
+  const std::string urdf = GRAVCOMP_SOURCE_DIR "/urdf/raven_left.urdf";
+  const Chain<double, Dynamic> truth(gravcomp::specFromUrdfFile(urdf));
+  Chain<double, Dynamic> heavier(gravcomp::specFromUrdfFile(urdf));
+  // Torques of the truth less a 0.8 kg payload on the last (prismatic) link: a negative mass there.
+  ASSERT_EQ(heavier.setPayload(2, 0.8, Eigen::Vector3d(0.0, 0.0, 0.05)), gravcomp::Status::Ok);
+  gravcomp_test::RandomChainGenerator random(10);
+  auto holds = gravcomp_test::makeHolds(truth, random, 40, 25 * kDeg);
+  for (Hold& h : holds) {
+    const Eigen::Vector3d g = -h.specific_force;
+    h.tau = 2.0 * gravcomp::compensation(truth, h.q, g) - gravcomp::compensation(heavier, h.q, g);
+  }
+  const std::string report = temp("negative.md");
+  const ToolRun r = identify("--urdf " + urdf + " --holds " + writeFile("negative.csv", holdsCsv(truth, holds)) + " --out-urdf " +
+                             temp("negative.urdf") + " --report " + report);
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const std::string said = "link '" + truth.linkNames()[2] + "': the holds themselves give it a mass of -";
+  EXPECT_NE(r.out.find("physical: " + said), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("which no body has; held at 0 kg with no first moment and the rest refitted\n"), std::string::npos) << r.out;
+  EXPECT_NE(readFile(report).find("## Physical masses\n\n- " + said), std::string::npos);
+}
+
 TEST(IdentifyTool, LevelHoldsLeaveTheUnseenMountingAxisAsGiven) {
   const std::string urdf = GRAVCOMP_SOURCE_DIR "/urdf/six_axis_arm.urdf";
   const Chain<double, Dynamic> chain(gravcomp::specFromUrdfFile(urdf));
