@@ -68,12 +68,16 @@ bool readLine(std::istream& in, std::string& line, LineFault& fault) {
   return !line.empty();
 }
 
-[[noreturn]] void fail(const std::string& path, const std::string& why) { throw HoldsError("holds file '" + printable(path) + "': " + why); }
+// Throws the file's HoldsError: one line naming the file.
+struct Failure {
+  std::string path;
+  [[noreturn]] void operator()(const std::string& why) const { throw HoldsError("holds file '" + printable(path) + "': " + why); }
+};
 
 // `which` ("the header", "line 7") has no fault, or the file is refused.
-void checkLine(const std::string& path, LineFault fault, const std::string& which) {
-  if (fault == LineFault::TooLong) fail(path, which + " is longer than 1 MiB");
-  if (fault == LineFault::Nul) fail(path, which + " holds a NUL byte: not a text file");
+void checkLine(LineFault fault, const std::string& which, const Failure& fail) {
+  if (fault == LineFault::TooLong) fail(which + " is longer than 1 MiB");
+  if (fault == LineFault::Nul) fail(which + " holds a NUL byte: not a text file");
 }
 
 // Which column feeds what: q of chain joint i, tau of chain joint i, f axis a, folded joint k.
@@ -83,7 +87,7 @@ struct Columns {
   std::vector<std::pair<int, int>> folded;  // (column, folded index)
 };
 
-Columns columnsOf(const std::string& path, const std::vector<std::string>& names, const Chain<double, Dynamic>& chain) {
+Columns mapColumns(const std::vector<std::string>& names, const Chain<double, Dynamic>& chain, const Failure& fail) {
   const int n = chain.size();
   Columns columns;
   columns.q.assign(static_cast<std::size_t>(n), -1);
@@ -91,7 +95,7 @@ Columns columnsOf(const std::string& path, const std::vector<std::string>& names
   std::map<std::string, int> used;
   for (std::size_t c = 0; c < names.size(); ++c) {
     const std::string& name = names[c];
-    if (used.count(name) && !name.empty()) fail(path, "column '" + printable(name) + "' appears twice");
+    if (used.count(name) && !name.empty()) fail("column '" + printable(name) + "' appears twice");
     used[name] = static_cast<int>(c);
     const int column = static_cast<int>(c);
     if (name == "f_x" || name == "f_y" || name == "f_z") {
@@ -115,27 +119,64 @@ Columns columnsOf(const std::string& path, const std::vector<std::string>& names
     }
     std::string known;
     for (const std::string& j : chain.jointNames()) known += (known.empty() ? "" : ", ") + printable(j);
-    fail(path, "column '" + printable(name) + "' names no " + std::string(is_q ? "joint of the chain or folded joint" : "joint of the chain") +
-                   " (chain joints: " + known + ")");
+    fail("column '" + printable(name) + "' names no " + std::string(is_q ? "joint of the chain or folded joint" : "joint of the chain") +
+         " (chain joints: " + known + ")");
   }
   for (int i = 0; i < n; ++i) {
     const std::string& joint = chain.jointNames()[static_cast<std::size_t>(i)];
-    if (columns.q[static_cast<std::size_t>(i)] < 0) fail(path, "no column q_" + printable(joint));
-    if (columns.tau[static_cast<std::size_t>(i)] < 0) fail(path, "no column tau_" + printable(joint));
+    if (columns.q[static_cast<std::size_t>(i)] < 0) fail("no column q_" + printable(joint));
+    if (columns.tau[static_cast<std::size_t>(i)] < 0) fail("no column tau_" + printable(joint));
   }
   for (int a = 0; a < 3; ++a)
-    if (columns.force[a] < 0) fail(path, std::string("no column f_") + char('x' + a));
+    if (columns.force[a] < 0) fail(std::string("no column f_") + char('x' + a));
   return columns;
 }
 
-// What a hold can be: joints within their limits but for a margin (1 rad, 0.2 m; 1000 rad or
-// 100 m where there are none), torques below 1e7 N m or N.
-constexpr double kLargestTorque = 1e7;
+// A static hold feels about 1 g, a vehicle's a little more or less; nothing holds still at 3 g.
+constexpr double kLeastStaticG = 0.2, kMostStaticG = 3.0;
+
+// One row of the file (line `number`) as a hold, each value checked.
+identification::Hold parseRow(const std::vector<std::string>& row, const std::vector<std::string>& names, const Columns& columns,
+                              const Chain<double, Dynamic>& chain, int number, const Failure& fail) {
+  const auto value = [&](int column) {
+    double v = 0.0;
+    if (!finiteNumber(row[static_cast<std::size_t>(column)], v))
+      fail("line " + std::to_string(number) + ", column '" + printable(names[static_cast<std::size_t>(column)]) + "': '" +
+           printable(row[static_cast<std::size_t>(column)].substr(0, 40)) + "' is not a finite number");
+    return v;
+  };
+  const int n = chain.size();
+  identification::Hold hold;
+  hold.q.resize(n);
+  hold.tau.resize(n);
+  for (int i = 0; i < n; ++i) {
+    hold.q[i] = value(columns.q[static_cast<std::size_t>(i)]);
+    hold.tau[i] = value(columns.tau[static_cast<std::size_t>(i)]);
+    const bool revolute = chain.jointType(i) == JointType::Revolute;
+    const double margin = revolute ? 1.0 : 0.2, unlimited = revolute ? 1000.0 : 100.0;
+    const double lo = std::isfinite(chain.lowerLimits()[i]) ? chain.lowerLimits()[i] - margin : -unlimited;
+    const double hi = std::isfinite(chain.upperLimits()[i]) ? chain.upperLimits()[i] + margin : unlimited;
+    const std::string& joint = chain.jointNames()[static_cast<std::size_t>(i)];
+    if (hold.q[i] < lo || hold.q[i] > hi)
+      fail("line " + std::to_string(number) + ": q_" + printable(joint) + " = " + shortNumber(hold.q[i]) +
+           " is far outside the joint's range (" + shortNumber(lo) + " to " + shortNumber(hi) + " with the margin)");
+    if (std::abs(hold.tau[i]) > kLargestTorque)
+      fail("line " + std::to_string(number) + ": tau_" + printable(joint) + " = " + shortNumber(hold.tau[i]) +
+           " is beyond any actuator (1e7 N m or N)");
+  }
+  for (int a = 0; a < 3; ++a) hold.specific_force[a] = value(columns.force[a]);
+  const double magnitude = hold.specific_force.norm();
+  if (magnitude < kLeastStaticG * kStandardGravity || magnitude > kMostStaticG * kStandardGravity)
+    fail("line " + std::to_string(number) + ": the accelerometer read |f| = " + shortNumber(magnitude) +
+         " m/s^2, which is no static hold (expected about 9.81)");
+  for (const auto& [column, folded] : columns.folded) hold.folded.emplace_back(folded, value(column));
+  return hold;
+}
 
 }  // namespace
 
 std::vector<identification::Hold> readHolds(const std::string& path, const Chain<double, Dynamic>& chain) {
-  const auto fail = [&](const std::string& why) { identify::fail(path, why); };
+  const Failure fail{path};
   std::ifstream in;
   try {
     in = openTextFile(path, "holds file");
@@ -145,56 +186,23 @@ std::vector<identification::Hold> readHolds(const std::string& path, const Chain
   std::string header;
   LineFault fault = LineFault::None;
   if (!readLine(in, header, fault)) fail("is empty (it needs a header row and one row per hold)");
-  checkLine(path, fault, "the header");
+  checkLine(fault, "the header", fail);
   if (header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);  // a UTF-8 byte order mark
   const std::vector<std::string> names = fields(header);
-  const Columns columns = columnsOf(path, names, chain);
-  const int n = chain.size();
+  const Columns columns = mapColumns(names, chain, fail);
 
   std::vector<identification::Hold> holds;
   std::string line;
   std::size_t bytes = header.size();
   for (int number = 2; readLine(in, line, fault); ++number) {
-    checkLine(path, fault, "line " + std::to_string(number));
+    checkLine(fault, "line " + std::to_string(number), fail);
     bytes += line.size() + 1;
     if (bytes > kMaxFileBytes) fail("is larger than 1 GiB");
     if (trim(line).empty()) continue;
     const std::vector<std::string> row = fields(line);
     if (row.size() != names.size())
       fail("line " + std::to_string(number) + " has " + std::to_string(row.size()) + " fields, the header " + std::to_string(names.size()));
-    const auto value = [&](int column) {
-      double v = 0.0;
-      if (!finiteNumber(row[static_cast<std::size_t>(column)], v))
-        fail("line " + std::to_string(number) + ", column '" + printable(names[static_cast<std::size_t>(column)]) + "': '" +
-             printable(row[static_cast<std::size_t>(column)].substr(0, 40)) + "' is not a finite number");
-      return v;
-    };
-    identification::Hold hold;
-    hold.q.resize(n);
-    hold.tau.resize(n);
-    for (int i = 0; i < n; ++i) {
-      hold.q[i] = value(columns.q[static_cast<std::size_t>(i)]);
-      hold.tau[i] = value(columns.tau[static_cast<std::size_t>(i)]);
-      const bool revolute = chain.jointType(i) == JointType::Revolute;
-      const double margin = revolute ? 1.0 : 0.2, unlimited = revolute ? 1000.0 : 100.0;
-      const double lo = std::isfinite(chain.lowerLimits()[i]) ? chain.lowerLimits()[i] - margin : -unlimited;
-      const double hi = std::isfinite(chain.upperLimits()[i]) ? chain.upperLimits()[i] + margin : unlimited;
-      const std::string& joint = chain.jointNames()[static_cast<std::size_t>(i)];
-      if (hold.q[i] < lo || hold.q[i] > hi)
-        fail("line " + std::to_string(number) + ": q_" + printable(joint) + " = " + shortNumber(hold.q[i]) +
-             " is far outside the joint's range (" + shortNumber(lo) + " to " + shortNumber(hi) + " with the margin)");
-      if (std::abs(hold.tau[i]) > kLargestTorque)
-        fail("line " + std::to_string(number) + ": tau_" + printable(joint) + " = " + shortNumber(hold.tau[i]) +
-             " is beyond any actuator (1e7 N m or N)");
-    }
-    for (int a = 0; a < 3; ++a) hold.specific_force[a] = value(columns.force[a]);
-    // A static hold feels about 1 g, a vehicle's a little more or less; nothing holds still at 3 g.
-    const double magnitude = hold.specific_force.norm();
-    if (magnitude < 0.2 * kStandardGravity || magnitude > 3.0 * kStandardGravity)
-      fail("line " + std::to_string(number) + ": the accelerometer read |f| = " + shortNumber(magnitude) +
-           " m/s^2, which is no static hold (expected about 9.81)");
-    for (const auto& [column, folded] : columns.folded) hold.folded.emplace_back(folded, value(column));
-    holds.push_back(std::move(hold));
+    holds.push_back(parseRow(row, names, columns, chain, number, fail));
   }
   if (holds.empty()) fail("has no row of holds after its header");
   return holds;

@@ -1,6 +1,7 @@
 # Identification of the mass parameters and the sensor's mounting from static holds (Eigen only).
 gravcomp_add_component(identification
   SOURCES
+    src/cross_validation.cpp
     src/exciting_poses.cpp
     src/mounting.cpp
     src/solve.cpp

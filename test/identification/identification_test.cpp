@@ -36,7 +36,8 @@ Result identify(const Chain<double, Dynamic>& nominal, const std::vector<Hold>& 
   return identifier.solve();
 }
 
-// The largest prediction error on `holds`, per joint RMS error.
+// The largest prediction error on `holds`, per joint RMS error. A prediction that is not finite
+// (predict() gives NaN when the regressor fails) is a failure here and makes `worst` infinite.
 struct Prediction {
   double worst = 0.0;
   Eigen::VectorXd rms;
@@ -48,7 +49,8 @@ Prediction predictionError(const Chain<double, Dynamic>& nominal, const Result& 
   for (std::size_t k = 0; k < holds.size(); ++k) {
     const Eigen::Vector3d g = -holds[k].specific_force;
     const Eigen::VectorXd e = gravcomp_test::predict(nominal, result.theta, holds[k].q, g) - truth[k];
-    p.worst = std::max(p.worst, e.cwiseAbs().maxCoeff());
+    EXPECT_TRUE(e.allFinite()) << "hold " << k;
+    p.worst = e.allFinite() ? std::max(p.worst, e.cwiseAbs().maxCoeff()) : INFINITY;
     p.rms += e.cwiseAbs2();
   }
   p.rms = (p.rms / static_cast<double>(holds.size())).cwiseSqrt();
@@ -75,20 +77,20 @@ TEST(Identification, NoiseFreeHoldsPredictHeldOutHoldsExactly) {
     const Result result = identify(nominal, training);
     const Prediction p = predictionError(nominal, result, held_out, torques(held_out));
     EXPECT_LE(p.worst, 1e-6 * gravcomp_test::largestTorque(training));
-    EXPECT_GT(p.worst, -1.0);
     EXPECT_EQ(result.holds, 40 * n);
     EXPECT_GT(result.tilted_holds, 30 * n);
-    EXPECT_GT(result.rank, 0);
+    EXPECT_EQ(result.rank, gravcomp_test::stackedRank(nominal, training));
+    EXPECT_LT(result.rank, result.parameter_count);  // the first link's mass, at least
     // The first link's mass sits on joint 1's axis: it never loads a joint, so it stays nominal.
     EXPECT_EQ(result.parameters[0].name, nominal.linkNames()[0] + ".m");
     if (nominal.jointType(0) == gravcomp::JointType::Revolute) {
       EXPECT_NEAR(result.parameters[0].determined, 0.0, 1e-9);
       EXPECT_DOUBLE_EQ(result.theta[0], nominal.linkMass(0));
     }
-    // From the normal equations, whose sums lose about half the digits.
+    // From the factor's residual, computed to rounding of the torques.
     EXPECT_LT(result.residual_rms, 1e-6 * gravcomp_test::largestTorque(training));
     EXPECT_GT(result.residual_rms_nominal, 100 * result.residual_rms);
-    for (const auto& fix : result.fixes) EXPECT_FALSE(fix.changes_fit) << fix.reason;
+    for (const auto& fix : result.fixes) EXPECT_FALSE(fix.changes_fit) << "link " << fix.link;
     for (int j = 0; j < n; ++j) EXPECT_GE(result.theta[4 * j], 0.0);
   }
 }
@@ -149,6 +151,12 @@ TEST(Identification, LevelOnlyDataIsReportedRankDeficientAndTiltsAddCombinations
   const Chain<double, Dynamic> truth(gravcomp_test::perturbedSpec(verticalFirstAxisArm(), random));
   const auto level = gravcomp_test::makeHolds(truth, random, 60, 0.0);
   const Result level_only = identify(nominal, level);
+  // Level: joint 1 (vertical) carries nothing, and the upper and forearm swing in a vertical plane
+  // about parallel axes, which sees each one's first moment in that plane, the forearm's mass at
+  // the elbow folded into the upper arm's: 4 combinations. Tilts load joint 1 too: the turret's
+  // first moment across its axis, and one sum of the moments along the arm's axes (with the
+  // masses offset along them): 6 of 12.
+  EXPECT_EQ(level_only.rank, 4);
   EXPECT_TRUE(level_only.rankDeficient());
   EXPECT_EQ(level_only.tilted_holds, 0);
   EXPECT_EQ(level_only.rank, level_only.rank_level);
@@ -165,11 +173,15 @@ TEST(Identification, LevelOnlyDataIsReportedRankDeficientAndTiltsAddCombinations
   const auto tilted = gravcomp_test::makeHolds(truth, random, 60, 25 * kDeg);
   both.insert(both.end(), tilted.begin(), tilted.end());
   const Result with_tilts = identify(nominal, both);
-  EXPECT_GT(with_tilts.rank, with_tilts.rank_level);
+  EXPECT_EQ(with_tilts.rank, 6);
+  EXPECT_EQ(with_tilts.rank_level, 4);
   EXPECT_EQ(with_tilts.rank_level, level_only.rank);
   EXPECT_EQ(static_cast<int>(with_tilts.tilt_only.size()), with_tilts.rank - with_tilts.rank_level);
   ASSERT_EQ(static_cast<int>(with_tilts.identified.size()), with_tilts.rank);
-  for (const auto& c : with_tilts.identified) EXPECT_GT(c.sigma, -1.0);  // noise-free: zero, but a number
+  for (const auto& c : with_tilts.identified) {  // noise-free: rounding, but a number
+    ASSERT_TRUE(std::isfinite(c.sigma));
+    EXPECT_LT(c.sigma, 1e-9);
+  }
   EXPECT_GT(with_tilts.condition, 0.0);
   EXPECT_LE(predictionError(nominal, with_tilts, tilted_check, torques(tilted_check)).worst, 1e-9);
   for (const auto& c : with_tilts.tilt_only) EXPECT_NE(c.text, "(none)");
@@ -181,7 +193,7 @@ TEST(Identification, FewerHoldsThanParametersIsRankDeficientNotAnError) {
   const auto holds = gravcomp_test::makeHolds(nominal, random, 1, 20 * kDeg);
   const Result result = identify(nominal, holds);
   EXPECT_TRUE(result.rankDeficient());
-  EXPECT_LE(result.rank, 3);
+  EXPECT_EQ(result.rank, 3);  // one pose: its three rows (repeated_holds_test.cpp says why exactly 3)
   EXPECT_TRUE(std::isnan(result.sigma_residual));
   const Result none = identify(nominal, {});
   EXPECT_EQ(none.rank, 0);
@@ -210,7 +222,7 @@ TEST(Identification, NegativeMassesAreHeldAtZeroAndSaid) {
   EXPECT_EQ(result.fixes[0].link, 3);
   EXPECT_LT(result.fixes[0].unconstrained_mass, -0.2);
   EXPECT_TRUE(result.fixes[0].changes_fit);
-  EXPECT_NE(result.fixes[0].reason.find(nominal.linkNames()[3]), std::string::npos);
+  EXPECT_EQ(result.fixes[0].cause, gravcomp::identification::PhysicalFix::Cause::NegativeMass);
   EXPECT_EQ(result.theta[12], 0.0);
   EXPECT_EQ(result.theta.segment<3>(13).norm(), 0.0);
   for (int j = 0; j < 4; ++j) EXPECT_GE(result.theta[4 * j], 0.0);
@@ -296,7 +308,11 @@ TEST(Identification, BadHoldsAreRefusedAndNotCounted) {
   identifier.reset();
   EXPECT_EQ(identifier.holdCount(), 0);
   Chain<double, Dynamic> chain(gravcomp::raven::spec(gravcomp::raven::Arm::Left));
-  EXPECT_THROW(gravcomp::identification::estimateMounting(chain, {}, Settings{}, {}), std::invalid_argument);
+  EXPECT_THROW(gravcomp::identification::estimateMounting(chain, {}, Settings{}, {}), gravcomp::ArgumentError);
+  Hold short_hold;
+  short_hold.q = Eigen::Vector2d(0.1, 0.2);
+  short_hold.tau = Eigen::Vector2d(0.1, 0.2);
+  EXPECT_THROW(gravcomp::identification::estimateMounting(chain, {short_hold}, Settings{}, {}), gravcomp::ArgumentError);
 }
 
 TEST(Identification, FixedSizeAndDynamicAgree) {
