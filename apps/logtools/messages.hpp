@@ -11,6 +11,7 @@
 #include <gravcomp_lcm/lcmt_torque_command.hpp>
 
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -30,13 +31,21 @@ inline const char* const WXYZ[] = {"w", "x", "y", "z"};
 //   text(name, const std::string&)
 //   texts(name, const std::vector<std::string>&)   one per joint
 
+// num_joints, then each per-joint array {name, values} in order.
+struct JointArray {
+  const char* name;
+  const double* values;
+};
+template <class V>
+void jointArrays(V& v, std::int32_t num_joints, std::initializer_list<JointArray> arrays) {
+  v.count("num_joints", num_joints);
+  for (const JointArray& a : arrays) v.joints(a.name, a.values, num_joints);
+}
+
 template <class V>
 void visit(const gravcomp_lcm::lcmt_joint_state& m, V& v) {
   v.integer("utime", m.utime);
-  v.count("num_joints", m.num_joints);
-  v.joints("position", m.position, m.num_joints);
-  v.joints("velocity", m.velocity, m.num_joints);
-  v.joints("torque", m.torque, m.num_joints);
+  jointArrays(v, m.num_joints, {{"position", m.position}, {"velocity", m.velocity}, {"torque", m.torque}});
   v.integer("run_id", m.run_id);  // last: the columns before it keep their places
 }
 
@@ -59,8 +68,7 @@ template <class V>
 void visit(const gravcomp_lcm::lcmt_torque_command& m, V& v) {
   v.integer("utime", m.utime);
   v.integer("state_utime", m.state_utime);
-  v.count("num_joints", m.num_joints);
-  v.joints("torque", m.torque, m.num_joints);
+  jointArrays(v, m.num_joints, {{"torque", m.torque}});
   v.integer("run_id", m.run_id);  // last: the columns before it keep their places
 }
 
@@ -69,14 +77,9 @@ void visit(const gravcomp_lcm::lcmt_controller_status& m, V& v) {
   v.integer("utime", m.utime);
   v.integer("state_utime", m.state_utime);
   v.integer("mode", m.mode);
-  v.count("num_joints", m.num_joints);
-  v.joints("target", m.target, m.num_joints);
-  v.joints("position_error", m.position_error, m.num_joints);
-  v.joints("pd", m.pd, m.num_joints);
-  v.joints("sg", m.sg, m.num_joints);
-  v.joints("dg", m.dg, m.num_joints);
-  v.joints("exact", m.exact, m.num_joints);
-  v.joints("total", m.total, m.num_joints);
+  jointArrays(v, m.num_joints,
+              {{"target", m.target}, {"position_error", m.position_error}, {"pd", m.pd}, {"sg", m.sg}, {"dg", m.dg},
+               {"exact", m.exact}, {"total", m.total}});
   v.vec("gravity", m.gravity, 3, XYZ);
   v.real("sensor_age", m.sensor_age);
   v.vec("tool_position", m.tool_position, 3, XYZ);
@@ -96,9 +99,8 @@ void visit(const gravcomp_lcm::lcmt_plant_truth& m, V& v) {
   v.vec("base_orientation", m.base_orientation, 4, WXYZ);
   v.vec("base_linear_velocity", m.base_linear_velocity, 3, XYZ);
   v.vec("base_angular_velocity", m.base_angular_velocity, 3, XYZ);
-  v.count("num_joints", m.num_joints);
-  v.joints("hold_torque", m.hold_torque, m.num_joints);
-  v.joints("external_torque", m.external_torque, m.num_joints);  // last: the columns before it keep their places
+  // external_torque last: the columns before it keep their places.
+  jointArrays(v, m.num_joints, {{"hold_torque", m.hold_torque}, {"external_torque", m.external_torque}});
 }
 
 template <class V>

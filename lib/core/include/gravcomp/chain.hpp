@@ -228,20 +228,14 @@ Chain<Scalar, N>::Chain(const Chain<Scalar, M>& fixed)
     : n_(fixed.n_), base_name_(fixed.base_name_), joint_names_(fixed.joint_names_), link_names_(fixed.link_names_),
       lower_(fixed.lower_), upper_(fixed.upper_), effort_(fixed.effort_), velocity_(fixed.velocity_),
       tool_point_(fixed.tool_point_), folded_(fixed.folded_) {
+  // The per-joint storage: std::array there, std::vector here. Grouped by kind.
   const auto copy = [](auto& to, const auto& from) { to.assign(from.begin(), from.end()); };
   copy(type_, fixed.type_);
-  copy(fixed_rotation_, fixed.fixed_rotation_);
-  copy(link_rotation_, fixed.link_rotation_);
-  copy(link_inertia_, fixed.link_inertia_);
-  copy(inertia_, fixed.inertia_);
-  copy(fixed_position_, fixed.fixed_position_);
-  copy(first_moment_, fixed.first_moment_);
-  copy(link_com_, fixed.link_com_);
-  copy(payload_com_, fixed.payload_com_);
-  copy(com_, fixed.com_);
-  copy(mass_, fixed.mass_);
-  copy(link_mass_, fixed.link_mass_);
-  copy(payload_mass_, fixed.payload_mass_);
+  copy(fixed_rotation_, fixed.fixed_rotation_), copy(link_rotation_, fixed.link_rotation_);
+  copy(link_inertia_, fixed.link_inertia_), copy(inertia_, fixed.inertia_);
+  copy(fixed_position_, fixed.fixed_position_), copy(first_moment_, fixed.first_moment_);
+  copy(link_com_, fixed.link_com_), copy(payload_com_, fixed.payload_com_), copy(com_, fixed.com_);
+  copy(mass_, fixed.mass_), copy(link_mass_, fixed.link_mass_), copy(payload_mass_, fixed.payload_mass_);
 }
 
 template <typename Scalar, int N>
