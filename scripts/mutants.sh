@@ -8,7 +8,8 @@
 #   bash scripts/mutants.sh --only NAME     some of them (comma-separated, repeatable, globs: 'ctrl-*')
 #   bash scripts/mutants.sh --check         only check that every mutant still applies
 #   bash scripts/mutants.sh --list          the mutants' names and what they stand for
-# Options: --jobs N (ninja's, 2), --workdir DIR (build-mutants/: the copy in src/, its build in
+# Options: --more (also the URDF layer's and the apps' tests that use the libraries), --jobs N
+# (ninja's, 2), --workdir DIR (build-mutants/: the copy in src/, its build in
 # build/, kept between runs so that the next run is incremental), --mutants FILE.
 # Exit status: 0 every mutant killed, 1 some survived, 2 a setup error (a mutant that no longer
 # applies, a tree that does not build or whose tests fail unmutated).
@@ -20,15 +21,17 @@ list=scripts/mutants.txt
 workdir=$root/build-mutants
 jobs=2
 mode=run
+more=false
 patterns=()
 
 die() { echo "mutants.sh: $*" >&2; exit 2; }
-usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"; }
 
 while [ $# -gt 0 ]; do
   case "$1" in
     --only) [ $# -ge 2 ] || die "--only needs a name"; IFS=, read -r -a more <<<"$2"; patterns+=("${more[@]}"); shift 2 ;;
     --check) mode=check; shift ;;
+    --more) more=true; shift ;;
     --list) mode=list; shift ;;
     --jobs) [ $# -ge 2 ] && [[ $2 =~ ^[1-9][0-9]*$ ]] || die "--jobs needs a positive number"; jobs=$2; shift 2 ;;
     --workdir) [ $# -ge 2 ] || die "--workdir needs a directory"; workdir=$(realpath -m "$2"); shift 2 ;;
@@ -157,11 +160,13 @@ sync_tree() {
 }
 sync_tree || die "cannot copy the tree to $src"
 
-# The programs that test the three libraries, and those of other layers that exercise them, when
-# this machine builds them (urdfdom, Simbody, the apps).
+# The programs that test the three libraries (Eigen only). With --more, also those of other layers
+# that exercise them, when this machine builds them (urdfdom, KDL, the apps): more killing power,
+# and more to rebuild for every mutant of a core header.
 required=(gravcomp_core_test gravcomp_no_allocation_test test_control test_control_allocation
           test_identification test_identification_allocation)
-optional=(urdf_envelope_tool_test)
+optional=()
+$more && optional=(urdf_envelope_tool_test urdf_kdl_crosscheck_test urdf_raven_test test_identify_tool)
 
 if [ ! -f "$build/build.ninja" ]; then
   launcher=()
