@@ -15,6 +15,8 @@
 # applies, a tree that does not build or whose tests fail unmutated).
 set -uo pipefail
 shopt -u patsub_replacement 2>/dev/null || true  # bash 5.2: an & in a replacement is literal
+# All of it in one function, read whole before it runs: editing this file during a run is safe.
+main() {
 cd "$(dirname "$0")/.."
 root=$PWD
 list=scripts/mutants.txt
@@ -210,58 +212,70 @@ echo "baseline: ${programs[*]} build and pass ($((SECONDS - start_time)) s)"
 mutated_file=''
 restore() {
   [ -n "$mutated_file" ] || return 0
-  cp "$workdir/original" "$src/$mutated_file"
+  cp "$workdir/original" "$src/$mutated_file"  # a new time stamp: ninja rebuilds what it touched
   mutated_file=''
 }
 trap restore EXIT
 trap 'exit 130' INT TERM
 
+# The programs in the order to try them on a mutant of `file`: its own layer's first. Each is
+# built only when the ones before it did not kill the mutant.
+ordered_programs() {
+  local first=gravcomp_
+  case "$1" in
+    lib/control/*) first=test_control ;;
+    lib/identification/*) first=test_identification ;;
+  esac
+  for p in "${programs[@]}"; do [[ $p == "$first"* ]] && echo "$p"; done
+  for p in "${programs[@]}"; do [[ $p == "$first"* ]] || echo "$p"; done
+}
+
+# Sets verdict and detail for mutant k, applied to the copy.
+judge_mutant() {
+  local name=${names[$1]} p before status failed ran=0
+  verdict='' detail=''
+  for p in $(ordered_programs "${files[$1]}"); do
+    before=$(stamp "$p")
+    if ! ninja -C "$build" -j "$jobs" "$p" >"$logs/$name-build.log" 2>&1; then
+      verdict='killed (does not compile)'
+      return
+    fi
+    [ "$(stamp "$p")" != "$before" ] || continue  # not relinked: the same program as unmutated
+    ran=$((ran + 1))
+    run_program "$p" "${limit[$p]}" "$logs/$name-$p.log"
+    status=$?
+    if [ $status -eq 124 ] || [ $status -eq 137 ]; then
+      verdict=killed detail=" [$p: timed out after ${limit[$p]} s]"
+      return
+    elif [ $status -ne 0 ]; then
+      failed=$(grep -m1 -o '\[  FAILED  \] [^ ,]*' "$logs/$name-$p.log" | sed 's/\[  FAILED  \] //')
+      verdict=killed detail=" [$p: ${failed:-exit status $status}]"
+      return
+    fi
+  done
+  verdict=SURVIVED
+  [ $ran -gt 0 ] || detail=' [no test program depends on it]'
+}
+
 killed=0 survived=0
 survivors=()
 for k in "${chosen[@]}"; do
-  name=${names[$k]} f=${files[$k]}
+  f=${files[$k]}
   IFS= read -r -d '' text <"$src/$f"
   cp "$src/$f" "$workdir/original"
   mutated_file=$f
   printf '%s' "${text/"${finds[$k]}"/"${replaces[$k]}"}" >"$src/$f"
-  declare -A before=()
-  for p in "${programs[@]}"; do before[$p]=$(stamp "$p"); done
-
-  verdict='' detail=''
-  if ! build_programs "$logs/$name-build.log"; then
-    verdict='killed (does not compile)'
-  else
-    ran=0
-    for p in "${programs[@]}"; do
-      [ "$(stamp "$p")" != "${before[$p]}" ] || continue  # not relinked: the same program as unmutated
-      ran=$((ran + 1))
-      run_program "$p" "${limit[$p]}" "$logs/$name-$p.log"
-      status=$?
-      if [ $status -eq 124 ] || [ $status -eq 137 ]; then
-        verdict=killed detail=" [$p: timed out after ${limit[$p]} s]"
-        break
-      elif [ $status -ne 0 ]; then
-        failed=$(grep -m1 -o '\[  FAILED  \] [^ ,]*' "$logs/$name-$p.log" | sed 's/\[  FAILED  \] //')
-        verdict=killed detail=" [$p: ${failed:-exit status $status}]"
-        break
-      fi
-    done
-    if [ -z "$verdict" ]; then
-      verdict=SURVIVED
-      [ $ran -gt 0 ] || detail=' [no test program depends on it]'
-    fi
-  fi
-  printf '%-26s %s: %s%s\n' "$verdict" "$name" "${whys[$k]}" "$detail"
+  judge_mutant "$k"
+  printf '%-26s %s: %s%s\n' "$verdict" "${names[$k]}" "${whys[$k]}" "$detail"
   if [ "$verdict" = SURVIVED ]; then
     survived=$((survived + 1))
-    survivors+=("$name")
+    survivors+=("${names[$k]}")
   else
     killed=$((killed + 1))
   fi
-
   restore
   build_programs "$logs/restore-build.log" ||
-    { tail -30 "$logs/restore-build.log" >&2; die "the copy does not build again after $name was undone"; }
+    { tail -30 "$logs/restore-build.log" >&2; die "the copy does not build again after ${names[$k]} was undone"; }
 done
 trap - EXIT
 
@@ -269,3 +283,6 @@ elapsed=$((SECONDS - start_time))
 echo "${#chosen[@]} mutants: $killed killed, $survived survived ($((elapsed / 60)) min $((elapsed % 60)) s)"
 [ $survived -eq 0 ] || { echo "survivors: ${survivors[*]} (logs in ${logs#"$root"/})"; exit 1; }
 exit 0
+}
+
+main "$@"
