@@ -12,6 +12,7 @@ gravcomp_add_test(gravcomp_core_test
     batch_test.cpp
     kinematics_test.cpp
     model_errors_test.cpp
+    mutant_guard_test.cpp
     payload_test.cpp
     potential_energy_test.cpp
     raven_arm_test.cpp
