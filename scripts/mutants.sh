@@ -237,8 +237,14 @@ judge_mutant() {
   for p in $(ordered_programs "${files[$1]}"); do
     before=$(stamp "$p")
     if ! ninja -C "$build" -j "$jobs" "$p" >"$logs/$name-build.log" 2>&1; then
-      verdict='killed (does not compile)'
-      return
+      # Only a compiler's error counts: a build stopped from outside is tried once more.
+      if ! grep -q 'error:' "$logs/$name-build.log" && ! ninja -C "$build" -j "$jobs" "$p" >"$logs/$name-build.log" 2>&1; then
+        grep -q 'error:' "$logs/$name-build.log" || die "building $p for $name stopped without a compiler error (log: $logs/$name-build.log)"
+      fi
+      if grep -q 'error:' "$logs/$name-build.log"; then
+        verdict='killed (does not compile)'
+        return
+      fi
     fi
     [ "$(stamp "$p")" != "$before" ] || continue  # not relinked: the same program as unmutated
     ran=$((ran + 1))
