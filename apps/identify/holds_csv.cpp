@@ -132,6 +132,10 @@ Columns mapColumns(const std::vector<std::string>& names, const Chain<double, Dy
   return columns;
 }
 
+// What a hold can be: joints within their limits but for a margin (1 rad, 0.2 m; 1000 rad or
+// 100 m where there are none), torques below 1e7 N m or N.
+constexpr double kLargestTorque = 1e7;
+
 // A static hold feels about 1 g, a vehicle's a little more or less; nothing holds still at 3 g.
 constexpr double kLeastStaticG = 0.2, kMostStaticG = 3.0;
 
