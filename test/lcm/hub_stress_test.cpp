@@ -19,16 +19,17 @@ using gravcomp::testing::pingRoundTrips;
 using gravcomp::testing::startHub;
 
 // What an attack may cost a live client, judged against the same client's round trips through the
-// same hub just before the attack: a median at most 3x that one's plus 2 ms. A hub the attack
-// stalls shows tens of ms (one that blocked on slow clients: a median of 72 ms); a loaded 2-core
-// machine keeps the margin (at a load average of 14 here: 0.3 ms against 0.05 ms before). Higher
-// percentiles are the scheduler's more than the hub's (the same run: a 90th percentile of 12 ms), so
-// they and the worst case are the benchmark's (bench/hub_attack_bench.cpp), not a test's.
+// same hub just before the attack: a median at most 3x that one's plus 20 ms. A hub the attack
+// stalls shows tens of ms (one that blocked on slow clients: a median of 72 ms). A healthy hub
+// still shares the 2 cores with the attacking processes: with two CPU hogs beside a parallel
+// suite it showed a median of 2.8 ms against 0.05 ms before, so the margin is in absolute ms.
+// Higher percentiles are the scheduler's more than the hub's (p90 of 10-30 ms under load), so they
+// and the worst case are the benchmark's (bench/hub_attack_bench.cpp), not a test's.
 void expectUnharmed(const std::vector<double>& before, const std::vector<double>& during) {
   const double median_before = percentile(before, 0.5), median = percentile(during, 0.5);
   std::printf("live round trips: median %.3f ms (before the attack %.3f ms), p90 %.3f ms, worst %.3f ms\n", median, median_before,
               percentile(during, 0.9), percentile(during, 1.0));
-  EXPECT_LE(median, 3 * median_before + 2.0) << "median round trip in ms, before the attack " << median_before;
+  EXPECT_LE(median, 3 * median_before + 20.0) << "median round trip in ms, before the attack " << median_before;
 }
 
 // SIGTERM stops the hub; the bound only catches a hub that never looks at it (a hang), not speed.
