@@ -67,29 +67,30 @@ TEST(HubUnderAttack, AThousandClientsThatNeverReadCostALiveClientNothing) {
   expectSigtermStops(*hub.child);
 }
 
+// A live client's round trips through the hub on `port`, `before` of them before the attack and
+// `during` while it lasts: the attack (an Attack(port)) must leave them unharmed.
+template <class Attack>
+void expectAttackHarmless(int port, std::size_t before_count, std::size_t during_count) {
+  auto pinger = livePinger(port);
+  const std::vector<double> before = pingRoundTrips(*pinger, static_cast<int>(before_count));
+  ASSERT_EQ(before.size(), before_count) << "the hub relays nothing";
+  Attack attack(port);
+  const std::vector<double> during = pingRoundTrips(*pinger, static_cast<int>(during_count));
+  ASSERT_EQ(during.size(), during_count) << "the hub stopped relaying";
+  expectUnharmed(before, during);
+}
+
 TEST(HubUnderAttack, AFloodOfTinyPublishesFannedOutStallsNothing) {
   auto hub = startHub({}, Child::Pipe);
   ASSERT_GT(hub.port, 0);
-  auto pinger = livePinger(hub.port);
-  const std::vector<double> before = pingRoundTrips(*pinger, 300);
-  ASSERT_EQ(before.size(), 300u) << "the hub relays nothing";
-  gravcomp::testing::FannedOutFlood attack(hub.port);
-  const std::vector<double> during = pingRoundTrips(*pinger, 500);
-  ASSERT_EQ(during.size(), 500u) << "the hub stopped relaying";
-  expectUnharmed(before, during);
+  expectAttackHarmless<gravcomp::testing::FannedOutFlood>(hub.port, 300, 500);
   expectSigtermStops(*hub.child);
 }
 
 TEST(HubUnderAttack, ALogFloodIntoAStderrNobodyReadsStallsNothing) {
   auto hub = startHub({}, Child::Pipe);  // its stderr: a pipe this test never reads
   ASSERT_GT(hub.port, 0);
-  auto pinger = livePinger(hub.port);
-  const std::vector<double> before = pingRoundTrips(*pinger, 300);
-  ASSERT_EQ(before.size(), 300u) << "the hub relays nothing";
-  gravcomp::testing::LogFlood attack(hub.port);
-  const std::vector<double> during = pingRoundTrips(*pinger, 300);
-  ASSERT_EQ(during.size(), 300u) << "the hub stopped relaying";
-  expectUnharmed(before, during);
+  expectAttackHarmless<gravcomp::testing::LogFlood>(hub.port, 300, 300);
   expectSigtermStops(*hub.child);
 }
 }  // namespace
