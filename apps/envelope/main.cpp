@@ -17,8 +17,9 @@
 #include <unistd.h>
 
 #include "command_line.hpp"
-#include "envelope_output.hpp"
+#include "envelope_plot.hpp"
 #include "gravcomp/envelope.hpp"
+#include "gravcomp/envelope_report.hpp"
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/urdf.hpp"
 #include "python_plot.hpp"
@@ -167,13 +168,13 @@ int run(int argc, char** argv) {
   // The files first, the report last: a failure leaves stdout empty.
   if (options.count("json")) {
     std::ofstream out(options.at("json"));
-    out << gravcomp::envelope::jsonReport(chain, motion, e, envelope);
+    out << gravcomp::envelopeJson(chain, motion, e, envelope);
     if (!out) throw UsageError("--json: cannot write '" + gravcomp::printable(options.at("json")) + "'");
   }
   if (options.count("plot") && !gravcomp::envelope::plot(chain, envelope, options.at("plot")))
     throw UsageError("--plot: no PNG written (matplotlib failed, or its temporary file could not be written)");
   for (const std::string& warning : model.spec.warnings) std::cerr << "gravcomp-envelope: warning: " << warning << "\n";
-  std::cout << gravcomp::envelope::textReport(model.label, chain, motion, e, envelope);
+  std::cout << gravcomp::envelopeText(model.label, chain, motion, e, envelope);
   return 0;
 }
 

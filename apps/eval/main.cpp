@@ -12,7 +12,7 @@
 #include <iostream>
 
 #include "command_line.hpp"
-#include "describe.hpp"
+#include "gravcomp/describe.hpp"
 #include "gravcomp/text.hpp"
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/urdf.hpp"
@@ -108,7 +108,7 @@ int run(int argc, char** argv) {
   gravcomp::Chain<double, gravcomp::Dynamic> chain(spec);
   gravcomp::cli::applyFoldedPositions(chain, gravcomp::cli::foldedPositions(options));
   if (options.count("describe")) {
-    std::cout << gravcomp::eval::describe(spec, chain);
+    std::cout << gravcomp::describeChain(spec, chain);
     return 0;
   }
   for (const std::string& warning : spec.warnings) std::cerr << "gravcomp-eval: warning: " << warning << "\n";

@@ -2,8 +2,10 @@
 gravcomp_add_component(core
   SOURCES
     src/chain_spec.cpp
+    src/describe.cpp
     src/dh.cpp
     src/envelope.cpp
+    src/envelope_report.cpp
     src/instantiations.cpp
     src/number_list.cpp
     src/raven.cpp

@@ -25,6 +25,8 @@ function(gravcomp_eigen_only_header name header)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/header_dependencies.cmake)
 endfunction()
 gravcomp_eigen_only_header(core gravcomp/gravcomp.hpp)
+gravcomp_eigen_only_header(describe gravcomp/describe.hpp)
+gravcomp_eigen_only_header(envelope_report gravcomp/envelope_report.hpp)
 gravcomp_eigen_only_header(control gravcomp/control.hpp control)
 gravcomp_eigen_only_header(identification gravcomp/identification.hpp identification)
 

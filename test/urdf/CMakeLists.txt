@@ -17,6 +17,13 @@ if(TARGET gravcomp-envelope)
   add_dependencies(urdf_envelope_tool_test gravcomp-envelope)
   target_compile_definitions(urdf_envelope_tool_test PRIVATE GRAVCOMP_ENVELOPE_EXE="$<TARGET_FILE:gravcomp-envelope>")
 endif()
+# The core's texts (describeChain, envelopeText / envelopeJson) as a library, and as the tools print them.
+if(TARGET gravcomp-eval AND TARGET gravcomp-envelope)
+  gravcomp_add_test(urdf_library_text_test SOURCES library_text_test.cpp LIBS gravcomp::gravcomp gravcomp::urdf)
+  add_dependencies(urdf_library_text_test gravcomp-eval gravcomp-envelope)
+  target_compile_definitions(urdf_library_text_test PRIVATE GRAVCOMP_EVAL_EXE="$<TARGET_FILE:gravcomp-eval>"
+                                                            GRAVCOMP_ENVELOPE_EXE="$<TARGET_FILE:gravcomp-envelope>")
+endif()
 
 # --- cross-check against Orocos KDL (optional) ---------------------------------------------------
 include(${PROJECT_SOURCE_DIR}/cmake/GravcompKDL.cmake)

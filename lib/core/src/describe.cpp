@@ -1,13 +1,13 @@
-#include "describe.hpp"
-
-#include "gravcomp/urdf.hpp"
+#include "gravcomp/describe.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-namespace gravcomp::eval {
+#include "gravcomp/text.hpp"
+
+namespace gravcomp {
 namespace {
 
 std::string format(const char* pattern, double value) {
@@ -38,7 +38,7 @@ std::string names(const std::vector<std::string>& list, std::size_t skip_first) 
 
 }  // namespace
 
-std::string describe(const ChainSpec& spec, const Chain<double, Dynamic>& chain) {
+std::string describeChain(const ChainSpec& spec, const Chain<double, Dynamic>& chain) {
   std::string out;
   const int n = chain.size();
   out += "chain: base '" + printable(spec.base_name) + "' (frame B) -> tip '" + printable(spec.tip_name) + "', " + std::to_string(n) +
@@ -89,4 +89,4 @@ std::string describe(const ChainSpec& spec, const Chain<double, Dynamic>& chain)
   return out;
 }
 
-}  // namespace gravcomp::eval
+}  // namespace gravcomp
