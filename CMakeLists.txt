@@ -15,6 +15,8 @@ endif()
 option(GRAVCOMP_BUILD_APPS "Build gravcomp-eval and the apps" ON)
 option(GRAVCOMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRAVCOMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The Python module (python/): needs nanobind in the Python found (-DPython_EXECUTABLE=...).
+option(GRAVCOMP_BUILD_PYTHON "Build the Python package's module gravcomp._gravcomp" OFF)
 # AddressSanitizer and UndefinedBehaviorSanitizer on everything built here (scripts/test.sh runs
 # the whole suite this way too); any finding fails the test that hit it.
 option(GRAVCOMP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
@@ -53,6 +55,14 @@ endif()
 if(GRAVCOMP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+if(GRAVCOMP_BUILD_PYTHON AND GRAVCOMP_SANITIZE)
+  # python3 itself is not built with the sanitizers: the module could only run with libasan
+  # preloaded into the interpreter, which then reports the interpreter's own allocations.
+  message(STATUS "gravcomp: the Python module is not built under the sanitizers (GRAVCOMP_SANITIZE): "
+                 "its tests run in the released build")
+elseif(GRAVCOMP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # --- the installed CMake package: find_package(gravcomp CONFIG REQUIRED) --------------------------

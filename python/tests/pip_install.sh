@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# ctest python.pip_install: what the README tells a user to do, from this source tree into a fresh
+# venv: `pip install --no-build-isolation .` (offline, from the wheelhouse scripts/python-env.sh
+# filled), then the installed package is imported and used outside the tree. Also checks that the
+# wheel held the module and the Python files and nothing else, and that the module carries the
+# library statically (no libgravcomp*.so to find at run time).
+#   pip_install.sh SOURCE_DIR WHEELHOUSE PYTHON WORK_DIR
+set -euo pipefail
+source_dir=$1 wheels=$2 python=$3 work=$4
+rm -rf "$work"
+mkdir -p "$work"
+"$python" -m venv "$work/venv"
+pip=("$work/venv/bin/pip" --disable-pip-version-check --quiet)
+"${pip[@]}" install --no-index --find-links "$wheels" scikit-build-core nanobind numpy
+CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2} "${pip[@]}" install --no-build-isolation --no-index --find-links "$wheels" "$source_dir"
+
+cd "$work"  # not the source tree: the installed package, not python/gravcomp, is imported
+"$work/venv/bin/python" - <<'PY'
+import pathlib, subprocess, sys
+import numpy as np
+import gravcomp
+from importlib import metadata
+
+package = pathlib.Path(gravcomp.__file__).parent
+assert "site-packages" in str(package), package
+files = sorted(str(f) for f in metadata.files("gravcomp") if not str(f).startswith("gravcomp-"))
+unexpected = [f for f in files if not (f == "gravcomp/__init__.py" or (f.startswith("gravcomp/_gravcomp") and f.endswith(".so"))
+                                     or f.startswith("gravcomp/__pycache__/"))]
+assert not unexpected, "the wheel holds more than the module and the Python files: %s" % unexpected
+module = next(package.glob("_gravcomp*.so"))
+linked = subprocess.run(["ldd", str(module)], capture_output=True, text=True).stdout
+assert "libgravcomp" not in linked, linked
+
+arm = gravcomp.raven("left")
+tau = arm.compensation(np.array([0.5, 1.2, 0.4]), np.array([0.0, 0.0, -9.81]))
+assert tau.shape == (3,) and np.isfinite(tau).all() and abs(tau[2]) > 1.0, tau
+try:
+    arm.compensation([0.5, 1.2], [0.0, 0.0, -9.81])
+    raise SystemExit("a wrong shape did not raise")
+except ValueError as error:
+    assert "has 2 entries" in str(error)
+print("installed gravcomp from the source tree: %s (%s), files %s" % (package, gravcomp.batch_path, files))
+PY

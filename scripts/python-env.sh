@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The Python environment the build and the tests use, under build/ (never the system Python):
+#   build/python-wheels/  nanobind, scikit-build-core, numpy, pytest and what they need, from PyPI
+#   build/python-venv/    a venv of Debian's python3 (python3-venv, python3-dev) with those installed
+# Safe to run again: it downloads and installs only what is missing. Prints the venv's python.
+#   bash scripts/python-env.sh [BUILD_DIR]      (default build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+wheels=$build/python-wheels
+venv=$build/python-venv
+# Debian's interpreter, the one python3-dev has headers for (a pyenv or conda python3 on PATH may not).
+python=/usr/bin/python3
+[ -x "$python" ] || python=$(command -v python3)
+packages=(nanobind scikit-build-core numpy pytest)
+
+mkdir -p "$wheels"
+if [ ! -f "$wheels/.complete" ]; then
+  echo "python-env: downloading ${packages[*]} into $wheels" >&2
+  "$python" -m pip --version >/dev/null 2>&1 || [ -x "$venv/bin/pip" ] || "$python" -m venv "$venv" >&2
+  downloader=("$python" -m pip)
+  "$python" -m pip --version >/dev/null 2>&1 || downloader=("$venv/bin/pip")
+  for attempt in 1 2 3; do
+    if "${downloader[@]}" download --quiet --disable-pip-version-check -d "$wheels" "${packages[@]}" >&2; then
+      touch "$wheels/.complete"
+      break
+    fi
+    echo "python-env: download failed (attempt $attempt of 3)" >&2
+    sleep $((attempt * 5))
+  done
+  [ -f "$wheels/.complete" ] || { echo "python-env: cannot download ${packages[*]} from PyPI" >&2; exit 1; }
+fi
+[ -x "$venv/bin/python" ] || "$python" -m venv "$venv" >&2
+if ! "$venv/bin/python" -c "import nanobind, numpy, pytest, scikit_build_core" 2>/dev/null; then
+  "$venv/bin/pip" install --quiet --disable-pip-version-check --no-index --find-links "$wheels" "${packages[@]}" >&2
+fi
+echo "$(cd "$venv" && pwd)/bin/python"
