@@ -20,7 +20,6 @@
 #include "gravcomp/gravcomp.hpp"
 #include "gravcomp/identification.hpp"
 #include "gravcomp/urdf.hpp"
-#include "holds_csv.hpp"
 #include "identified_model.hpp"
 #include "report.hpp"
 #include "urdf_arguments.hpp"
@@ -94,7 +93,7 @@ Inputs readInputs(const cli::CommandLine& o) {
   in.spec = specFromUrdfString(in.urdf_xml, urdf_options, urdf_path);
   const Chain<double, Dynamic> chain(in.spec);
   for (const std::string& path : o.all("holds")) {
-    const auto more = identify::readHolds(path, chain);
+    const auto more = identification::readHolds(path, chain);
     in.holds.insert(in.holds.end(), more.begin(), more.end());
   }
   return in;

@@ -3,6 +3,7 @@ gravcomp_add_component(identification
   SOURCES
     src/cross_validation.cpp
     src/exciting_poses.cpp
+    src/holds_csv.cpp
     src/mounting.cpp
     src/solve.cpp
   PUBLIC gravcomp)
