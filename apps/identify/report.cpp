@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gravcomp/identify_summary.hpp"
 #include "gravcomp/urdf.hpp"
 #include "python_plot.hpp"
 
@@ -75,24 +76,6 @@ std::string jointTable(const ReportData& d) {
   }
   return t.str();
 }
-
-}  // namespace
-
-std::string physicalFixText(const identification::PhysicalFix& fix, const std::vector<std::string>& link_names) {
-  const std::string& link = link_names.at(static_cast<std::size_t>(fix.link));
-  const bool negative = fix.cause == identification::PhysicalFix::Cause::NegativeMass;
-  if (!fix.changes_fit)
-    return "link '" + link + "': the smallest change from nominal gave it " + (negative ? "a negative mass" : "a first moment without mass") +
-           "; moved to 0 kg with no first moment along combinations the holds cannot see (the fit is unchanged)";
-  char text[260];
-  std::snprintf(text, sizeof text,
-                "link '%s': the holds themselves give it a mass of %.4g kg%s, which no body has; held at 0 kg with no "
-                "first moment and the rest refitted",
-                link.c_str(), fix.unconstrained_mass, negative ? "" : " with a first moment");
-  return text;
-}
-
-namespace {
 
 // The numbers, for the plot and for scripts.
 void writeJson(const std::string& json_path, const ReportData& d) {

@@ -28,9 +28,6 @@ struct ReportData {
   std::vector<std::string> cleared_links, folded_joints, warnings;
 };
 
-/// What was done to keep a link's mass physical, and why, in one line (stdout and the report).
-std::string physicalFixText(const identification::PhysicalFix& fix, const std::vector<std::string>& link_names);
-
 /// Writes `path` (markdown), its .json and, when python3 with matplotlib runs, its .png. Returns
 /// a note for the user when the PNG could not be drawn (empty otherwise). Throws std::runtime_error
 /// when a file cannot be written.

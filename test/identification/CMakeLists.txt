@@ -12,9 +12,9 @@ if(TARGET gravcomp_simbody)
     LIBS gravcomp::identification gravcomp::simbody gravcomp::urdf)
 endif()
 
-# The tool, as processes.
+# The tool, as processes, and the library calls it makes (identify_run.hpp), against it.
 if(TARGET gravcomp-identify)
-  gravcomp_add_test(test_identify_tool SOURCES identify_tool_test.cpp LIBS gravcomp::identification gravcomp::urdf)
+  gravcomp_add_test(test_identify_tool SOURCES identify_tool_test.cpp identify_run_test.cpp LIBS gravcomp::identification gravcomp::urdf)
   target_include_directories(test_identify_tool PRIVATE ${PROJECT_SOURCE_DIR}/lib/testing)
   target_compile_definitions(test_identify_tool PRIVATE GRAVCOMP_IDENTIFY_EXE="$<TARGET_FILE:gravcomp-identify>")
   add_dependencies(test_identify_tool gravcomp-identify)

@@ -26,9 +26,11 @@ namespace {
 using gravcomp::Chain;
 using gravcomp::Dynamic;
 using gravcomp::identification::Hold;
+using gravcomp_test::worstError;
 
 constexpr double kDeg = M_PI / 180.0;
 
+using gravcomp_test::holdsCsv;
 using gravcomp_test::ToolRun;
 
 ToolRun identify(const std::string& args) { return gravcomp_test::runTool(GRAVCOMP_IDENTIFY_EXE, args, 60); }
@@ -42,21 +44,6 @@ std::string readFile(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// The holds file format, columns in a shuffled order with an ignored extra column.
-std::string holdsCsv(const Chain<double, Dynamic>& chain, const std::vector<Hold>& holds) {
-  std::ostringstream csv;
-  csv.precision(17);
-  csv << "f_z,comment";
-  for (const std::string& j : chain.jointNames()) csv << ",tau_" << j << ",q_" << j;
-  csv << ",f_x,f_y\n";
-  for (const Hold& h : holds) {
-    csv << h.specific_force.z() << ",x";
-    for (int i = 0; i < chain.size(); ++i) csv << "," << h.tau[i] << "," << h.q[i];
-    csv << "," << h.specific_force.x() << "," << h.specific_force.y() << "\n";
-  }
-  return csv.str();
-}
-
 // The row with one column's value replaced.
 std::string replaceColumn(const std::string& header, const std::string& row, const std::string& column, const std::string& value) {
   std::vector<std::string> names, values;
@@ -68,15 +55,6 @@ std::string replaceColumn(const std::string& header, const std::string& row, con
   std::string out = header + "\n";
   for (std::size_t k = 0; k < values.size(); ++k) out += (k ? "," : "") + values[k];
   return out + "\n";
-}
-
-double worstError(const Chain<double, Dynamic>& model, const Chain<double, Dynamic>& truth, const std::vector<Hold>& holds) {
-  double worst = 0.0;
-  for (const Hold& h : holds) {
-    const Eigen::Vector3d g = -h.specific_force;
-    worst = std::max(worst, (gravcomp::compensation(model, h.q, g) - gravcomp::compensation(truth, h.q, g)).cwiseAbs().maxCoeff());
-  }
-  return worst;
 }
 
 TEST(IdentifyTool, RandomSevenJointUrdfWithSideBranches) {

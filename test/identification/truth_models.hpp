@@ -3,10 +3,13 @@
 // identification tests: masses scaled by U(0.8, 1.2), centres of mass moved up to 15 mm per axis,
 // optionally a point payload on the last link; poses uniform within the joint limits (or +-2.5
 // rad / +-0.3 m); apparent gravity of 9.81 m/s^2 tilted up to a bound about a random horizontal
-// axis, with small vertical accelerations.
+// axis, with small vertical accelerations; the holds file gravcomp-identify reads, and how far two
+// models differ over holds.
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -102,6 +105,32 @@ inline double largestTorque(const std::vector<gravcomp::identification::Hold>& h
   double m = 0.0;
   for (const auto& h : holds) m = std::max(m, h.tau.cwiseAbs().maxCoeff());
   return m;
+}
+
+/// The holds file (CSV, 17 digits) of `holds`, columns in a shuffled order with an ignored extra column.
+inline std::string holdsCsv(const gravcomp::Chain<double, gravcomp::Dynamic>& chain, const std::vector<gravcomp::identification::Hold>& holds) {
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "f_z,comment";
+  for (const std::string& j : chain.jointNames()) csv << ",tau_" << j << ",q_" << j;
+  csv << ",f_x,f_y\n";
+  for (const gravcomp::identification::Hold& h : holds) {
+    csv << h.specific_force.z() << ",x";
+    for (int i = 0; i < chain.size(); ++i) csv << "," << h.tau[i] << "," << h.q[i];
+    csv << "," << h.specific_force.x() << "," << h.specific_force.y() << "\n";
+  }
+  return csv.str();
+}
+
+/// The largest |difference| of two models' compensation over the holds' poses and gravities.
+inline double worstError(const gravcomp::Chain<double, gravcomp::Dynamic>& model, const gravcomp::Chain<double, gravcomp::Dynamic>& truth,
+                         const std::vector<gravcomp::identification::Hold>& holds) {
+  double worst = 0.0;
+  for (const gravcomp::identification::Hold& h : holds) {
+    const Eigen::Vector3d g = -h.specific_force;
+    worst = std::max(worst, (gravcomp::compensation(model, h.q, g) - gravcomp::compensation(truth, h.q, g)).cwiseAbs().maxCoeff());
+  }
+  return worst;
 }
 
 }  // namespace gravcomp_test

@@ -1,8 +1,8 @@
 # cmake -P script: a second, small build of this source tree with BUILD_SHARED_LIBS=ON, of the
 # core, the control law and (when WITH_URDF) the URDF loader, which the consumer's control loop
-# reads its arm with; no identification, Simbody, apps, tests or benchmarks. Each layer is
-# installed by its own component, then examples/consumer is built against the shared libraries
-# and run (its programs for the layers installed). Unoptimized: only linking and loading are
+# reads its arm with (and the identification it links); no Simbody, apps, tests or benchmarks.
+# Each layer is installed by its own component, then examples/consumer is built against the
+# shared libraries and run (its programs for the layers installed). Unoptimized: only linking and loading are
 # under test here, and the suite tests the optimized code.
 include(${CMAKE_CURRENT_LIST_DIR}/consumer_checks.cmake)
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -14,8 +14,8 @@ set(layers core control)
 set(targets gravcomp gravcomp_control)
 set(no_urdfdom)
 if(WITH_URDF)
-  list(APPEND layers urdf)
-  list(APPEND targets gravcomp_urdf)
+  list(APPEND layers identification urdf)
+  list(APPEND targets gravcomp_identification gravcomp_urdf)
 else()
   set(no_urdfdom -DCMAKE_DISABLE_FIND_PACKAGE_urdfdom=ON)
 endif()
@@ -33,7 +33,7 @@ foreach(component ${layers} dev data)
 endforeach()
 
 # Shared and versioned, with nothing static for the consumer to link instead, and only the
-# layers asked for.
+# layers asked for (identification only with the URDF loader, which links it).
 foreach(layer ${layers} identification)
   if(layer STREQUAL "core")
     set(library gravcomp)
@@ -42,7 +42,7 @@ foreach(layer ${layers} identification)
   endif()
   file(GLOB shared ${prefix}/lib*/lib${library}.so.*.*.*)
   file(GLOB static ${prefix}/lib*/lib${library}.a)
-  if(layer STREQUAL "identification")
+  if(layer STREQUAL "identification" AND NOT WITH_URDF)
     if(shared OR EXISTS ${prefix}/lib/cmake/gravcomp/gravcompIdentificationTargets.cmake)
       message(FATAL_ERROR "identification was installed without its component")
     endif()
@@ -51,7 +51,7 @@ foreach(layer ${layers} identification)
   endif()
 endforeach()
 
-set(WITH_IDENTIFICATION FALSE)
+set(WITH_IDENTIFICATION ${WITH_URDF})
 set(WITH_SIMBODY FALSE)
 set(CONSUMER_OPTIONS ${unoptimized})
 check_consumer(${prefix} ${WORK_DIR}/consumer)

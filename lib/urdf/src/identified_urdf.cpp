@@ -1,4 +1,4 @@
-#include "identified_model.hpp"
+#include "gravcomp/identified_urdf.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "gravcomp/identification/cross_validation.hpp"
 #include "gravcomp/urdf_inertials.hpp"
 
-namespace gravcomp::identify {
+namespace gravcomp {
 
 WrittenModel writeIdentifiedUrdf(const std::string& nominal_xml, const std::string& source, const UrdfOptions& options,
                                  const ChainSpec& spec, const Eigen::VectorXd& theta, double length_scale,
@@ -50,4 +50,4 @@ WrittenModel writeIdentifiedUrdf(const std::string& nominal_xml, const std::stri
   return out;
 }
 
-}  // namespace gravcomp::identify
+}  // namespace gravcomp

@@ -13,7 +13,7 @@
 #include "gravcomp/identification/mounting.hpp"
 #include "gravcomp/urdf.hpp"
 
-namespace gravcomp::identify {
+namespace gravcomp {
 
 struct WrittenModel {
   std::string xml;
@@ -22,10 +22,14 @@ struct WrittenModel {
   double worst_mismatch = 0.0;             ///< N m or N: reloaded URDF vs identified parameters over the holds
 };
 
-/// Throws UrdfError when the URDF cannot be rewritten or does not load back.
+/// `nominal_xml` (read from `source`, loaded with `options` into `spec`) with the identified
+/// parameters `theta` (per link: mass, then first moment m c in the link's frame; MassIdentifier's
+/// order) written into its chain links, loaded back and compared over `holds` with the sensor's
+/// mounting `rotation` (R_BS) and `bias`. `length_scale` (m): a centre of mass beyond twice it is
+/// warned about. Throws UrdfError when the URDF cannot be rewritten or does not load back.
 WrittenModel writeIdentifiedUrdf(const std::string& nominal_xml, const std::string& source, const UrdfOptions& options,
                                  const ChainSpec& spec, const Eigen::VectorXd& theta, double length_scale,
                                  const std::vector<identification::Hold>& holds, const Eigen::Matrix3d& rotation,
                                  const Eigen::Vector3d& bias);
 
-}  // namespace gravcomp::identify
+}  // namespace gravcomp
