@@ -19,7 +19,8 @@ nanobind_add_module(_gravcomp NB_STATIC
   src/arm.cpp
   src/arm_bindings.cpp
   src/batch_bindings.cpp
-  src/analysis_bindings.cpp)
+  src/analysis_bindings.cpp
+  src/identify_bindings.cpp)
 target_link_libraries(_gravcomp PRIVATE gravcomp::gravcomp gravcomp::identification)
 if(TARGET gravcomp_urdf)
   target_link_libraries(_gravcomp PRIVATE gravcomp::urdf)

@@ -9,6 +9,19 @@ include(GoogleTest)
 add_library(gravcomp_test_main STATIC common/test_main.cpp)
 target_link_libraries(gravcomp_test_main PUBLIC GTest::gtest)
 
+# One precompiled header for every test program: GoogleTest, Eigen and the core's headers, which
+# take most of a small test file's compile time, parsed once per build instead of once per file.
+# A test program whose flags make the header unusable still builds (GCC then reads the text).
+add_library(gravcomp_test_pch OBJECT common/precompiled.cpp)
+target_link_libraries(gravcomp_test_pch PRIVATE GTest::gtest gravcomp::gravcomp)
+target_compile_options(gravcomp_test_pch PRIVATE -Wall -Wextra)
+# Compiled as the test programs are (position-independent executables), or GCC refuses the header.
+set_target_properties(gravcomp_test_pch PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+if(CMAKE_POSITION_INDEPENDENT_CODE)
+  target_compile_options(gravcomp_test_pch PRIVATE -fPIE)
+endif()
+target_precompile_headers(gravcomp_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <gravcomp/gravcomp.hpp>)
+
 # gravcomp_add_test(NAME SOURCES... LIBS ... [PROPERTIES ...]): one GoogleTest executable, each
 # TEST a ctest test (with those ctest properties, e.g. RUN_SERIAL TRUE for a timing-sensitive one).
 function(gravcomp_add_test name)
@@ -19,6 +32,7 @@ function(gravcomp_add_test name)
   target_compile_definitions(${name} PRIVATE GRAVCOMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              GRAVCOMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_precompile_headers(${name} REUSE_FROM gravcomp_test_pch)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-bin)
   if(ARG_PROPERTIES)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARG_PROPERTIES})

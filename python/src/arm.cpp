@@ -4,9 +4,9 @@
 
 namespace gravcomp::python {
 
-Arm::Arm(ChainSpec spec, std::string urdf_xml, std::string source, Eigen::MatrixXd motor_map)
+Arm::Arm(ChainSpec spec, UrdfReading urdf, std::string source, Eigen::MatrixXd motor_map)
     : spec_(std::move(spec)),
-      urdf_xml_(std::move(urdf_xml)),
+      urdf_(std::move(urdf)),
       source_(std::move(source)),
       motor_map_(std::move(motor_map)),
       chain_(spec_),

@@ -19,14 +19,20 @@ namespace gravcomp::python {
 
 class Arm {
  public:
-  /// `urdf_xml`: the URDF text the spec came from (empty for a built-in model); `motor_map`: motor
-  /// torques = motor_map * joint torques, for a model with a known transmission (else empty).
-  Arm(ChainSpec spec, std::string urdf_xml, std::string source, Eigen::MatrixXd motor_map);
+  /// How a URDF was read (UrdfOptions' fields, kept here so that the module builds without urdfdom).
+  struct UrdfReading {
+    std::string xml;  ///< the URDF text the spec came from; empty for a built-in model
+    std::string tip, base;
+    bool strict = false;
+  };
+  /// `source` names the model in messages; `motor_map`: motor torques = motor_map * joint torques,
+  /// for a model with a known transmission (else empty).
+  Arm(ChainSpec spec, UrdfReading urdf, std::string source, Eigen::MatrixXd motor_map);
   Arm(const Arm&) = delete;
   Arm& operator=(const Arm&) = delete;
 
   const ChainSpec& spec() const noexcept { return spec_; }
-  const std::string& urdfXml() const noexcept { return urdf_xml_; }
+  const UrdfReading& urdf() const noexcept { return urdf_; }
   const std::string& source() const noexcept { return source_; }
   const Eigen::MatrixXd& motorMap() const noexcept { return motor_map_; }
   int size() const noexcept { return chain_.size(); }
@@ -46,7 +52,8 @@ class Arm {
 
  private:
   ChainSpec spec_;
-  std::string urdf_xml_, source_;
+  UrdfReading urdf_;
+  std::string source_;
   Eigen::MatrixXd motor_map_;
   mutable std::shared_mutex mutex_;
   Chain<double, Dynamic> chain_;

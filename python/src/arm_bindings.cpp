@@ -160,20 +160,14 @@ std::vector<std::string> jointTypes(const Arm& arm) {
 std::unique_ptr<Arm> ravenArm(const std::string& side) {
   if (side != "left" && side != "right") fail("raven", "the arm is \"left\" or \"right\", not '" + printable(side) + "'");
   const raven::Arm arm = side == "left" ? raven::Arm::Left : raven::Arm::Right;
-  return std::make_unique<Arm>(raven::spec(arm), std::string(), "RAVEN II " + side + " arm",
+  return std::make_unique<Arm>(raven::spec(arm), Arm::UrdfReading{}, "RAVEN II " + side + " arm",
                                raven::motorTransmission().inverse().transpose());
 }
 
 #ifdef GRAVCOMP_PYTHON_HAS_URDF
 std::unique_ptr<Arm> loadUrdfArm(const std::string& path, std::optional<std::string> tip, std::optional<std::string> base,
                                  std::optional<std::map<std::string, double>> folded, bool strict) {
-  UrdfOptions options;
-  options.tip = tip.value_or("");
-  options.base = base.value_or("");
-  options.strict = strict;
-  std::string xml = readUrdfText(path);
-  ChainSpec spec = specFromUrdfString(xml, options, path);
-  auto arm = std::make_unique<Arm>(std::move(spec), std::move(xml), path, Eigen::MatrixXd());
+  auto arm = armFromUrdfText(readUrdfText(path), path, tip.value_or(""), base.value_or(""), strict);
   if (folded)
     for (const auto& [name, value] : *folded) setFolded(*arm, name, value, "load_urdf: folded");
   return arm;
@@ -181,6 +175,18 @@ std::unique_ptr<Arm> loadUrdfArm(const std::string& path, std::optional<std::str
 #endif
 
 }  // namespace
+
+#ifdef GRAVCOMP_PYTHON_HAS_URDF
+std::unique_ptr<Arm> armFromUrdfText(std::string xml, const std::string& source, const std::string& tip, const std::string& base,
+                                     bool strict) {
+  UrdfOptions options;
+  options.tip = tip;
+  options.base = base;
+  options.strict = strict;
+  ChainSpec spec = specFromUrdfString(xml, options, source);
+  return std::make_unique<Arm>(std::move(spec), Arm::UrdfReading{std::move(xml), tip, base, strict}, source, Eigen::MatrixXd());
+}
+#endif
 
 Vector apparentGravityOf(nb::handle f_in, nb::handle r_in) {
   const char* where = "apparent_gravity";
@@ -209,6 +215,7 @@ void bindArm(nb::module_& m) {
       .def_prop_ro("velocity_limit", [](const Arm& a) { return toArray(Eigen::VectorXd(a.chain().velocityLimits())); }, nb::rv_policy::automatic)
       .def_prop_ro("warnings", [](const Arm& a) { return a.spec().warnings; })
       .def_prop_ro("source", &Arm::source)
+      .def("_urdf_reading", [](const Arm& a) { return nb::make_tuple(a.urdf().tip, a.urdf().base, a.urdf().strict); })
       .def_prop_ro("folded_joints", &foldedJoints, "{name: position} of the movable joints off the chain")
       .def_prop_ro("motor_map", [](const Arm& a) -> nb::object {
         if (a.motorMap().size() == 0) return nb::none();

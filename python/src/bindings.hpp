@@ -1,6 +1,9 @@
 #pragma once
 // The module's parts, one file each; module.cpp calls the bind*() functions.
 
+#include <memory>
+#include <string>
+
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 
@@ -12,6 +15,11 @@ class Arm;
 void bindErrors(nb::module_& m);
 void bindArm(nb::module_& m);
 void bindAnalysis(nb::module_& m);
+void bindIdentification(nb::module_& m);  // identify_bindings.cpp: needs the URDF loader
+
+/// An arm from URDF text (arm_bindings.cpp; with the URDF loader only).
+std::unique_ptr<Arm> armFromUrdfText(std::string xml, const std::string& source, const std::string& tip, const std::string& base,
+                                     bool strict);
 
 /// Arm.compensation_batch and Arm.regressor_batch (batch_bindings.cpp).
 nb::object compensationBatchOf(const Arm& arm, nb::handle q, nb::handle g);

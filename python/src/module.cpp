@@ -35,4 +35,5 @@ NB_MODULE(_gravcomp, m) {
   bindErrors(m);
   bindArm(m);
   bindAnalysis(m);
+  bindIdentification(m);
 }
