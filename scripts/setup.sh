@@ -9,7 +9,7 @@ packages=(
   libsimbody-dev                                            # the validation harness
   liblcm-dev liblcm-bin liblcm-java default-jdk-headless libjchart2d-java   # LCM apps and lcm-spy
   libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev      # benchmarks and the KDL cross-check
-  python3 python3-matplotlib                                # plots
+  python3 python3-matplotlib python3-numpy                  # plots
   python3-dev python3-venv                                  # the Python package (its build and tests, in a venv)
 )
 
