@@ -14,7 +14,9 @@ EXAMPLES = SOURCE_DIR / "examples" / "python"
 
 def run_example(name, *args, cwd):
     pytest.importorskip("matplotlib", reason="the examples plot with matplotlib (Debian: python3-matplotlib)")
-    env = dict(os.environ, MPLBACKEND="Agg")
+    # The gravcomp this test imported (the build tree's, or the installed one), for the example too.
+    package_root = os.path.dirname(os.path.dirname(os.path.abspath(gravcomp.__file__)))
+    env = dict(os.environ, MPLBACKEND="Agg", PYTHONPATH=os.pathsep.join([package_root, os.environ.get("PYTHONPATH", "")]))
     result = subprocess.run([sys.executable, str(EXAMPLES / name), *args], capture_output=True, text=True, cwd=cwd, env=env,
                             timeout=300)
     assert result.returncode == 0, result.stderr
