@@ -2,7 +2,7 @@
 # the core and identification always, the URDF loader when urdfdom was found. In the build tree it
 # lands in build/python/gravcomp beside copies of the package's Python files, so that
 # PYTHONPATH=build/python imports it; installed (component python) it goes into gravcomp/.
-find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 if(NOT nanobind_DIR)
   execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
                   OUTPUT_VARIABLE nanobind_ROOT OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE nanobind_found)
@@ -20,8 +20,9 @@ nanobind_add_module(_gravcomp NB_STATIC
   src/arm_bindings.cpp
   src/batch_bindings.cpp
   src/analysis_bindings.cpp
-  src/identify_bindings.cpp)
-target_link_libraries(_gravcomp PRIVATE gravcomp::gravcomp gravcomp::identification)
+  src/identify_bindings.cpp
+  src/bench_bindings.cpp)
+target_link_libraries(_gravcomp PRIVATE gravcomp::gravcomp gravcomp::identification Python::NumPy)
 if(TARGET gravcomp_urdf)
   target_link_libraries(_gravcomp PRIVATE gravcomp::urdf)
   target_compile_definitions(_gravcomp PRIVATE GRAVCOMP_PYTHON_HAS_URDF=1)

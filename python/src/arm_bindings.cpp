@@ -31,7 +31,7 @@
 namespace gravcomp::python {
 namespace {
 
-using Vector = nb::ndarray<nb::numpy, double>;
+using Vector = nb::object;  // a numpy array
 
 // Each thread's workspace for the single calls: no allocation per call once it has the size.
 Workspace<double, Dynamic>& threadWorkspace(int joints) {
@@ -219,7 +219,7 @@ void bindArm(nb::module_& m) {
       .def_prop_ro("folded_joints", &foldedJoints, "{name: position} of the movable joints off the chain")
       .def_prop_ro("motor_map", [](const Arm& a) -> nb::object {
         if (a.motorMap().size() == 0) return nb::none();
-        return nb::cast(toArray(a.motorMap()));
+        return toArray(a.motorMap());
       }, nb::rv_policy::automatic, "motor torques = motor_map @ joint torques (a built-in model's transmission), or None")
       .def("set_payload", [](Arm& a, nb::handle link, double mass, nb::handle com) {
         const int index = linkArgument(a, link, "set_payload");

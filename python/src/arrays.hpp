@@ -8,7 +8,6 @@
 
 #include <Eigen/Core>
 #include <nanobind/nanobind.h>
-#include <nanobind/ndarray.h>
 
 namespace gravcomp::python {
 
@@ -18,7 +17,7 @@ namespace nb = nanobind;
 [[noreturn]] void fail(const char* where, const std::string& what);
 
 /// A read-only float64 vector argument: a numpy float64 array of one dimension, or a list or tuple
-/// of numbers. `data` points into the caller's array when it is contiguous (no copy).
+/// of numbers. Read in place when it is a contiguous array (the caller's argument outlives the call).
 class VectorArg {
  public:
   /// Checks `object` as the argument `name` of `where`, of length `size` (any length for -1),
@@ -29,7 +28,6 @@ class VectorArg {
   Eigen::Vector3d vector3() const noexcept { return Eigen::Vector3d(data_[0], data_[1], data_[2]); }
 
  private:
-  nb::ndarray<nb::ro, nb::device::cpu> array_;  // keeps the caller's array alive while read
   std::vector<double> copy_;
   const double* data_ = nullptr;
   Eigen::Index size_ = 0;
@@ -37,7 +35,7 @@ class VectorArg {
 
 /// A read-only matrix argument of float64 (or float32 where allowed), rows x cols in C order
 /// (cols fixed, rows any when -1), every entry finite unless `allow_nonfinite` (the batch calls
-/// find the bad rows themselves to name them). Copied only when not C-contiguous or a list.
+/// find the bad rows themselves to name them). Copied only when not C-contiguous or not an array.
 class MatrixArg {
  public:
   MatrixArg(nb::handle object, const char* where, const char* name, Eigen::Index rows, Eigen::Index cols,
@@ -46,27 +44,26 @@ class MatrixArg {
   Eigen::Index cols() const noexcept { return cols_; }
   bool isFloat32() const noexcept { return float32_; }
   /// Row-major data: entry (r, c) at r * cols + c.
-  const double* doubles() const noexcept { return doubles_; }
-  const float* floats() const noexcept { return floats_; }
+  const double* doubles() const noexcept { return static_cast<const double*>(data_); }
+  const float* floats() const noexcept { return static_cast<const float*>(data_); }
 
  private:
-  nb::ndarray<nb::ro, nb::device::cpu> array_;
-  std::vector<double> copy_;
-  std::vector<float> copy32_;
-  const double* doubles_ = nullptr;
-  const float* floats_ = nullptr;
+  nb::object array_;  // a C-contiguous array: the caller's, or a converted copy
+  const void* data_ = nullptr;
   Eigen::Index rows_ = 0, cols_ = 0;
   bool float32_ = false;
 };
 
-/// A new numpy array that owns its memory (zeroed), of shape `shape` in C order, or with
-/// `strides` (in elements) when given; `data` receives where to write.
+/// True when `object` is a numpy array of one dimension, or a list or tuple whose first item is a
+/// number: a single vector where a matrix of rows is also accepted.
+bool isOneVector(nb::handle object);
+
+/// A new C-contiguous numpy array of `shape` (uninitialized: every caller writes all of it or raises); `data` receives where to write.
 template <typename Scalar>
-nb::ndarray<nb::numpy, Scalar> newArray(std::initializer_list<std::size_t> shape, Scalar** data,
-                                        std::initializer_list<std::int64_t> strides = {});
+nb::object newArray(std::initializer_list<std::size_t> shape, Scalar** data);
 
 /// A copy as a numpy array.
-nb::ndarray<nb::numpy, double> toArray(const Eigen::VectorXd& v);
-nb::ndarray<nb::numpy, double> toArray(const Eigen::MatrixXd& m);
+nb::object toArray(const Eigen::VectorXd& v);
+nb::object toArray(const Eigen::MatrixXd& m);
 
 }  // namespace gravcomp::python

@@ -15,16 +15,6 @@
 namespace gravcomp::python {
 namespace {
 
-// True for a single gravity vector (3,), as opposed to one per row (K, 3).
-bool isOneVector(nb::handle g) {
-  if (nb::ndarray_check(g)) {
-    nb::ndarray<nb::ro, nb::device::cpu> array;
-    return nb::try_cast(g, array, false) && array.ndim() == 1;
-  }
-  if (!PyList_Check(g.ptr()) && !PyTuple_Check(g.ptr())) return false;
-  return PySequence_Fast_GET_SIZE(g.ptr()) > 0 && PyNumber_Check(PySequence_Fast_ITEMS(g.ptr())[0]);
-}
-
 // The gravity of every row as the kernels read it: 3 x K, column k = row k's g, in Q's dtype.
 // Read in place when G is already (K, 3) of that dtype and contiguous.
 template <typename Scalar>
@@ -97,11 +87,10 @@ nb::object runBatch(const Arm& arm, const MatrixArg& q_arg, nb::handle g_in, con
   const Eigen::Index per_row = Regressor ? Eigen::Index(kParametersPerLink) * n * n : n;
   Scalar* out = nullptr;
   const std::size_t k = static_cast<std::size_t>(rows), joints = static_cast<std::size_t>(n);
-  nb::ndarray<nb::numpy, Scalar> result =
-      Regressor ? newArray<Scalar>({k, joints, kParametersPerLink * joints}, &out,
-                                   {static_cast<std::int64_t>(per_row), 1, static_cast<std::int64_t>(n)})
-                : newArray<Scalar>({k, joints}, &out);
-  if (rows == 0) return nb::cast(result);
+  // The regressor kernel writes each hold's Y column-major: (4n, n) in C order, shown as (n, 4n).
+  nb::object result = Regressor ? newArray<Scalar>({k, kParametersPerLink * joints, joints}, &out) : newArray<Scalar>({k, joints}, &out);
+  if (Regressor) result = result.attr("swapaxes")(1, 2);
+  if (rows == 0) return result;
   Status status;
   {
     nb::gil_scoped_release unlocked;
@@ -118,7 +107,7 @@ nb::object runBatch(const Arm& arm, const MatrixArg& q_arg, nb::handle g_in, con
     status = Regressor ? regressorBatch(chain, ws, q_map, g_map, out_map) : compensationBatch(chain, ws, q_map, g_map, out_map);
   }
   if (status != Status::Ok) failRows(status, q, g.data, out, rows, n, per_row, where);
-  return nb::cast(result);
+  return result;
 }
 
 template <bool Regressor>

@@ -5,7 +5,6 @@
 #include <string>
 
 #include <nanobind/nanobind.h>
-#include <nanobind/ndarray.h>
 
 namespace gravcomp::python {
 
@@ -16,6 +15,7 @@ void bindErrors(nb::module_& m);
 void bindArm(nb::module_& m);
 void bindAnalysis(nb::module_& m);
 void bindIdentification(nb::module_& m);  // identify_bindings.cpp: needs the URDF loader
+void bindBenchSupport(nb::module_& m);    // bench_bindings.cpp: C++ timings for bench/python_bench.py
 
 /// An arm from URDF text (arm_bindings.cpp; with the URDF loader only).
 std::unique_ptr<Arm> armFromUrdfText(std::string xml, const std::string& source, const std::string& tip, const std::string& base,

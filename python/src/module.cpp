@@ -2,6 +2,8 @@
 // re-exports it). The library's exceptions become Python exceptions derived from ValueError.
 
 #include "bindings.hpp"
+#define GRAVCOMP_NUMPY_IMPORT
+#include "numpy_api.hpp"
 #include "gravcomp/batch.hpp"
 #include "gravcomp/types.hpp"
 #ifdef GRAVCOMP_PYTHON_HAS_URDF
@@ -25,6 +27,7 @@ void bindErrors(nb::module_& m) {
 
 NB_MODULE(_gravcomp, m) {
   using namespace gravcomp::python;
+  if (_import_array() < 0) throw nb::python_error();
   m.doc() = "gravcomp's C++ library: gravity and base-acceleration compensation for serial arms";
 #ifdef GRAVCOMP_PYTHON_HAS_URDF
   m.attr("has_urdf") = true;
@@ -36,4 +39,5 @@ NB_MODULE(_gravcomp, m) {
   bindArm(m);
   bindAnalysis(m);
   bindIdentification(m);
+  bindBenchSupport(m);
 }

@@ -131,3 +131,18 @@ def test_load_errors_are_value_errors_with_one_line(tmp_path):
         gravcomp.load_urdf(str(arm_urdf), folded={"nope": 1.0})
     with pytest.raises(gravcomp.UrdfError, match="no_such_tip"):
         gravcomp.load_urdf(str(arm_urdf), tip="no_such_tip")
+
+
+def test_byte_order_and_alignment_are_never_misread(raven_left):
+    swapped = Q.astype(">f8")
+    with pytest.raises(ValueError, match="byte order"):
+        raven_left.compensation(swapped, G)
+    with pytest.raises(ValueError, match="byte order"):
+        raven_left.compensation_batch(np.tile(Q, (4, 1)).astype(">f8"), G)
+    # A float64 array one byte off its alignment reads the same numbers.
+    misaligned = np.frombuffer(bytearray(1) + Q.tobytes(), dtype=np.float64, offset=1)
+    assert not misaligned.flags.aligned
+    np.testing.assert_array_equal(raven_left.compensation(misaligned, G), raven_left.compensation(Q, G))
+    rows = np.tile(Q, (5, 1))
+    misaligned_rows = np.frombuffer(bytearray(1) + rows.tobytes(), dtype=np.float64, offset=1).reshape(5, 3)
+    np.testing.assert_array_equal(raven_left.compensation_batch(misaligned_rows, G), raven_left.compensation_batch(rows, G))
