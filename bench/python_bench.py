@@ -47,22 +47,26 @@ def configurations(np, arm, count, seed):
 
 
 def time_arm(gravcomp, np, label, urdf, rounds):
+    """Python and C++ timed in alternation, round by round, so that a neighbour's load hits both alike."""
     arm = gravcomp.load_urdf(urdf)
     q, g = configurations(np, arm, 256, 7)
     calls = [(np.array(qk), np.array(gk)) for qk, gk in zip(q, g)]  # separate contiguous arrays, as a loop would hold
-    python_ns = median_per_call(arm.compensation, calls, rounds)
-    cpp_ns = gravcomp._gravcomp._time_compensation(arm, q, g, rounds)
     big_q, big_g = configurations(np, arm, 100_000, 8)
-    batch_python = statistics.median(
-        [(lambda start: (arm.compensation_batch(big_q, big_g), time.perf_counter_ns() - start)[1])(time.perf_counter_ns())
-         for _ in range(max(5, rounds // 4))]) / len(big_q)
-    batch_cpp = gravcomp._gravcomp._time_batch(arm, big_q, big_g, max(5, rounds // 4))
+    single_python, single_cpp, batch_python, batch_cpp = [], [], [], []
+    for _ in range(rounds):
+        single_python.append(median_per_call(arm.compensation, calls, 1))
+        single_cpp.append(gravcomp._gravcomp._time_compensation(arm, q, g, 1))
+        start = time.perf_counter_ns()
+        arm.compensation_batch(big_q, big_g)
+        batch_python.append((time.perf_counter_ns() - start) / len(big_q))
+        batch_cpp.append(gravcomp._gravcomp._time_batch(arm, big_q, big_g, 1))
+    python_ns, cpp_ns = statistics.median(single_python), statistics.median(single_cpp)
     expected = np.array([arm.compensation(qk, gk) for qk, gk in calls])
     return {
         "label": label, "urdf": os.path.abspath(urdf), "n": arm.num_joints, "joint_names": arm.joint_names,
         "python_ns": python_ns, "cpp_ns": cpp_ns, "overhead_ns": python_ns - cpp_ns,
-        "batch_python_ns": batch_python, "batch_cpp_ns": batch_cpp, "batch_path": gravcomp.batch_path,
-        "q": q.tolist(), "g": g.tolist(), "tau": expected.tolist(),
+        "batch_python_ns": statistics.median(batch_python), "batch_cpp_ns": statistics.median(batch_cpp),
+        "batch_path": gravcomp.batch_path, "q": q.tolist(), "g": g.tolist(), "tau": expected.tolist(),
     }
 
 
@@ -85,7 +89,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--build-dir", default=os.path.join(HERE, "..", "build"))
     parser.add_argument("--pinocchio-python", help="a python with pin installed (its own venv)")
-    parser.add_argument("--rounds", type=int, default=21)
+    parser.add_argument("--rounds", type=int, default=31)
     args = parser.parse_args()
     build_dir = os.path.abspath(args.build_dir)
     sys.path.insert(0, os.path.join(build_dir, "python"))

@@ -507,6 +507,62 @@ def report(runs, context, repetitions_hint):
     return "\n".join(lines) + "\n"
 
 
+def run_python_bench(build_dir, python, pinocchio_python):
+    """bench/python_bench.py with the build's Python (after the C++ programs: it reads their URDFs)."""
+    out = os.path.join(build_dir, "bench", "python_bench.json")
+    if os.path.exists(out):
+        os.remove(out)
+    if not python:
+        return None
+    cmd = [python, os.path.join(os.path.dirname(os.path.abspath(__file__)), "python_bench.py"), "--build-dir", build_dir]
+    if pinocchio_python:
+        cmd += ["--pinocchio-python", pinocchio_python]
+    print("report: running " + " ".join(cmd), file=sys.stderr, flush=True)
+    result = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if result.returncode != 0:
+        sys.exit("report: python_bench.py failed: " + result.stderr[-2000:])
+    return out
+
+
+def python_section(path):
+    """The Python package's goals, from python_bench.py's JSON (from the same run)."""
+    with open(path) as f:
+        data = json.load(f)
+    lines = ["## Python (the package, from this run)", ""]
+    add = lines.append
+    add("| arm | arm.compensation | C++ call | overhead | compensation_batch, K = 100 000 | C++ batch | Pinocchio's Python |")
+    add("|---|---:|---:|---:|---:|---:|---:|")
+    pinocchio = data.get("pinocchio", {})
+    for arm in data["arms"]:
+        pin = pinocchio.get(arm["label"], {}).get("python_ns")
+        add(f"| {arm['label']} | {fmt_ns(arm['python_ns'])} ns | {fmt_ns(arm['cpp_ns'])} ns | {fmt_ns(arm['overhead_ns'])} ns | "
+            f"{arm['batch_python_ns']:.1f} ns/config | {arm['batch_cpp_ns']:.1f} ns/config ({arm['batch_path']}) | "
+            f"{fmt_ns(pin) + ' ns' if pin else '-'} |")
+    add("")
+    add("Goals:")
+    add("")
+    for arm in data["arms"]:
+        add(f"- binding overhead per arm.compensation call <= 0.5 us at {arm['label']}: {fmt_ns(arm['overhead_ns'])} ns "
+            f"(Python {fmt_ns(arm['python_ns'])} ns, the C++ call {fmt_ns(arm['cpp_ns'])} ns) — {mark(arm['overhead_ns'] <= 500)}")
+    for arm in data["arms"]:
+        ratio = arm["batch_python_ns"] / arm["batch_cpp_ns"]
+        add(f"- compensation_batch at K = 100 000 within 10% of the C++ batch at {arm['label']}: {ratio:.3f}x "
+            f"({arm['batch_python_ns']:.1f} vs {arm['batch_cpp_ns']:.1f} ns per configuration) — {mark(ratio <= 1.10)}")
+    if "skipped" in pinocchio:
+        add(f"- at least 3x Pinocchio's Python computeGeneralizedGravity at N = 3 and 7: not measured ({pinocchio['skipped']})")
+    else:
+        for arm in data["arms"]:
+            pin = pinocchio.get(arm["label"])
+            if not pin:
+                continue
+            ratio = pin["python_ns"] / arm["python_ns"]
+            add(f"- at least 3x faster than Pinocchio {pinocchio.get('version', '')}'s Python computeGeneralizedGravity (model.gravity "
+                f"set on every call) at {arm['label']}: {ratio:.2f}x ({fmt_ns(pin['python_ns'])} vs {fmt_ns(arm['python_ns'])} ns; "
+                f"they agree to {pin['agreement']:.1e}) — {mark(ratio >= 3.0)}")
+    add("")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--build-dir", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build"))
@@ -516,6 +572,8 @@ def main():
                         help="run each case's repetitions back to back (default: randomly interleaved)")
     parser.add_argument("--json", action="append", help="use existing Google Benchmark JSON output; do not run")
     parser.add_argument("--output", help="markdown file (default: <build-dir>/bench/results.md)")
+    parser.add_argument("--python", help="a python with the build's module importable: adds the Python section")
+    parser.add_argument("--pinocchio-python", help="a python with pin installed: Pinocchio's Python in that section")
     parser.add_argument("extra", nargs="*", help="further flags for the benchmark programs (after --)")
     args = parser.parse_args()
     build_dir = os.path.normpath(args.build_dir)
@@ -527,6 +585,10 @@ def main():
     if not runs:
         sys.exit("report: the benchmark output holds no results")
     text = report(runs, context, args.repetitions)
+    python_json = run_python_bench(build_dir, args.python, args.pinocchio_python) if not args.json else \
+        os.path.join(build_dir, "bench", "python_bench.json")
+    if python_json and os.path.exists(python_json):
+        text += "\n" + python_section(python_json)
     os.makedirs(os.path.dirname(output), exist_ok=True)
     with open(output, "w") as f:
         f.write(text)
