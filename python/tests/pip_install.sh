@@ -30,6 +30,12 @@ assert not unexpected, "the wheel holds more than the module and the Python file
 module = next(package.glob("_gravcomp*.so"))
 linked = subprocess.run(["ldd", str(module)], capture_output=True, text=True).stdout
 assert "libgravcomp" not in linked, linked
+# What another bookworm machine must have: the C++ runtime and urdfdom's runtime packages
+# (liburdfdom-model3.0, libconsole-bridge1.0, libtinyxml2.6.2v5), nothing from this build.
+allowed = ("linux-vdso", "ld-linux", "libc.so", "libm.so", "libstdc++", "libgcc_s", "libpthread", "libdl.so",
+           "liburdfdom_model", "libconsole_bridge", "libtinyxml")
+foreign = [line.strip() for line in linked.splitlines() if line.strip() and not any(name in line for name in allowed)]
+assert not foreign, "the module needs more than Debian's runtime packages: %s" % foreign
 
 arm = gravcomp.raven("left")
 tau = arm.compensation(np.array([0.5, 1.2, 0.4]), np.array([0.0, 0.0, -9.81]))
