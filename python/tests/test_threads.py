@@ -49,3 +49,12 @@ def test_single_calls_from_many_threads_give_the_serial_results():
     with ThreadPoolExecutor(max_workers=4) as pool:
         parallel = np.array(list(pool.map(lambda qk: arm.compensation(qk, g), q)))
     np.testing.assert_array_equal(parallel, serial)
+
+
+def test_envelopes_computed_side_by_side_equal_the_serial_one():
+    """The analyses release the GIL; run from a pool they give the serial digits."""
+    arm = gravcomp.raven("left")
+    serial = gravcomp.envelope(arm, 12.0, accel_vertical=(-1.0, 1.0), grid=6).data
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        results = list(pool.map(lambda _: gravcomp.envelope(arm, 12.0, accel_vertical=(-1.0, 1.0), grid=6).data, range(3)))
+    assert all(result == serial for result in results)
