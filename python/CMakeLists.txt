@@ -28,6 +28,10 @@ if(TARGET gravcomp_urdf)
   target_compile_definitions(_gravcomp PRIVATE GRAVCOMP_PYTHON_HAS_URDF=1)
 endif()
 target_compile_options(_gravcomp PRIVATE -Wall -Wextra)
+# numpy's headers before Python's: Debian links a numpy/ into /usr/include/python3.X, which would
+# otherwise win over the numpy of the Python building the module (a NumPy 1 module does not load
+# under NumPy 2).
+target_include_directories(_gravcomp BEFORE PRIVATE ${Python_NumPy_INCLUDE_DIRS})
 
 set(package_dir ${PROJECT_BINARY_DIR}/python/gravcomp)
 set_target_properties(_gravcomp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})

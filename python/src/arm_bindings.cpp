@@ -60,7 +60,12 @@ void setFolded(Arm& arm, const std::string& name, double value, const char* wher
   }
   if (arm.chain().foldedIsMimic(index)) fail(where, "'" + printable(name) + "' is a mimic joint; set its master instead");
   if (!std::isfinite(value)) fail(where, "the value for '" + printable(name) + "' is not finite (non-finite input)");
-  check(arm.setFoldedJoint(index, value), where);
+  Status status;
+  {
+    nb::gil_scoped_release unlocked;  // waiting for running batches to finish must not stall other threads
+    status = arm.setFoldedJoint(index, value);
+  }
+  check(status, where);
 }
 
 int linkArgument(const Arm& arm, nb::handle link, const char* where) {
@@ -225,7 +230,12 @@ void bindArm(nb::module_& m) {
         const int index = linkArgument(a, link, "set_payload");
         const Eigen::Vector3d c = VectorArg(com, "set_payload", "com", 3).vector3();
         if (!std::isfinite(mass) || mass < 0.0) fail("set_payload", "the mass must be finite and 0 or more (bad value)");
-        check(a.setPayload(index, mass, c), "set_payload");
+        Status status;
+        {
+          nb::gil_scoped_release unlocked;  // waiting for running batches to finish must not stall other threads
+          status = a.setPayload(index, mass, c);
+        }
+        check(status, "set_payload");
       }, nb::arg("link"), nb::arg("mass"), nb::arg("com").none() = nb::make_tuple(0.0, 0.0, 0.0),
          "A point payload on a link (name or index): mass (kg), centre of mass in the link's own frame (m). 0 kg removes it.")
       .def("payload", [](const Arm& a, nb::handle link) {
