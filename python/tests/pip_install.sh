@@ -12,7 +12,10 @@ mkdir -p "$work"
 "$python" -m venv "$work/venv"
 pip=("$work/venv/bin/pip" --disable-pip-version-check --quiet)
 "${pip[@]}" install --no-index --find-links "$wheels" scikit-build-core nanobind numpy
-CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2} "${pip[@]}" install --no-build-isolation --no-index --find-links "$wheels" "$source_dir"
+# -O1: this test is about the install (pyproject, scikit-build-core, what the wheel holds); the
+# optimized module's numbers are the pytest suite's, on the build tree. It halves the compile.
+CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2} "${pip[@]}" install --no-build-isolation --no-index --find-links "$wheels" \
+  --config-settings=cmake.define.CMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" "$source_dir"
 
 cd "$work"  # not the source tree: the installed package, not python/gravcomp, is imported
 "$work/venv/bin/python" - <<'PY'
