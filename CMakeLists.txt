@@ -46,6 +46,10 @@ find_package(urdfdom QUIET)
 
 add_subdirectory(lib)
 add_subdirectory(lcmtypes)
+# The log reader (lib/logs) needs the LCM types, which need the layers' directory done first.
+if(TARGET gravcomp_lcmtypes)
+  add_subdirectory(lib/logs)
+endif()
 if(GRAVCOMP_BUILD_APPS)
   add_subdirectory(apps)
 endif()

@@ -2,7 +2,9 @@
 #
 # LCM 1.3.1 (Debian) ships no CMake config and its pkg-config file needs glib, so the pieces are
 # found one by one. Results:
-#   gravcomp_lcmtypes (alias gravcomp::lcmtypes)  INTERFACE library: generated headers + liblcm
+#   gravcomp_lcmtypes (alias gravcomp::lcmtypes)  INTERFACE library: generated headers, the
+#                                                 channel names (include/gravcomp_lcm/channels.hpp)
+#                                                 and liblcm; installed with the logs component
 #   ${PROJECT_BINARY_DIR}/lcmtypes/cpp/gravcomp_lcm/*.hpp
 #   ${PROJECT_BINARY_DIR}/lcmtypes/gravcomp_lcmtypes.jar  (for lcm-spy; built by default)
 #   LCM_LOGGER_EXECUTABLE (cache)                 lcm-logger, used by the tests when present
@@ -59,9 +61,18 @@ add_custom_target(gravcomp_lcmtypes_cpp DEPENDS ${_hpp_files})
 add_library(gravcomp_lcmtypes INTERFACE)
 add_library(gravcomp::lcmtypes ALIAS gravcomp_lcmtypes)
 add_dependencies(gravcomp_lcmtypes gravcomp_lcmtypes_cpp)
-target_include_directories(gravcomp_lcmtypes INTERFACE ${_cpp_dir} ${LCM_INCLUDE_DIR})
+target_include_directories(gravcomp_lcmtypes INTERFACE
+  $<BUILD_INTERFACE:${_cpp_dir}> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> ${LCM_INCLUDE_DIR})
 target_link_libraries(gravcomp_lcmtypes INTERFACE ${LCM_LIBRARY})
 target_compile_features(gravcomp_lcmtypes INTERFACE cxx_std_17)
+# Installed with gravcomp::logs (lib/logs), which needs it, in that component's targets file. LCM
+# itself is named by its absolute paths (it ships no CMake config): an installed gravcomp::lcmtypes
+# needs LCM where this build found it.
+set_target_properties(gravcomp_lcmtypes PROPERTIES EXPORT_NAME lcmtypes)
+install(TARGETS gravcomp_lcmtypes EXPORT gravcompLogsTargets)
+install(DIRECTORY ${_cpp_dir}/gravcomp_lcm include/gravcomp_lcm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT logs
+        FILES_MATCHING PATTERN "*.hpp")
 
 if(GRAVCOMP_BUILD_LCM_JAVA)
   find_package(Java COMPONENTS Development)

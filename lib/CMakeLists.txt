@@ -1,6 +1,7 @@
 # The library's layers, each a folder with its own include root, each depending only on those
 # before it: core (Eigen) <- control (the control law), identification <- urdf (urdfdom) <- simbody (Simbody). A
-# layer whose dependency is missing is skipped with one message.
+# layer whose dependency is missing is skipped with one message. logs (LCM logs: the core and the
+# LCM types) is added from the top level, after lcmtypes/.
 add_subdirectory(core)
 add_subdirectory(control)
 add_subdirectory(identification)

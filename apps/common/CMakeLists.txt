@@ -14,7 +14,8 @@ endif()
 if(NOT TARGET gravcomp_lcmtypes)
   return()
 endif()
-# Helpers shared by the LCM apps: openLcm(), utimeNow(), channel names (channels.hpp).
+# Helpers shared by the LCM apps: openLcm(), utimeNow(), and the channel names
+# (<gravcomp_lcm/channels.hpp>, through gravcomp::lcmtypes).
 add_library(gravcomp_lcm_common STATIC lcm_common.cpp)
 add_library(gravcomp::lcm_common ALIAS gravcomp_lcm_common)
 target_include_directories(gravcomp_lcm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

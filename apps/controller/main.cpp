@@ -15,7 +15,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include "channels.hpp"
+#include <gravcomp_lcm/channels.hpp>
 #include "command_line.hpp"
 #include "controller_options.hpp"
 #include "gravcomp/urdf.hpp"

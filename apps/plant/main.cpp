@@ -23,7 +23,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "command_line.hpp"
-#include "channels.hpp"
+#include <gravcomp_lcm/channels.hpp>
 #include "gravcomp/simbody/closed_loop.hpp"
 #include "gravcomp/simbody/harness.hpp"
 #include "gravcomp/simbody/plant.hpp"

@@ -155,4 +155,13 @@ TEST(OpenTextFile, OpensAFileAndRefusesADirectory) {
   EXPECT_THROW(gravcomp::openTextFile(::testing::TempDir(), "test file"), gravcomp::Error);
 }
 
+TEST(Appendf, AppendsWhatPrintfWritesHoweverLong) {
+  std::string out = "start ";
+  gravcomp::appendf(out, "%d %.3f %s", 42, 0.5, std::string(5000, 'z').c_str());
+  EXPECT_EQ(out, "start 42 0.500 " + std::string(5000, 'z'));
+  gravcomp::appendf(out, "%s", "");
+  EXPECT_EQ(out, "start 42 0.500 " + std::string(5000, 'z'));
+}
+
 }  // namespace
+

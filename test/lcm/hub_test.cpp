@@ -2,7 +2,7 @@
 // sockets that speak the wire protocol directly; openLcm() with and without a hub.
 #include "lcm_test_util.hpp"
 
-#include "channels.hpp"
+#include <gravcomp_lcm/channels.hpp>
 #include "lcm_common.hpp"
 #include "tcpq_protocol.hpp"
 

@@ -2,7 +2,7 @@
 // log; hand-written logs with malformed events must make `check` fail.
 #include "lcm_test_util.hpp"
 
-#include "channels.hpp"
+#include <gravcomp_lcm/channels.hpp>
 #include "lcm_common.hpp"
 
 #include <gravcomp_lcm/lcmt_accelerometer.hpp>

@@ -1,6 +1,7 @@
 #include "gravcomp/text.hpp"
 
 #include <algorithm>
+#include <cstdarg>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -127,6 +128,21 @@ std::string oneLine(const std::string& message) {
   }
   while (!joined.empty() && joined.back() == ' ') joined.pop_back();
   return printable(joined);
+}
+
+void appendf(std::string& out, const char* format, ...) {
+  va_list args, again;
+  va_start(args, format);
+  va_copy(again, args);
+  const int length = std::vsnprintf(nullptr, 0, format, args);
+  va_end(args);
+  if (length > 0) {
+    const std::size_t at = out.size();
+    out.resize(at + static_cast<std::size_t>(length) + 1);
+    std::vsnprintf(&out[at], static_cast<std::size_t>(length) + 1, format, again);
+    out.resize(at + static_cast<std::size_t>(length));
+  }
+  va_end(again);
 }
 
 }  // namespace gravcomp

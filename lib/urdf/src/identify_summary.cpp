@@ -1,31 +1,11 @@
 #include "gravcomp/identify_summary.hpp"
 
-#include <cstdarg>
 #include <cstdio>
 
 #include "gravcomp/text.hpp"
 
 namespace gravcomp {
 namespace {
-
-// printf onto the end of `out`.
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-void appendf(std::string& out, const char* format, ...) {
-  va_list args, again;
-  va_start(args, format);
-  va_copy(again, args);
-  const int length = std::vsnprintf(nullptr, 0, format, args);
-  va_end(args);
-  if (length > 0) {
-    const std::size_t at = out.size();
-    out.resize(at + static_cast<std::size_t>(length) + 1);
-    std::vsnprintf(&out[at], static_cast<std::size_t>(length) + 1, format, again);
-    out.resize(at + static_cast<std::size_t>(length));
-  }
-  va_end(again);
-}
 
 void appendFit(std::string& out, const IdentifyOutcome& o) {
   const identification::Result& result = o.result;

@@ -35,4 +35,11 @@ std::string printable(const std::string& text, std::size_t max_bytes = std::stri
 /// ends trimmed, then printable().
 std::string oneLine(const std::string& message);
 
+/// printf onto the end of `out` (reports and summaries made a line at a time). Throws nothing but
+/// bad_alloc; a format error appends nothing.
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+void appendf(std::string& out, const char* format, ...);
+
 }  // namespace gravcomp

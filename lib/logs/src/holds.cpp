@@ -5,20 +5,22 @@
 // actuators applied (the joint state's torque field, which stays honest when something else pushes
 // the arm), and the accelerometer readings stamped inside it.
 
-#include "holds.hpp"
+#include "gravcomp/logs/holds.hpp"
 
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
-#include "channels.hpp"
-#include "gravcomp/text.hpp"
-#include "log_reader.hpp"
-#include "messages.hpp"
+#include <gravcomp_lcm/channels.hpp>
 
-namespace gravcomp::logtools {
+#include "gravcomp/logs/log_reader.hpp"
+#include "gravcomp/logs/messages.hpp"
+#include "gravcomp/text.hpp"
+
+namespace gravcomp::logs {
 namespace {
 
 namespace ch = gravcomp::channels;
@@ -64,7 +66,7 @@ constexpr std::size_t kReadingsBeforePruning = 4096, kCommandsBeforePruning = 65
 // accelerometer readings (and commands) stamped inside it.
 class HoldCollector {
  public:
-  HoldCollector(const HoldOptions& options, std::FILE* err) : options_(options), err_(err), names_(options.joint_names) {}
+  HoldCollector(const HoldOptions& options, std::string& err) : options_(options), err_(err), names_(options.joint_names) {}
 
   std::vector<std::string> rows;  // CSV rows, one per hold
   int joints = -1;                // from the first joint state
@@ -103,7 +105,7 @@ class HoldCollector {
         ++count;
       }
     if (count == 0 || samples == 0) {
-      std::fprintf(err_, "gravcomp-log: a still stretch at %.3f s has no accelerometer reading; left out\n", from * kSecondsPerMicrosecond);
+      appendf(err_, "gravcomp-log: a still stretch at %.3f s has no accelerometer reading; left out\n", from * kSecondsPerMicrosecond);
       return;
     }
     q /= samples;
@@ -116,18 +118,18 @@ class HoldCollector {
   bool namesUsable() const {
     for (std::size_t k = 0; k < names_.size(); ++k) {
       if (!usableName(names_[k])) {
-        std::fprintf(err_, "gravcomp-log: joint name '%s' cannot head a CSV column (empty, or a comma, quote or control character); give --joint-names\n",
+        appendf(err_, "gravcomp-log: joint name '%s' cannot head a CSV column (empty, or a comma, quote or control character); give --joint-names\n",
                      escaped(names_[k]).c_str());
         return false;
       }
       for (std::size_t j = 0; j < k; ++j)
         if (names_[j] == names_[k]) {
-          std::fprintf(err_, "gravcomp-log: joint name '%s' appears twice; give --joint-names\n", escaped(names_[k]).c_str());
+          appendf(err_, "gravcomp-log: joint name '%s' appears twice; give --joint-names\n", escaped(names_[k]).c_str());
           return false;
         }
     }
     if (static_cast<int>(names_.size()) != joints) {
-      std::fprintf(err_, "gravcomp-log: %s", names_.empty() ? "the log has no robot description (GRAVCOMP_DESCRIPTION); give --joint-names a,b,...\n"
+      appendf(err_, "gravcomp-log: %s", names_.empty() ? "the log has no robot description (GRAVCOMP_DESCRIPTION); give --joint-names a,b,...\n"
                                                              : "the joint names do not match the joint states' joint count\n");
       return false;
     }
@@ -135,19 +137,19 @@ class HoldCollector {
   }
 
   // The holds file to `out`, the summary to err.
-  void write(std::FILE* out) const {
+  void write(std::string& out) const {
     std::string header;
     for (const std::string& n : names_) header += (header.empty() ? "q_" : ",q_") + n;
     for (const std::string& n : names_) header += ",tau_" + n;
-    std::fprintf(out, "%s,f_x,f_y,f_z,t_start,t_end,states,readings\n", header.c_str());
-    for (const std::string& row : rows) std::fprintf(out, "%s\n", row.c_str());
+    appendf(out, "%s,f_x,f_y,f_z,t_start,t_end,states,readings\n", header.c_str());
+    for (const std::string& row : rows) out += row + "\n";
     char gyro[64] = "";
     if (have_gyro_) std::snprintf(gyro, sizeof gyro, ", the gyro below %g rad/s", options_.max_rate);
-    std::fprintf(err_,
+    appendf(err_,
                  "gravcomp-log: %zu holds from %ld joint states (every joint below %g rad/s or m/s%s; %g s kept of each still stretch "
                  "after dropping its first %g s and last %g s)\n",
                  rows.size(), states_, options_.max_velocity, gyro, options_.min_duration, options_.settle, options_.trim_end);
-    if (malformed > 0) std::fprintf(err_, "gravcomp-log: %ld malformed events were left out\n", malformed);
+    if (malformed > 0) appendf(err_, "gravcomp-log: %ld malformed events were left out\n", malformed);
   }
 
  private:
@@ -230,7 +232,7 @@ class HoldCollector {
         ++answered;
       }
     if (answered == 0) {
-      std::fprintf(err_, "gravcomp-log: a still stretch at %.3f s has no command on %s; left out\n", from * kSecondsPerMicrosecond,
+      appendf(err_, "gravcomp-log: a still stretch at %.3f s has no command on %s; left out\n", from * kSecondsPerMicrosecond,
                    ch::GRAVCOMP_COMMAND);
       return false;
     }
@@ -260,7 +262,7 @@ class HoldCollector {
   }
 
   const HoldOptions& options_;
-  std::FILE* err_;
+  std::string& err_;
   std::vector<std::string> names_;
   long states_ = 0;
   bool have_gyro_ = false;
@@ -311,11 +313,14 @@ HoldOptions parseHoldOptions(const std::vector<std::string>& args, std::string& 
   return o;
 }
 
-int extractHolds(const std::string& log_path, const HoldOptions& options, std::FILE* out, std::FILE* err) {
+HoldsExtraction extractHoldsText(const std::string& log_path, const HoldOptions& options) {
+  HoldsExtraction result;
+  std::string& err = result.summary;
   LogReader reader(log_path);
   if (!reader.ok()) {
-    std::fprintf(err, "gravcomp-log: cannot open the log %s\n", escaped(log_path).c_str());
-    return 2;
+    appendf(err, "gravcomp-log: cannot open the log %s\n", escaped(log_path).c_str());
+    result.status = 2;
+    return result;
   }
   HoldCollector collector(options, err);
   std::vector<std::string> problems;
@@ -325,12 +330,24 @@ int extractHolds(const std::string& log_path, const HoldOptions& options, std::F
   collector.closeStretch();
   collector.malformed += static_cast<long>(problems.size());
   if (collector.joints < 0) {
-    std::fprintf(err, "gravcomp-log: %s has no joint state on %s\n", escaped(log_path).c_str(), ch::GRAVCOMP_JOINT_STATE);
-    return 2;
+    appendf(err, "gravcomp-log: %s has no joint state on %s\n", escaped(log_path).c_str(), ch::GRAVCOMP_JOINT_STATE);
+    result.status = 2;
+    return result;
   }
-  if (!collector.namesUsable()) return 2;
-  collector.write(out);
-  return collector.rows.empty() || collector.malformed > 0 ? 1 : 0;
+  if (!collector.namesUsable()) {
+    result.status = 2;
+    return result;
+  }
+  collector.write(result.csv);
+  result.status = collector.rows.empty() || collector.malformed > 0 ? 1 : 0;
+  return result;
 }
 
-}  // namespace gravcomp::logtools
+int extractHolds(const std::string& log_path, const HoldOptions& options, std::FILE* out, std::FILE* err) {
+  const HoldsExtraction result = extractHoldsText(log_path, options);
+  std::fwrite(result.csv.data(), 1, result.csv.size(), out);
+  std::fwrite(result.summary.data(), 1, result.summary.size(), err);
+  return result.status;
+}
+
+}  // namespace gravcomp::logs

@@ -1,11 +1,12 @@
-// gravcomp-log holds: the static holds in a log, as gravcomp-identify's holds file.
 #pragma once
+// gravcomp-log holds: the static holds in a log, as gravcomp-identify's holds file
+// (gravcomp/identification/holds_csv.hpp reads it).
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
-namespace gravcomp::logtools {
+namespace gravcomp::logs {
 
 struct HoldOptions {
   double max_velocity = 0.01;   ///< rad/s or m/s: every joint slower than this is still
@@ -19,11 +20,24 @@ struct HoldOptions {
   bool command_torque = false;
 };
 
-/// Parses "holds LOGFILE [options]"; throws std::invalid_argument with a one-line message.
+/// Parses gravcomp-log holds' arguments after "holds" (LOGFILE and the options) into options and
+/// `log_path`; throws std::invalid_argument with a one-line message.
 HoldOptions parseHoldOptions(const std::vector<std::string>& args, std::string& log_path);
 
-/// Writes the holds file to `out`, a summary to `err`. Exit status: 0 holds written, 1 no hold or
-/// malformed events skipped, 2 an unreadable log or no joint names.
+/// What gravcomp-log holds writes: the holds file (stdout), the summary (stderr) and its exit
+/// status: 0 holds written, 1 no hold or malformed events skipped (the holds file is still there),
+/// 2 an unreadable log or no usable joint names (no holds file).
+struct HoldsExtraction {
+  int status = 0;
+  std::string csv;
+  std::string summary;
+};
+
+/// The holds of the log at `log_path`, as text. Throws nothing but bad_alloc: every fault is in
+/// the status and the summary.
+HoldsExtraction extractHoldsText(const std::string& log_path, const HoldOptions& options);
+
+/// extractHoldsText(), the holds file written to `out` and the summary to `err`; returns the status.
 int extractHolds(const std::string& log_path, const HoldOptions& options, std::FILE* out, std::FILE* err);
 
-}  // namespace gravcomp::logtools
+}  // namespace gravcomp::logs

@@ -1,6 +1,7 @@
-// The gravcomp LCM messages, field by field, for the log tools: one visit() per type lists every
-// field once; checking, CSV headers and CSV rows are visitors.
 #pragma once
+// The gravcomp LCM messages, field by field: one visit() per type lists every field once, in the
+// order of gravcomp-log csv's columns; checking, the column names and the values are visitors
+// (known_channels.hpp, message_columns.hpp).
 
 #include <gravcomp_lcm/lcmt_accelerometer.hpp>
 #include <gravcomp_lcm/lcmt_controller_status.hpp>
@@ -15,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace gravcomp::logtools {
+namespace gravcomp::logs {
 
 inline constexpr int MAX_JOINTS = gravcomp_lcm::lcmt_joint_state::MAX_JOINTS;  // every joint array's size
 
@@ -112,12 +113,12 @@ void visit(const gravcomp_lcm::lcmt_robot_description& m, V& v) {
   v.texts("joint_name", m.joint_names);
 }
 
-// The first 8 bytes of an LCM message (big-endian): its type's fingerprint.
+/// The first 8 bytes of an LCM message (big-endian): its type's fingerprint. `data` holds 8 bytes.
 std::int64_t decodeHash(const void* data);
 
-// Decodes `data` into `m`. Returns "" when it decodes and uses exactly `size` bytes, else why not.
-// lcmt_robot_description is pre-checked by hand: LCM's generated decoder trusts its string lengths
-// and joint count (a garbage count would make it allocate gigabytes or throw).
+/// Decodes `data` into `m`. Returns "" when it decodes and uses exactly `size` bytes, else why not.
+/// lcmt_robot_description is pre-checked by hand: LCM's generated decoder trusts its string lengths
+/// and joint count (a garbage count would make it allocate gigabytes or throw).
 std::string decodeExactly(gravcomp_lcm::lcmt_robot_description& m, const void* data, int size);
 
 template <class T>
@@ -134,4 +135,4 @@ std::string decodeExactly(T& m, const void* data, int size) {
   return "";
 }
 
-}  // namespace gravcomp::logtools
+}  // namespace gravcomp::logs

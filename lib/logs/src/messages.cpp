@@ -1,8 +1,8 @@
-#include "messages.hpp"
+#include "gravcomp/logs/messages.hpp"
 
 #include <cstring>
 
-namespace gravcomp::logtools {
+namespace gravcomp::logs {
 namespace {
 
 std::int32_t be32(const std::uint8_t* p) {
@@ -53,4 +53,4 @@ std::string decodeExactly(gravcomp_lcm::lcmt_robot_description& m, const void* d
   return decodeExactly<T>(m, data, size);
 }
 
-}  // namespace gravcomp::logtools
+}  // namespace gravcomp::logs
