@@ -77,6 +77,21 @@ TEST(HoldsTable, HoldsTheNumbersWrittenByColumnName) {
   EXPECT_EQ(table.extra_q, extra);
 }
 
+TEST(HoldsTable, TextReadsAsTheFileWithItsSourceInMessages) {
+  const HoldsTable file = gravcomp::identification::readHoldsTable(write("holds.csv", kFile));
+  const HoldsTable text = gravcomp::identification::readHoldsTableText(kFile, "holds of run.lcmlog");
+  EXPECT_EQ(text.source, "holds of run.lcmlog");
+  EXPECT_EQ(text.lines, file.lines);
+  for (auto names : {&HoldsTable::joint_names, &HoldsTable::extra_q_names, &HoldsTable::columns}) EXPECT_EQ(text.*names, file.*names);
+  for (auto matrix : {&HoldsTable::q, &HoldsTable::tau, &HoldsTable::f, &HoldsTable::extra_q}) EXPECT_EQ(text.*matrix, file.*matrix);
+  try {
+    gravcomp::identification::readHoldsTableText(kHeader + "\n", "holds of run.lcmlog");
+    ADD_FAILURE() << "no HoldsError";
+  } catch (const HoldsError& e) {
+    EXPECT_STREQ(e.what(), "holds file 'holds of run.lcmlog': has no row of holds after its header");
+  }
+}
+
 TEST(HoldsTable, BecomesTheChainsHoldsInItsJointOrder) {
   const auto chain = ravenWithFoldedJoints();
   const std::vector<gravcomp::identification::Hold> holds =

@@ -17,6 +17,8 @@ foreach(_t test_lcm_hub test_lcm_log)
   target_compile_definitions(${_t} PRIVATE ${_lcm_tool_definitions})
   add_dependencies(${_t} gravcomp-hub gravcomp-log)
 endforeach()
+# The library gravcomp-log runs (gravcomp::logs), against the command's output.
+target_link_libraries(test_lcm_log PRIVATE gravcomp::logs)
 
 # The hub's pattern matcher and request parser, in process.
 gravcomp_add_test(test_hub_core SOURCES channel_pattern_test.cpp LIBS gravcomp_hub_core)

@@ -1,9 +1,14 @@
 // Recording with the real lcm-logger through gravcomp-hub, then gravcomp-log check / csv on the
-// log; hand-written logs with malformed events must make `check` fail.
+// log; hand-written logs with malformed events must make `check` fail. The library the command
+// runs (gravcomp::logs: the columns, the holds as text) against what the command writes.
 #include "lcm_test_util.hpp"
 
 #include <gravcomp_lcm/channels.hpp>
 #include "lcm_common.hpp"
+
+#include "gravcomp/logs/holds.hpp"
+#include "gravcomp/logs/log_columns.hpp"
+#include "gravcomp/types.hpp"
 
 #include <gravcomp_lcm/lcmt_accelerometer.hpp>
 #include <gravcomp_lcm/lcmt_controller_status.hpp>
@@ -530,3 +535,116 @@ TEST(LcmLog, HoldsNeedJointNames) {
 }
 
 }  // namespace
+
+// ---- the library (gravcomp::logs) against the command ----------------------------------------------
+
+namespace {
+
+// Its stdout and stderr, and its exit status.
+struct FullRun {
+  int status = -1;
+  std::string out, err;
+};
+FullRun runKeepingStderr(const std::vector<std::string>& args) {
+  Child c(args, Child::Pipe, Child::Pipe);
+  FullRun r;
+  r.out = c.readAll(10000);
+  while (auto line = c.readErrLine(2000)) r.err += *line + "\n";
+  r.status = c.wait(5000);
+  return r;
+}
+
+// A CSV line's fields, quotes kept (gravcomp-log csv quotes strings; none here holds a comma).
+std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1)
+    out.push_back(line.substr(start, comma - start));
+  out.push_back(line.substr(start));
+  return out;
+}
+
+// What gravcomp-log csv writes for a cell of `column`, row `r`.
+std::string csvCell(const gravcomp::logs::Column& column, std::size_t r) {
+  using gravcomp::logs::CellKind;
+  if (column.kind == CellKind::Integer) return std::to_string(column.integers.at(r));
+  if (column.kind == CellKind::Text) return column.texts.at(r).empty() ? "" : "\"" + column.texts.at(r) + "\"";
+  const double x = column.reals.at(r);
+  if (std::isnan(x)) return "";
+  char text[40];
+  std::snprintf(text, sizeof text, column.name == "t" ? "%.6f" : "%.17g", x);
+  return text;
+}
+
+}  // namespace
+
+TEST(LogsLibrary, ColumnsAreTheNumbersTheCsvCommandWrites) {
+  TempDir dir;
+  const std::string file = dir.path + "/columns.lcmlog";
+  auto events = oneOfEach();
+  events.push_back({ch::GRAVCOMP_JOINT_STATE, bytesOf(joints(2, 5))});  // wider: 5 joint columns, NaN past 3
+  events.push_back({ch::GRAVCOMP_ACCEL, {1, 2, 3}});                     // malformed: left out
+  events.push_back({"SOMEONE_ELSE", {1, 2, 3}});
+  lcmt_robot_description two = description();
+  two.num_joints = 2;
+  two.joint_names = {"a", "b"};
+  events.push_back({ch::GRAVCOMP_DESCRIPTION, bytesOf(two)});
+  writeLog(file, events);
+  const std::string csvDir = dir.path + "/csv";
+  ASSERT_EQ(run({GRAVCOMP_LOG_EXE, "csv", file, csvDir}).status, 1);  // the malformed event
+
+  const gravcomp::logs::LogColumns log = gravcomp::logs::readLogColumns(file);
+  EXPECT_EQ(log.events, static_cast<std::int64_t>(events.size()));
+  ASSERT_EQ(log.problems.size(), 1u);
+  EXPECT_NE(log.problems[0].find("on GRAVCOMP_ACCEL"), std::string::npos) << log.problems[0];
+  EXPECT_EQ(log.unknown.at("SOMEONE_ELSE"), 1);
+  ASSERT_EQ(log.channels.size(), 7u);
+  for (const auto& [channel, table] : log.channels) {
+    std::ifstream in(csvDir + "/" + channel + ".csv");
+    std::string line;
+    ASSERT_TRUE(std::getline(in, line)) << channel;
+    std::vector<std::string> names;
+    for (const auto& column : table.columns)
+      if (column.name != "timestamp") names.push_back(column.name);
+    EXPECT_EQ(csvFields(line), names) << channel;
+    ASSERT_EQ(table.columns.at(1).name, "timestamp");
+    std::size_t r = 0;
+    for (; std::getline(in, line); ++r) {
+      ASSERT_LT(r, table.rows) << channel;
+      std::vector<std::string> cells;
+      for (const auto& column : table.columns)
+        if (column.name != "timestamp") cells.push_back(csvCell(column, r));
+      EXPECT_EQ(csvFields(line), cells) << channel << " row " << r;
+      const std::int64_t first_event = 1'700'000'000'001'000;  // writeLog()'s first stamp
+      EXPECT_EQ(static_cast<double>(table.columns[1].integers.at(r) - first_event) * 1e-6, table.columns[0].reals.at(r));
+    }
+    EXPECT_EQ(r, table.rows) << channel;
+  }
+  EXPECT_EQ(log.channels.at(ch::GRAVCOMP_JOINT_STATE).rows, 2u);
+  EXPECT_EQ(log.channels.at(ch::GRAVCOMP_ACCEL).rows, 1u);
+  EXPECT_EQ(log.channels.at(ch::GRAVCOMP_DESCRIPTION).type, "lcmt_robot_description");
+  EXPECT_THROW(gravcomp::logs::readLogColumns(dir.path + "/missing.lcmlog"), gravcomp::Error);
+}
+
+TEST(LogsLibrary, HoldsTextIsWhatTheHoldsCommandWrites) {
+  TempDir dir;
+  const std::string file = dir.path + "/holds.lcmlog", unnamed = dir.path + "/unnamed.lcmlog";
+  writeLog(file, holdsLog(true));
+  writeLog(unnamed, holdsLog(false));
+  const std::vector<std::vector<std::string>> cases = {
+      {file}, {file, "--torque", "command"}, {file, "--settle", "1.0", "--min-duration", "0.5"},
+      {file, "--min-duration", "100"},  // no hold: status 1
+      {unnamed},                        // no joint names: status 2
+      {unnamed, "--joint-names", "x,y,z"}, {dir.path + "/missing.lcmlog"}};
+  for (const auto& args : cases) {
+    std::vector<std::string> command = {GRAVCOMP_LOG_EXE, "holds"};
+    command.insert(command.end(), args.begin(), args.end());
+    const FullRun cli = runKeepingStderr(command);
+    std::string log;
+    const gravcomp::logs::HoldOptions options = gravcomp::logs::parseHoldOptions(args, log);
+    const gravcomp::logs::HoldsExtraction library = gravcomp::logs::extractHoldsText(log, options);
+    EXPECT_EQ(library.status, cli.status) << args.back();
+    EXPECT_EQ(library.csv, cli.out) << args.back();
+    EXPECT_EQ(library.summary, cli.err) << args.back();
+  }
+}

@@ -211,23 +211,18 @@ void fillMatrices(const std::vector<double>& values, HoldsTable& table) {
   table.extra_q = all.rightCols(extra);
 }
 
-// The file's table. With a chain, its columns and each row's joint positions are checked against it
-// as they are read, so that a file's first fault is the one a chain's reader meets first.
-HoldsTable readTable(const std::string& path, const Chain<double, Dynamic>* chain) {
-  const Failure fail{path};
-  std::ifstream in;
-  try {
-    in = openTextFile(path, "holds file");
-  } catch (const Error& e) {  // the core's plain Error, as this file's type
-    throw HoldsError(e.what());
-  }
+// The table of the text in `in`, named `source` in messages. With a chain, its columns and each
+// row's joint positions are checked against it as they are read, so that a file's first fault is
+// the one a chain's reader meets first.
+HoldsTable readTable(std::istream& in, const std::string& source, const Chain<double, Dynamic>* chain) {
+  const Failure fail{source};
   std::string header;
   LineFault fault = LineFault::None;
   if (!readLine(in, header, fault)) fail("is empty (it needs a header row and one row per hold)");
   checkLine(fault, "the header", fail);
   if (header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);  // a UTF-8 byte order mark
   HoldsTable table;
-  table.source = path;
+  table.source = source;
   table.columns = fields(header);
   const std::vector<std::string>& names = table.columns;
   checkColumns(names, chain, fail);
@@ -252,6 +247,16 @@ HoldsTable readTable(const std::string& path, const Chain<double, Dynamic>* chai
   return table;
 }
 
+HoldsTable readTableFile(const std::string& path, const Chain<double, Dynamic>* chain) {
+  std::ifstream in;
+  try {
+    in = openTextFile(path, "holds file");
+  } catch (const Error& e) {  // the core's plain Error, as this file's type
+    throw HoldsError(e.what());
+  }
+  return readTable(in, path, chain);
+}
+
 // The index of `name` in `names` (present: checkColumns() passed).
 Eigen::Index indexOf(const std::vector<std::string>& names, const std::string& name) {
   return static_cast<Eigen::Index>(std::find(names.begin(), names.end(), name) - names.begin());
@@ -259,7 +264,12 @@ Eigen::Index indexOf(const std::vector<std::string>& names, const std::string& n
 
 }  // namespace
 
-HoldsTable readHoldsTable(const std::string& path) { return readTable(path, nullptr); }
+HoldsTable readHoldsTable(const std::string& path) { return readTableFile(path, nullptr); }
+
+HoldsTable readHoldsTableText(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  return readTable(in, source, nullptr);
+}
 
 std::vector<Hold> holdsForChain(const HoldsTable& table, const Chain<double, Dynamic>& chain) {
   const Failure fail{table.source};
@@ -289,7 +299,7 @@ std::vector<Hold> holdsForChain(const HoldsTable& table, const Chain<double, Dyn
 }
 
 std::vector<Hold> readHolds(const std::string& path, const Chain<double, Dynamic>& chain) {
-  return holdsForChain(readTable(path, &chain), chain);
+  return holdsForChain(readTableFile(path, &chain), chain);
 }
 
 }  // namespace gravcomp::identification

@@ -40,6 +40,10 @@ struct HoldsTable {
 /// 1e7 N m or N, a specific force far from 1 g (0.2 to 3 g), or a file without a row.
 HoldsTable readHoldsTable(const std::string& path);
 
+/// readHoldsTable() of a holds file's text (e.g. what gravcomp::logs::extractHoldsText() gives),
+/// named `source` in messages. Throws HoldsError as readHoldsTable() does.
+HoldsTable readHoldsTableText(const std::string& text, const std::string& source);
+
 /// The table's rows as holds of `chain`: q and tau in the chain's joint order, the q_ columns of
 /// its (non-mimic) folded joints as Hold::folded. Throws HoldsError for a q_ or tau_ column that
 /// names no joint of the chain (nor, for q_, a folded joint), a chain joint without its q_ or tau_
