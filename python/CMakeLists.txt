@@ -1,7 +1,8 @@
 # The Python module gravcomp._gravcomp (nanobind), linked to the static layers that were built:
-# the core and identification always, the URDF loader when urdfdom was found. In the build tree it
-# lands in build/python/gravcomp beside copies of the package's Python files, so that
-# PYTHONPATH=build/python imports it; installed (component python) it goes into gravcomp/.
+# the core and identification always, the URDF loader when urdfdom was found, the log reader
+# (gravcomp::logs) when LCM was. In the build tree it lands in build/python/gravcomp beside copies
+# of the package's Python files, so that PYTHONPATH=build/python imports it; installed (component
+# python) it goes into gravcomp/.
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 if(NOT nanobind_DIR)
   execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
@@ -20,11 +21,16 @@ nanobind_add_module(_gravcomp NB_STATIC
   src/arm_bindings.cpp
   src/batch_bindings.cpp
   src/analysis_bindings.cpp
-  src/identify_bindings.cpp)
+  src/identify_bindings.cpp
+  src/log_bindings.cpp)
 target_link_libraries(_gravcomp PRIVATE gravcomp::gravcomp gravcomp::identification)
 if(TARGET gravcomp_urdf)
   target_link_libraries(_gravcomp PRIVATE gravcomp::urdf)
   target_compile_definitions(_gravcomp PRIVATE GRAVCOMP_PYTHON_HAS_URDF=1)
+endif()
+if(TARGET gravcomp_logs)
+  target_link_libraries(_gravcomp PRIVATE gravcomp::logs)
+  target_compile_definitions(_gravcomp PRIVATE GRAVCOMP_PYTHON_HAS_LCM=1)
 endif()
 target_compile_options(_gravcomp PRIVATE -Wall -Wextra)
 

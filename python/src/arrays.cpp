@@ -1,5 +1,6 @@
 #include "arrays.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -143,6 +144,21 @@ nb::ndarray<nb::numpy, Scalar> newArray(std::initializer_list<std::size_t> shape
 }
 template nb::ndarray<nb::numpy, double> newArray<double>(std::initializer_list<std::size_t>, double**, std::initializer_list<std::int64_t>);
 template nb::ndarray<nb::numpy, float> newArray<float>(std::initializer_list<std::size_t>, float**, std::initializer_list<std::int64_t>);
+template nb::ndarray<nb::numpy, std::int64_t> newArray<std::int64_t>(std::initializer_list<std::size_t>, std::int64_t**,
+                                                                      std::initializer_list<std::int64_t>);
+
+namespace {
+template <typename Scalar>
+nb::ndarray<nb::numpy, Scalar> vectorCopy(const std::vector<Scalar>& v) {
+  Scalar* out = nullptr;
+  auto array = newArray<Scalar>({v.size()}, &out);
+  std::copy(v.begin(), v.end(), out);
+  return array;
+}
+}  // namespace
+
+nb::ndarray<nb::numpy, double> toArray(const std::vector<double>& v) { return vectorCopy(v); }
+nb::ndarray<nb::numpy, std::int64_t> toArray(const std::vector<std::int64_t>& v) { return vectorCopy(v); }
 
 nb::ndarray<nb::numpy, double> toArray(const Eigen::VectorXd& v) {
   double* out = nullptr;

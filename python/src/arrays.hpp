@@ -3,6 +3,7 @@
 // with one line naming the argument, never zeros. Contiguous float64 inputs are read in place.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -68,5 +69,7 @@ nb::ndarray<nb::numpy, Scalar> newArray(std::initializer_list<std::size_t> shape
 /// A copy as a numpy array.
 nb::ndarray<nb::numpy, double> toArray(const Eigen::VectorXd& v);
 nb::ndarray<nb::numpy, double> toArray(const Eigen::MatrixXd& m);
+nb::ndarray<nb::numpy, double> toArray(const std::vector<double>& v);
+nb::ndarray<nb::numpy, std::int64_t> toArray(const std::vector<std::int64_t>& v);
 
 }  // namespace gravcomp::python

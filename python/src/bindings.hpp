@@ -16,6 +16,7 @@ void bindErrors(nb::module_& m);
 void bindArm(nb::module_& m);
 void bindAnalysis(nb::module_& m);
 void bindIdentification(nb::module_& m);  // identify_bindings.cpp: needs the URDF loader
+void bindLogs(nb::module_& m);            // log_bindings.cpp: needs LCM
 
 /// An arm from URDF text (arm_bindings.cpp; with the URDF loader only).
 std::unique_ptr<Arm> armFromUrdfText(std::string xml, const std::string& source, const std::string& tip, const std::string& base,

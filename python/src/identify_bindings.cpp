@@ -164,6 +164,9 @@ void bindIdentification(nb::module_& m) {
   nb::exception<identification::HoldsError>(m, "HoldsError", m.attr("Error").ptr());
   m.def("read_holds", [](const std::string& path) { return holdsDict(identification::readHoldsTable(path)); }, nb::arg("path"),
         "A holds CSV (gravcomp-identify's): {\"names\", \"q\" (K, n), \"tau\" (K, n), \"f\" (K, 3), \"folded_names\", \"folded_q\", \"source\"}");
+  m.def("_read_holds_text", [](const std::string& text, const std::string& source) {
+        return holdsDict(identification::readHoldsTableText(text, source));
+      }, nb::arg("text"), nb::arg("source"));
 #ifdef GRAVCOMP_PYTHON_HAS_URDF
   m.def("_identify", &identifyOf, nb::arg("arm"), nb::arg("holds"), nb::arg("sensor_rpy").none(), nb::arg("estimate_mounting"),
         nb::arg("estimate_bias"), nb::arg("offsets"));

@@ -36,4 +36,5 @@ NB_MODULE(_gravcomp, m) {
   bindArm(m);
   bindAnalysis(m);
   bindIdentification(m);
+  bindLogs(m);
 }
