@@ -1,5 +1,6 @@
 #include "arrays.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -124,7 +125,7 @@ nb::object newArray(std::initializer_list<std::size_t> shape, Scalar** data) {
   npy_intp dims[NPY_MAXDIMS];
   int ndim = 0;
   for (std::size_t extent : shape) dims[ndim++] = static_cast<npy_intp>(extent);
-  const int type = std::is_same_v<Scalar, float> ? NPY_FLOAT : NPY_DOUBLE;
+  const int type = std::is_same_v<Scalar, float> ? NPY_FLOAT : std::is_same_v<Scalar, std::int64_t> ? NPY_INT64 : NPY_DOUBLE;
   PyObject* array = PyArray_EMPTY(ndim, dims, type, 0);
   if (!array) throw nb::python_error();
   *data = static_cast<Scalar*>(PyArray_DATA(reinterpret_cast<PyArrayObject*>(array)));
@@ -132,6 +133,20 @@ nb::object newArray(std::initializer_list<std::size_t> shape, Scalar** data) {
 }
 template nb::object newArray<double>(std::initializer_list<std::size_t>, double**);
 template nb::object newArray<float>(std::initializer_list<std::size_t>, float**);
+template nb::object newArray<std::int64_t>(std::initializer_list<std::size_t>, std::int64_t**);
+
+namespace {
+template <typename Scalar>
+nb::object vectorCopy(const std::vector<Scalar>& v) {
+  Scalar* out = nullptr;
+  nb::object array = newArray<Scalar>({v.size()}, &out);
+  std::copy(v.begin(), v.end(), out);
+  return array;
+}
+}  // namespace
+
+nb::object toArray(const std::vector<double>& v) { return vectorCopy(v); }
+nb::object toArray(const std::vector<std::int64_t>& v) { return vectorCopy(v); }
 
 nb::object toArray(const Eigen::VectorXd& v) {
   double* out = nullptr;

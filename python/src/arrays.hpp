@@ -3,6 +3,7 @@
 // with one line naming the argument, never zeros. Contiguous float64 inputs are read in place.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -65,5 +66,7 @@ nb::object newArray(std::initializer_list<std::size_t> shape, Scalar** data);
 /// A copy as a numpy array.
 nb::object toArray(const Eigen::VectorXd& v);
 nb::object toArray(const Eigen::MatrixXd& m);
+nb::object toArray(const std::vector<double>& v);
+nb::object toArray(const std::vector<std::int64_t>& v);
 
 }  // namespace gravcomp::python

@@ -39,5 +39,6 @@ NB_MODULE(_gravcomp, m) {
   bindArm(m);
   bindAnalysis(m);
   bindIdentification(m);
+  bindLogs(m);
   bindBenchSupport(m);
 }
