@@ -7,6 +7,7 @@ add_test(NAME packaging.installed_consumer
     -DGENERATOR=${CMAKE_GENERATOR}
     -DWITH_URDF=$<TARGET_EXISTS:gravcomp_urdf>
     -DWITH_SIMBODY=$<TARGET_EXISTS:gravcomp_simbody>
+    -DWITH_LOGS=$<TARGET_EXISTS:gravcomp_logs>
     "-DCONSUMER_FLAGS=$<$<BOOL:${GRAVCOMP_SANITIZE}>:-fsanitize=address,undefined -fno-sanitize=vptr>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_consumer.cmake)
 set_tests_properties(packaging.installed_consumer PROPERTIES TIMEOUT 300)
