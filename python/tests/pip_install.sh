@@ -33,10 +33,11 @@ assert not unexpected, "the wheel holds more than the module and the Python file
 module = next(package.glob("_gravcomp*.so"))
 linked = subprocess.run(["ldd", str(module)], capture_output=True, text=True).stdout
 assert "libgravcomp" not in linked, linked
-# What another bookworm machine must have: the C++ runtime and urdfdom's runtime packages
-# (liburdfdom-model3.0, libconsole-bridge1.0, libtinyxml2.6.2v5), nothing from this build.
+# What another bookworm machine must have: the C++ runtime, urdfdom's runtime packages
+# (liburdfdom-model3.0, libconsole-bridge1.0, libtinyxml2.6.2v5) and LCM's (liblcm1, with
+# libglib2.0-0 and libpcre2-8-0), nothing from this build.
 allowed = ("linux-vdso", "ld-linux", "libc.so", "libm.so", "libstdc++", "libgcc_s", "libpthread", "libdl.so",
-           "liburdfdom_model", "libconsole_bridge", "libtinyxml")
+           "liburdfdom_model", "libconsole_bridge", "libtinyxml", "liblcm", "libglib-2.0", "libpcre2-8")
 foreign = [line.strip() for line in linked.splitlines() if line.strip() and not any(name in line for name in allowed)]
 assert not foreign, "the module needs more than Debian's runtime packages: %s" % foreign
 
