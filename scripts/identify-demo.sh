@@ -18,7 +18,8 @@ cd "$(dirname "$0")/.."
 port=${PORT:-7710}
 out=build/identify-demo
 calibration_time=120
-check_time=${CHECK_TIME:-36}  # two visits of each pose, 1 s moving and 3.5 s still
+move_time=${MOVE_TIME:-3}    # s per visit moving: the carriage's 60 kg of reflected rotor must stop on its friction
+check_time=${CHECK_TIME:-$(( 8 * move_time + 28 ))}  # two visits of each pose, moving, then 3.5 s still
 tilts="tilt-steps roll=[0,15,-15,0,0] pitch=[0,0,0,15,-20] hold=22 move=2"
 
 bash scripts/setup.sh >/dev/null
@@ -72,7 +73,7 @@ run() {
   local logger=$!
   pids+=("$logger")
   build/bin/gravcomp-controller --lcm-url "$url" --urdf "$model" --mode pd+dg --joint-estimate elastic --target identify --poses 4 \
-    --move-time 1 --hold-time "$hold" \
+    --move-time "$move_time" --hold-time "$hold" \
     >"$out/controller_$tag.txt" 2>&1 &
   local controller=$!
   pids+=("$controller")
@@ -93,17 +94,22 @@ build/bin/gravcomp-identify --urdf "$out/wrong.urdf" --holds "$out/holds.csv" --
   --report "$out/report.md" --friction >"$out/identify.txt"
 head -n 2 "$out/identify.txt" | sed 's/^/  /'
 grep '^friction' "$out/identify.txt" | sed 's/^/  /'
-/usr/bin/python3 - "$stiction" "$(grep '^friction:' "$out/identify.txt" | cut -d' ' -f2)" <<'PY'
+/usr/bin/python3 - "$coulomb" "$stiction" "$(grep '^friction:' "$out/identify.txt" | cut -d' ' -f2)" <<'PY'
 import sys
-# The plant's static friction in joint space: each rotor's stiction through T^T (every motor turns
-# the same way as its joint when the pose is approached from one side).
-s = [float(v) for v in sys.argv[1].split(",")]
+# The plant's friction in joint space: each rotor's through T^T (every motor turns the same way as
+# its joint when the pose is approached from one side). A rotor that slides to a stop sticks
+# holding its sliding friction; its static level above that is only ever reached by a push from
+# standing, which a hold does not make. So the holds show the sliding level.
 t = [[136.2, 0, 0], [121.5 * 0.14545, 121.5, 0], [2158.6 * 0.0077973826, 2158.6 * 0.008077387, 2158.6]]
-truth = [sum(abs(t[k][j]) * s[k] for k in range(3)) for j in range(3)]
-found = [float(v) for v in sys.argv[2].split(",")]
-errors = [abs(f - e) / e for f, e in zip(found, truth)]
-print("  the plant's static friction (joint space): " + ", ".join("%.4g" % e for e in truth) +
-      "; identified within " + ", ".join("%.0f %%" % (100 * x) for x in errors) + " (goal: 20 %)")
+def joint_space(arg):
+    s = [float(v) for v in arg.split(",")]
+    return [sum(abs(t[k][j]) * s[k] for k in range(3)) for j in range(3)]
+sliding, static = joint_space(sys.argv[1]), joint_space(sys.argv[2])
+found = [float(v) for v in sys.argv[3].split(",")]
+def off(levels): return ", ".join("%+.0f %%" % (100 * (f - e) / e) for f, e in zip(found, levels))
+print("  the plant's friction (joint space): sliding " + ", ".join("%.4g" % e for e in sliding) + "; static " +
+      ", ".join("%.4g" % e for e in static))
+print("  identified against the sliding level: " + off(sliding) + " (goal: within 20 %); against the static level: " + off(static))
 PY
 
 echo
@@ -128,7 +134,8 @@ def share(tag):
     # is left of PD is what the gravity term got wrong.
     holds = {}; still_since = None; last = None
     for r in rows:
-        target = tuple(float(r[f"target_{i}"]) for i in range(n)); t = float(r["t"])
+        # the robot's clock (the state's stamp): in lockstep it runs faster or slower than the log's
+        target = tuple(float(r[f"target_{i}"]) for i in range(n)); t = 1e-6 * float(r["state_utime"])
         if target != last: still_since = t; last = target
         pair, side = int(r["hold_pair"]), int(r["hold_side"])
         if t - still_since < 2.5 or pair < 0: continue

@@ -44,7 +44,9 @@ const char* kUsage =
     "  --offsets            estimate a constant torque offset per joint (printed; a URDF cannot carry it)\n"
     "  --friction           each joint's static friction, half the torque difference of holds taken in pairs\n"
     "                       (the holds file's pair and side columns, from --target identify); prints\n"
-    "                       friction: f1,f2,... and friction-sigma: s1,s2,... (over the pairs), N m or N\n"
+    "                       friction: f1,f2,... and friction-sigma: s1,s2,... (over the pairs), N m or N;\n"
+    "                       each against the identified model (so the base may tilt between a pair's\n"
+    "                       holds), and the masses identified with it taken out of every sided hold\n"
     "  --out-urdf           the nominal URDF with the chain links' <inertial> mass and origin identified\n"
     "  --report             markdown report, with REPORT.json and REPORT.png (matplotlib) beside it\n";
 
@@ -80,7 +82,6 @@ struct Inputs {
   std::string urdf_path, urdf_xml;
   UrdfOptions urdf_options;
   std::vector<identification::Hold> holds;
-  std::vector<identification::HoldsTable> tables;  // --friction: the files' pairs
   std::vector<std::string> joint_names;
 };
 
@@ -92,10 +93,16 @@ Inputs readInputs(const cli::CommandLine& o) {
   in.urdf_options = urdf_options;
   in.urdf_xml = readUrdfText(urdf_path);  // bounded: a device such as /dev/zero is refused
   const Chain<double, Dynamic> chain(specFromUrdfString(in.urdf_xml, urdf_options, urdf_path));
+  long first_pair = 0;  // a pair belongs to its file: each file's are numbered after the last one's
   for (const std::string& path : o.all("holds")) {
-    const auto more = identification::readHolds(path, chain);
+    auto more = identification::readHolds(path, chain);
+    long last = -1;
+    for (identification::Hold& h : more) {
+      last = std::max(last, h.pair);
+      if (h.pair >= 0) h.pair += first_pair;
+    }
+    first_pair += last + 1;
     in.holds.insert(in.holds.end(), more.begin(), more.end());
-    if (o.count("friction")) in.tables.push_back(identification::readHoldsTable(path));
   }
   in.joint_names = chain.jointNames();
   return in;
@@ -110,6 +117,7 @@ IdentifyOptions identifyOptions(const cli::CommandLine& o) {
   options.estimate_mounting = o.count("estimate-mounting") > 0;
   options.estimate_bias = o.count("estimate-bias") > 0;
   options.offsets = o.count("offsets") > 0;
+  options.friction = o.count("friction") > 0;
   return options;
 }
 
@@ -182,7 +190,7 @@ int run(int argc, char** argv) {
   if (!writeUrdf(o.at("out-urdf"), outcome)) return 1;
   const std::string summary = identifySummary(outcome);
   std::fwrite(summary.data(), 1, summary.size(), stdout);
-  if (o.count("friction")) printFriction(identification::estimateStaticFriction(in.tables, in.joint_names));
+  if (o.count("friction")) printFriction(outcome.friction);
   std::printf("wrote %s\n", printable(o.at("out-urdf")).c_str());
   if (o.count("report")) writeReportFiles(o, outcome);
   return 0;

@@ -269,6 +269,19 @@ TEST(Controller, HoldsTargetApproachesEachPoseFromBothSidesAndHolds) {
     }
     g.at(start + 0.5, q, v);
     EXPECT_LT(v.norm(), 1e-12);
+    // The last leg stops without a jolt: its deceleration fades to nothing at the pose (so that a
+    // heavy joint stops on its friction, still moving the way it came, and does not overshoot).
+    // Half way along it the deceleration is 5 span / (0.5 s)^2; in its last 0.5 % it is 3e-4 of that.
+    const auto acceleration = [&](double s) {
+      g.at(s - 1e-4, q0, ignored);
+      g.at(s + 1e-4, q1, ignored);
+      g.at(s, q, v);
+      return Eigen::VectorXd((q1 - 2 * q + q0) / 1e-8);
+    };
+    const Eigen::VectorXd span = pose - (pose + expected).cwiseMax(raven().lowerLimits()).cwiseMin(raven().upperLimits());
+    const Eigen::VectorXd middle = acceleration(start + 0.75);
+    EXPECT_LT((middle + 20.0 * span).norm(), 1e-4 * span.norm() + 1e-9);
+    EXPECT_LT(acceleration(start + 0.9975).norm(), 1e-3 * middle.norm() + 1e-9);
     // The hold is named while the target is still, never while it moves: pair = visit / 2
     // (counting on through the rounds), side -1 from below, +1 from above.
     for (double s = start; s < start + 3.0; s += 0.125) {
@@ -277,7 +290,9 @@ TEST(Controller, HoldsTargetApproachesEachPoseFromBothSidesAndHolds) {
       const bool still = s >= start + 1.0;
       EXPECT_EQ(phase.pair, still ? visit / 2 : -1) << s;
       EXPECT_EQ(phase.side, still ? (visit % 2 ? 1 : -1) : 0) << s;
-      if (still) EXPECT_EQ(v.norm(), 0.0);
+      if (still) {
+        EXPECT_EQ(v.norm(), 0.0);
+      }
     }
   }
   EXPECT_EQ(g.holdPhase(-1.0).pair, -1);

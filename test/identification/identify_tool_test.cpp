@@ -104,6 +104,53 @@ TEST(IdentifyTool, RavenWithATurnedSensorAndBias) {
   EXPECT_LT((Eigen::Vector3d(found_bias[0], found_bias[1], found_bias[2]) - bias).norm(), 1e-5);
 }
 
+// The static friction of paired holds whose two sides were taken at different tilts (the base
+// moved between them), as gravcomp-identify --friction prints it: the pair's gravity differs, so
+// only the difference of the residuals against the identified model is the friction.
+TEST(IdentifyTool, FrictionFromPairsTakenAtDifferentTilts) {
+  const std::string urdf = GRAVCOMP_SOURCE_DIR "/urdf/raven_left.urdf";
+  gravcomp_test::RandomChainGenerator random(9);
+  const Chain<double, Dynamic> truth(gravcomp_test::perturbedSpec(gravcomp::specFromUrdfFile(urdf), random));
+  const Eigen::Vector3d friction(0.3, 0.25, 1.5);
+  std::vector<Hold> holds;
+  for (int pose = 0; pose < 40; ++pose) {
+    auto pair = gravcomp_test::makeHolds(truth, random, 2, 25 * kDeg);  // two tilts ...
+    pair[1].q = pair[0].q;                                              // ... at one pose
+    pair[1].tau = gravcomp::compensation(truth, pair[1].q, Eigen::Vector3d(-pair[1].specific_force));
+    pair[0].tau += friction;  // from below: the friction held the arm up
+    pair[1].tau -= friction;
+    holds.insert(holds.end(), pair.begin(), pair.end());
+  }
+  // A pair cut short: its hold from below, friction and all, without the one from above.
+  auto lone = gravcomp_test::makeHolds(truth, random, 1, 25 * kDeg);
+  lone[0].tau += friction;
+  holds.push_back(lone[0]);
+  std::string csv = holdsCsv(truth, holds);
+  std::string paired;
+  std::istringstream lines(csv);
+  int row = -1;
+  for (std::string line; std::getline(lines, line); ++row)
+    paired += line + (row < 0 ? ",pair,side\n" : "," + std::to_string(row / 2) + (row % 2 ? ",1\n" : ",-1\n"));
+  const ToolRun r = identify("--urdf " + urdf + " --holds " + writeFile("holds_friction.csv", paired) + " --friction --out-urdf " +
+                             temp("friction_id.urdf"));
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const std::size_t at = r.out.find("\nfriction: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  double found[3] = {0, 0, 0};
+  ASSERT_EQ(std::sscanf(r.out.c_str() + at, "\nfriction: %lf,%lf,%lf", &found[0], &found[1], &found[2]), 3);
+  // The pairs' gravity (up to 25 degrees apart) would be off by far more.
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(found[j], friction[j], 1e-3 * friction[j]) << "joint " << j + 1;
+  EXPECT_NE(r.out.find("friction-pairs: 40"), std::string::npos) << r.out;
+  // The masses come from the holds with the friction taken out, the lone hold's too.
+  const Chain<double, Dynamic> identified(gravcomp::specFromUrdfFile(temp("friction_id.urdf")));
+  const auto check = gravcomp_test::makeHolds(truth, random, 50, 25 * kDeg);
+  EXPECT_LT(worstError(identified, truth, check), 1e-3);
+  // Without --friction the same holds give a model off by far more.
+  const ToolRun plain = identify("--urdf " + urdf + " --holds " + temp("holds_friction.csv") + " --out-urdf " + temp("plain_id.urdf"));
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_GT(worstError(Chain<double, Dynamic>(gravcomp::specFromUrdfFile(temp("plain_id.urdf"))), truth, check), 1e-2);
+}
+
 TEST(IdentifyTool, LevelOnlyHoldsAreRankDeficientNotAnError) {
   const std::string urdf = GRAVCOMP_SOURCE_DIR "/urdf/six_axis_arm.urdf";
   const Chain<double, Dynamic> nominal(gravcomp::specFromUrdfFile(urdf));

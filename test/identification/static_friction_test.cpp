@@ -42,6 +42,21 @@ TEST(StaticFriction, HalfThePairsDifferenceIsTheFriction) {
   EXPECT_NEAR(f.sigma[1], 0.0, 1e-12);
 }
 
+TEST(StaticFriction, ResidualsAgainstAModelReplaceTheTorques) {
+  // Two pairs; the residuals (each hold's torque less a model's) carry friction 0.2 on a and 0.6
+  // on b, whatever the torques say.
+  std::string text = kHeader + "\n" + row(0, -1, 5, 5) + row(0, 1, 5, 5) + row(1, -1, 5, 5) + row(1, 1, 5, 5);
+  const auto table = readHoldsTableText(text, "holds.csv");
+  Eigen::MatrixXd residuals(4, 2);
+  residuals << 0.2, 0.6, -0.2, -0.6, 0.25, 0.7, -0.15, -0.5;
+  const auto f = estimateStaticFriction({table}, {"a", "b"}, residuals);
+  EXPECT_EQ(f.pairs, 2);
+  EXPECT_NEAR(f.friction[0], 0.2, 1e-12);
+  EXPECT_NEAR(f.friction[1], 0.6, 1e-12);
+  EXPECT_THROW(estimateStaticFriction({table}, {"a", "b"}, Eigen::MatrixXd::Zero(3, 2)), HoldsError);
+  EXPECT_THROW(estimateStaticFriction({table}, {"a", "b"}, Eigen::MatrixXd::Zero(4, 3)), HoldsError);
+}
+
 TEST(StaticFriction, WithoutPairsItSaysWhatItNeeds) {
   const std::string unpaired = "q_a,tau_a,f_x,f_y,f_z\n0,1,0,0,9.81\n";
   EXPECT_THROW(estimateStaticFriction({readHoldsTableText(unpaired, "old.csv")}, {"a"}), HoldsError);

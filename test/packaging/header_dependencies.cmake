@@ -5,8 +5,12 @@ set(flags)
 foreach(dir ${include_list})
   list(APPEND flags -I${dir})
 endforeach()
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/header_probe.cpp "#include <${HEADER}>\n")
-execute_process(COMMAND ${CXX} -std=c++17 -H -fsyntax-only ${flags} ${CMAKE_CURRENT_BINARY_DIR}/header_probe.cpp
+# One probe file per header: ctest runs these checks in parallel, and a shared file would let one
+# check compile another's header.
+string(MAKE_C_IDENTIFIER "${HEADER}" probe_name)
+set(probe ${CMAKE_CURRENT_BINARY_DIR}/header_probe_${probe_name}.cpp)
+file(WRITE ${probe} "#include <${HEADER}>\n")
+execute_process(COMMAND ${CXX} -std=c++17 -H -fsyntax-only ${flags} ${probe}
                 RESULT_VARIABLE rc ERROR_VARIABLE trace OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${HEADER} does not compile on its own:\n${trace}")

@@ -156,7 +156,10 @@ bool TargetGenerator::pathFits(double amplitude) {
 }
 
 // Visit v (pose v / 2, from below for even v): from the previous pose (home at first) to the
-// approach point and on to the pose, each half of move_time on a cosine profile, then still.
+// approach point on a cosine profile, then on to the pose on s(u) = 1 - (1-u)^4 (1 + 4u), whose
+// speed and deceleration both fade to nothing at the pose: each half of move_time, then still. A
+// joint with much reflected inertia would otherwise overshoot and stop coming back, so that the
+// friction its hold keeps has the wrong sign for its side.
 void TargetGenerator::holdSequenceAt(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qdot) const noexcept {
   const auto& poses = config_.hold_poses;
   const double visit_time = config_.move_time + config_.hold_time, half = 0.5 * config_.move_time;
@@ -173,7 +176,11 @@ void TargetGenerator::holdSequenceAt(double t, Eigen::Ref<Eigen::VectorXd> q, Ei
     qdot = (b - a) * (0.5 * M_PI * std::sin(M_PI * s) / half);
   };
   if (local < half) blend(previous, via, local / half);
-  else if (local < config_.move_time) blend(via, pose, (local - half) / half);
+  else if (local < config_.move_time) {
+    const double u = (local - half) / half, r = 1.0 - u;
+    q = via + (pose - via) * (1.0 - r * r * r * r * (1.0 + 4.0 * u));
+    qdot = (pose - via) * (20.0 * u * r * r * r / half);
+  }
   else {
     q = pose;
     qdot.setZero();

@@ -309,6 +309,10 @@ std::vector<Hold> holdsForChain(const HoldsTable& table, const Chain<double, Dyn
       checkPosition(chain, i, hold.q[i], table.lines[static_cast<std::size_t>(r)], fail);
     }
     hold.specific_force = table.f.row(r).transpose();
+    if (!table.pair.empty()) {
+      hold.pair = table.pair[static_cast<std::size_t>(r)];
+      hold.side = table.side[static_cast<std::size_t>(r)];
+    }
     for (Eigen::Index e = 0; e < extra; ++e) hold.folded.emplace_back(chain.foldedIndex(table.extra_q_names[static_cast<std::size_t>(e)]), table.extra_q(r, e));
   }
   return holds;

@@ -36,14 +36,34 @@ void residualsPerJoint(Chain<double, Dynamic>& chain, const std::vector<identifi
   const int n = chain.size();
   const identification::MassIdentifier<Dynamic> nominal_model(chain, settings);
   out.rms_before = out.rms_after = out.largest_torque = Eigen::VectorXd::Zero(n);
+  out.residuals.resize(static_cast<Eigen::Index>(holds.size()), n);
   identification::HoldPredictor predicted(chain, out.sensor_rotation, out.sensor_bias);
-  for (const auto& h : holds) {
+  for (std::size_t k = 0; k < holds.size(); ++k) {
+    const identification::Hold& h = holds[k];
     out.rms_before += (h.tau - predicted(nominal_model.nominal(), h)).cwiseAbs2();
-    out.rms_after += (h.tau - predicted(out.result.theta, h)).cwiseAbs2();
+    out.residuals.row(static_cast<Eigen::Index>(k)) = (h.tau - predicted(out.result.theta, h)).transpose();
+    out.rms_after += out.residuals.row(static_cast<Eigen::Index>(k)).transpose().cwiseAbs2();
     out.largest_torque = out.largest_torque.cwiseMax(h.tau.cwiseAbs());
   }
   out.rms_before = (out.rms_before / static_cast<double>(holds.size())).cwiseSqrt();
   out.rms_after = (out.rms_after / static_cast<double>(holds.size())).cwiseSqrt();
+}
+
+// The friction from the first model's residuals; the masses again from the holds with it taken
+// out (a sided hold's torque less side * -f); the friction again from the second model's. From
+// here on `holds` are those without friction.
+void identifyWithoutFriction(Chain<double, Dynamic>& chain, const identification::Settings& settings, IdentifyOutcome& out,
+                             std::vector<identification::Hold>& holds) {
+  out.friction = identification::estimateStaticFriction(holds, out.residuals);
+  for (identification::Hold& h : holds) h.tau += static_cast<double>(h.side) * out.friction.friction;
+  std::vector<std::size_t> all(holds.size());
+  for (std::size_t k = 0; k < holds.size(); ++k) all[k] = k;
+  out.result = identification::identifyHolds(chain, holds, all, settings, out.sensor_rotation, out.sensor_bias);
+  residualsPerJoint(chain, holds, settings, out);
+  Eigen::MatrixXd with_friction = out.residuals;  // the torques as measured, against the second model
+  for (std::size_t k = 0; k < holds.size(); ++k)
+    with_friction.row(static_cast<Eigen::Index>(k)) -= static_cast<double>(holds[k].side) * out.friction.friction.transpose();
+  out.friction = identification::estimateStaticFriction(holds, with_friction);
 }
 
 // The identified URDF, and whether it reproduces the identification.
@@ -75,14 +95,20 @@ IdentifyOutcome identifyFromHolds(const std::string& nominal_xml, const std::str
   for (std::size_t k = 0; k < holds.size(); ++k) all[k] = k;
   out.result = identification::identifyHolds(chain, holds, all, settings, out.sensor_rotation, out.sensor_bias);
   residualsPerJoint(chain, holds, settings, out);
-  if (holds.size() >= kFewestHoldsToHoldOut) {
-    const identification::CrossValidation held_out = identification::crossValidate(chain, holds, settings, out.sensor_rotation,
+  std::vector<identification::Hold> without_friction;  // a copy only when friction is asked for
+  if (options.friction) {
+    without_friction = holds;
+    identifyWithoutFriction(chain, settings, out, without_friction);
+  }
+  const std::vector<identification::Hold>& used = options.friction ? without_friction : holds;
+  if (used.size() >= kFewestHoldsToHoldOut) {
+    const identification::CrossValidation held_out = identification::crossValidate(chain, used, settings, out.sensor_rotation,
                                                                                    out.sensor_bias, kFolds);
     out.folds = held_out.folds;
     out.held_out_rms = held_out.rms;
     out.held_out_worst = held_out.worst;
   }
-  writeModel(nominal_xml, source, urdf_options, spec, holds, out);
+  writeModel(nominal_xml, source, urdf_options, spec, used, out);
   return out;
 }
 

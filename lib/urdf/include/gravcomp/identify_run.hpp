@@ -11,6 +11,7 @@
 
 #include "gravcomp/identification/mounting.hpp"
 #include "gravcomp/identification/result.hpp"
+#include "gravcomp/identification/static_friction.hpp"
 #include "gravcomp/identified_urdf.hpp"
 #include "gravcomp/urdf.hpp"
 
@@ -23,6 +24,10 @@ struct IdentifyOptions {
   bool estimate_mounting = false;  ///< estimate R_BS with the masses
   bool estimate_bias = false;      ///< estimate a constant accelerometer bias (sensor frame)
   bool offsets = false;            ///< estimate a constant torque offset per joint (a URDF cannot carry it)
+  /// Estimate each joint's static friction from the holds' pairs (Hold::pair, Hold::side), and
+  /// identify the masses again from the holds with it taken out: a hold approached from below
+  /// carries +f, from above -f, and a hold without its other side would bias the masses.
+  bool friction = false;
 };
 
 struct IdentifyOutcome {
@@ -34,6 +39,8 @@ struct IdentifyOutcome {
   identification::MountingResult mounting;  ///< the estimate (when mounting_estimated or bias_estimated)
   bool mounting_estimated = false, bias_estimated = false, offsets_estimated = false;
   Eigen::VectorXd rms_before, rms_after;  ///< per joint: residual RMS of the nominal and the identified model (N m or N)
+  Eigen::MatrixXd residuals;               ///< holds x joints: each hold's torque (less its friction) minus what the identified model predicts there
+  identification::StaticFriction friction; ///< with IdentifyOptions::friction: from the residuals of the final model
   Eigen::VectorXd largest_torque;         ///< per joint: the largest |tau| over the holds
   Eigen::VectorXd held_out_rms;           ///< per joint: the k-fold prediction error; empty when folds is 0
   double held_out_worst = 0.0;            ///< the largest held-out |error|

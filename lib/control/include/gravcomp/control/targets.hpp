@@ -36,7 +36,9 @@ struct TargetConfig {
   double amplitude = 0.078;              ///< m, Cartesian: wanted; reduced to stay inside the limits
   /// HoldSequence: the poses, visited in turn and then again from the first, each twice (from below, then
   /// from above, by `approach` per joint: default 0.05 rad or 0.01 m), each visit `move_time` s of
-  /// smooth motion (half to the approach point, half from it) and `hold_time` s still.
+  /// smooth motion (half to the approach point, half from it, slowing gently to a stop) and
+  /// `hold_time` s still. For static friction the last half must be slow enough that each joint
+  /// stops on its friction, still moving the way it came (a RAVEN carriage: about 1.5 s).
   std::vector<Eigen::VectorXd> hold_poses;
   Eigen::VectorXd approach;
   double move_time = 1.0, hold_time = 1.5;

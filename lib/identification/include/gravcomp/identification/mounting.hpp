@@ -19,6 +19,10 @@ struct Hold {
   Eigen::VectorXd q, tau;
   Eigen::Vector3d specific_force = Eigen::Vector3d(0, 0, 9.81);
   std::vector<std::pair<int, double>> folded;  ///< (Chain::foldedIndex, value); others stay as they are
+  /// --target identify's pairs: the pose's pair and the side it was approached from (-1 below,
+  /// +1 above); -1 and 0 for a hold of no pair. Only static friction reads them.
+  long pair = -1;
+  int side = 0;
 };
 
 struct MountingSettings {

@@ -24,4 +24,16 @@ struct StaticFriction {
 /// joint it lacks, or no complete pair in any.
 StaticFriction estimateStaticFriction(const std::vector<HoldsTable>& tables, const std::vector<std::string>& joint_names);
 
+/// The same, from each hold's residual against a model (its torque minus what the model predicts
+/// there; every table's rows in turn, columns in the order of `joint_names`), so that gravity
+/// cancels even where a pair's two holds differ in it: the base tilted between them, or stiction
+/// left them apart. Throws HoldsError as above, and for residuals of another size.
+StaticFriction estimateStaticFriction(const std::vector<HoldsTable>& tables, const std::vector<std::string>& joint_names,
+                                      const Eigen::MatrixXd& residuals);
+
+/// The same from holds (their Hold::pair and Hold::side; pair numbers must not repeat across
+/// files) and their residuals against a model, one row per hold. Throws HoldsError for residuals
+/// of another count, or no complete pair.
+StaticFriction estimateStaticFriction(const std::vector<Hold>& holds, const Eigen::MatrixXd& residuals);
+
 }  // namespace gravcomp::identification
