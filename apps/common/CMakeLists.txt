@@ -6,7 +6,7 @@ target_compile_options(gravcomp_cli PRIVATE -Wall -Wextra)
 
 if(TARGET gravcomp_simbody)
   # Arguments of the apps that simulate a robot (the plant, the experiments).
-  add_library(gravcomp_sim_cli STATIC cable_arguments.cpp push_argument.cpp robot_arguments.cpp)
+  add_library(gravcomp_sim_cli STATIC attach_arguments.cpp cable_arguments.cpp push_argument.cpp robot_arguments.cpp)
   target_link_libraries(gravcomp_sim_cli PUBLIC gravcomp_cli gravcomp::simbody)
   target_compile_options(gravcomp_sim_cli PRIVATE -Wall -Wextra)
 endif()

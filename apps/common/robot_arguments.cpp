@@ -27,13 +27,7 @@ SimulatedRobot simulatedRobot(const CommandLine& o, const std::string& urdf_path
   e.mass_spread = numberOption(o, "mass-spread", e.mass_spread, false);
   if (e.mass_spread >= 1) throw UsageError("--mass-spread must be below 1 (a mass factor of U(1 - F, 1 + F))");
   e.com_offset = numberOption(o, "com-offset", e.com_offset, false);
-  e.payload = numberOption(o, "payload", e.payload, false);
-  if (o.count("payload") && !out.preset.model_error) {
-    // A payload alone: the masses as modelled, plus the payload.
-    out.preset.model_error = true;
-    e.mass_spread = 0.0;
-    e.com_offset = 0.0;
-  }
+  // --payload is an attachment now (attach_arguments.hpp): real mass welded at the tool.
   out.document = simbody::UrdfDocument{readUrdfText(urdf_path), "'" + urdf_path + "'"};
   if (out.preset.model_error) {
     const PerturbedUrdf perturbed = perturbInertials(out.document.xml, urdf_options, e, out.document.source);

@@ -24,6 +24,7 @@
 #include "gravcomp/urdf.hpp"
 #include "json_out.hpp"
 #include "observers.hpp"
+#include "attach_arguments.hpp"
 #include "push_argument.hpp"
 #include "robot_arguments.hpp"
 #include "urdf_arguments.hpp"
@@ -39,6 +40,7 @@ const char* kUsage =
     "usage: gravcomp-experiment [--model raven-left|raven-right | --urdf FILE [--tip LINK] [--base LINK]]\n"
     "         [--controller-urdf FILE]   the controller's model (default: the robot's nominal URDF)\n"
     "         [--preset raven-ii|ideal] [--model-error SEED|none] [--mass-spread F] [--com-offset M] [--payload KG]\n"
+    "         [--attach T,WHERE,KG[,X,Y,Z]] [--detach T,WHERE] (repeatable) tool changes, as gravcomp-plant's\n"
     "         [--coulomb v,..] [--viscous v,..] [--accel-noise M/S2] [--accel-rate HZ] [--lowpass-hz HZ] [--rate HZ]\n"
     "         [--rotor-scale F [--match-bandwidth]]  rotor inertia x F (RAVEN-I-like: 0.05), gains scaled so each\n"
     "                                                joint keeps its bandwidth\n"
@@ -183,8 +185,8 @@ cli::CommandLine commandLine(int argc, char** argv) {
   known.insert(known.end(), cli::kUrdfOptionNames.begin(), cli::kUrdfOptionNames.end());
   known.insert(known.end(), cli::kRobotOptionNames.begin(), cli::kRobotOptionNames.end());
   known.insert(known.end(), cli::kCableOptionNames.begin(), cli::kCableOptionNames.end());
-  known.insert(known.end(), {"joint-estimate", "gravity-at", "controller-cable-stiffness"});
-  const cli::CommandLine o = cli::parseOptions(argc, argv, known, {"strict", "match-bandwidth", "link-accelerometers"}, {"push", "folded"});
+  known.insert(known.end(), {"joint-estimate", "gravity-at", "controller-cable-stiffness", "attach", "detach"});
+  const cli::CommandLine o = cli::parseOptions(argc, argv, known, {"strict", "match-bandwidth", "link-accelerometers"}, {"push", "folded", "attach", "detach"});
   if (o.count("help")) {
     std::cout << kUsage;
     std::exit(0);
@@ -233,6 +235,7 @@ void parsePlant(const cli::CommandLine& o, Setup& s) {
   preset.accel_rate = s.loop.rate / std::max(1.0, std::round(s.loop.rate / s.loop.sensors.accel_rate));
   s.loop.sensors.accel_noise = preset.accel_noise = cli::numberOption(o, "accel-noise", preset.accel_noise, false);
   for (const std::string& text : o.all("push")) s.loop.pushes.push_back(cli::parsePush(text, s.chain->jointNames()));
+  s.plant.attachments = cli::parseAttachments(o);
 }
 
 // Per motor, U(1 - spread, 1 + spread) from `seed` (a 64-bit LCG, as the model error's masses):
@@ -478,7 +481,7 @@ double simulate(const Setup& s, Simulation& sim, Observers& observers) {
     sim.metrics.add(out);
     const Eigen::VectorXd& q = plant.positions();
     if (observers.windows.wants(t) && sim.loop.ticks() % hold_every == 0) {
-      hold = sim.truth.holdTorque(t, q);
+      hold = sim.truth.holdTorque(t, q) + plant.attachedHoldTorque();
       observers.windows.add(t, out, q, hold);
     }
     observers.drift.add(plant.time(), q, plant.velocities());

@@ -163,11 +163,20 @@ void publishTruth(lcm::LCM& lcm, const simbody::SimbodyPlant& robot, simbody::Si
   }
   for (int k = 0; k < 4; ++k) message.base_orientation[k] = quaternion[k];
   message.num_joints = robot.jointCount();
-  const Eigen::VectorXd hold = truth.holdTorque(robot.time(), robot.positions());
+  const Eigen::VectorXd hold = truth.holdTorque(robot.time(), robot.positions()) + robot.attachedHoldTorque();
   for (int i = 0; i < robot.jointCount(); ++i) message.hold_torque[i] = hold[i];
   for (int i = 0; i < robot.jointCount(); ++i) message.external_torque[i] = robot.externalTorque()[i];
   // Where the links are; the joint state says where the motor encoders put them.
   for (int i = 0; i < robot.jointCount(); ++i) message.link_position[i] = robot.positions()[i];
+  // What tool changes have put on the arm (the controller is not told).
+  for (std::size_t k = 0; k < robot.attachments().size() && message.num_attached < 8; ++k) {
+    if (!robot.attached(k)) continue;
+    const simbody::Attachment& a = robot.attachments()[k];
+    const int slot = message.num_attached++;
+    message.attached_mass[slot] = a.mass;
+    for (int c = 0; c < 3; ++c) message.attached_com[3 * slot + c] = a.com[c];
+    message.attached_joint[slot] = robot.attachmentJoint(k);
+  }
   send(lcm, channels::GRAVCOMP_TRUTH, message);
 }
 

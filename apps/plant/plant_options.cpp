@@ -10,6 +10,7 @@
 #include "gravcomp/sensor.hpp"
 #include "gravcomp/urdf.hpp"
 #include "lcm_common.hpp"
+#include "attach_arguments.hpp"
 #include "push_argument.hpp"
 #include "robot_arguments.hpp"
 #include "urdf_arguments.hpp"
@@ -42,7 +43,11 @@ const char* kUsage =
     "                                  options above and below override it (give the controller --lowpass-hz 10)\n"
     "       [--model-error SEED|none] [--mass-spread F] (0.1) [--com-offset M] (0.005) this plant's masses x\n"
     "                                  U(1-F,1+F) and COMs moved up to M per axis from the URDF's\n"
-    "       [--payload KG] an unmodelled point mass at the tool point\n"
+    "       [--payload KG] an unmodelled point mass at the tool point (the same as --attach 0,tool,KG)\n"
+    "       [--attach T,WHERE,KG[,X,Y,Z]] (repeatable) a tool change: KG kg put on WHERE (a link's name, or\n"
+    "                                  tool) at T s, its centre of mass at X,Y,Z m in that link's frame (0,0,0);\n"
+    "                                  real mass in Simbody, in the truth channel, never told to the controller\n"
+    "       [--detach T,WHERE] (repeatable) what is on WHERE taken off at T s\n"
     "       [--cable-model rigid|elastic] how the rotors drive the joints: exactly, or through cables that\n"
     "                                  stretch (default rigid; elastic with --preset raven-ii on a RAVEN arm)\n"
     "       [--cable-stiffness K,...] [--cable-damping D,...] per motor at the rotor, N m/rad and N m s/rad\n"
@@ -130,8 +135,8 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
        "accel-noise", "accel-range", "gyro-noise", "truth-rate", "sensor-pos", "sensor-rpy", "seed", "rotor-inertia",
        "no-rotors", "viscous", "coulomb", "max-torque", "q0", "accuracy", "wait-limit", "command-timeout", "on-timeout", "rt", "rt-priority", "rt-cpu", "push", "help",
        "preset", "model-error", "mass-spread", "com-offset", "payload", "cable-model", "cable-stiffness", "cable-damping", "stiction",
-       "rotor-coulomb", "encoder-counts", "tool-cables", "accelerometer"},
-      {"realtime", "lockstep", "no-rotors", "strict", "rt"}, {"folded", "push", "accelerometer"});
+       "rotor-coulomb", "encoder-counts", "tool-cables", "accelerometer", "attach", "detach"},
+      {"realtime", "lockstep", "no-rotors", "strict", "rt"}, {"folded", "push", "accelerometer", "attach", "detach"});
   PlantAppOptions out;
   if (o.count("help")) {
     out.help = true;
@@ -188,6 +193,7 @@ PlantAppOptions parsePlantOptions(int argc, char** argv) {
   cli::applyFoldedPositions(chain, out.plant.folded);  // refuses names that are not folded joints here
   out.raven = raven::isRavenArm(chain);
   for (const std::string& text : o.all("push")) out.pushes.push_back(cli::parsePush(text, chain.jointNames()));
+  out.plant.attachments = cli::parseAttachments(o);
   out.accelerometers = accelerometers(o, chain, out.sensor);
   out.zero_pose = Eigen::VectorXd::Zero(chain.size()).cwiseMax(chain.lowerLimits()).cwiseMin(chain.upperLimits());
   // Rotor inertia: RAVEN arms by default through their coupled transmission; another robot

@@ -6,6 +6,7 @@ gravcomp_add_component(simbody
     src/harness.cpp
     src/plant.cpp
     src/cable_drive.cpp
+    src/payloads.cpp
     src/simbody_model.cpp
     src/urdf_reading.cpp
     src/robot_preset.cpp
@@ -15,5 +16,5 @@ gravcomp_add_component(simbody
 # urdfdom's model comes from the URDF layer's public parseUrdfModel() (gravcomp/urdf_model.hpp).
 target_include_directories(gravcomp_simbody PRIVATE ${Simbody_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 # Debian's Simbody is built without NDEBUG and its State layout depends on it (docs/design.md §4).
-set_source_files_properties(src/harness.cpp src/plant.cpp src/cable_drive.cpp src/simbody_model.cpp src/urdf_reading.cpp
+set_source_files_properties(src/harness.cpp src/plant.cpp src/cable_drive.cpp src/payloads.cpp src/simbody_model.cpp src/urdf_reading.cpp
                             PROPERTIES COMPILE_OPTIONS "-UNDEBUG")

@@ -106,7 +106,9 @@ void decodeTickEncodeAllocatesNothing(bool elastic) {
   EXPECT_EQ(answered, 50) << "every state answered, the one after the rejected reading too";
   EXPECT_EQ(encoded, static_cast<long>(answered * command_bytes.size() + 50 * status_bytes.size())) << "every message encoded whole";
   EXPECT_EQ(status.rejected_nan, 1);
-  if (elastic) EXPECT_EQ(controller.output().flags & gravcomp::control::flag::kEstimateFailed, 0u);
+  if (elastic) {
+    EXPECT_EQ(controller.output().flags & gravcomp::control::flag::kEstimateFailed, 0u);
+  }
 }
 
 TEST(TickAllocation, DecodeTickEncodeAllocatesNothing) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cable_drive.hpp"
+#include "payloads.hpp"
 #include "simbody_model.hpp"
 
 namespace gravcomp::simbody {
@@ -110,6 +111,7 @@ struct SimbodyPlant::Impl {
   std::vector<SimTK::MobilizedBody> tool_rotor;  // none or one
   double tool_ratio = 0.0;
   int tool_joint = -1;
+  detail::Payloads payloads;  // tool changes
   std::unique_ptr<SimTK::Integrator> integrator;
   bool braked = false;
 
@@ -250,6 +252,7 @@ SimbodyPlant::SimbodyPlant(const UrdfDocument& urdf, const BaseTrajectory& motio
   if (p.transmission.size())
     p.sensed_from_rotor = p.elastic() ? p.cables.t_inverse : Eigen::MatrixXd(p.transmission.completeOrthogonalDecomposition().pseudoInverse());
   if (options.tool_cables.joint >= 0) p.addToolCables(options.tool_cables);
+  p.payloads.build(p.model, options.attachments);
   SimTK::Force::Custom(p.model.forces, new JointActuation(p.model.chain, p.command, !p.elastic(), p.external, p.viscous, p.coulomb, p.stops));
   if (p.elastic()) SimTK::Force::Custom(p.model.forces, new detail::CableForce(p.rotors, p.model.chain, p.cables));
   try {
@@ -306,6 +309,7 @@ void SimbodyPlant::reset(double t, const Eigen::VectorXd& q, const Eigen::Vector
       p.cables.slide[m] = p.cables.stuck[k] ? 0.0 : (u > 0 ? 1.0 : (u < 0 ? -1.0 : 0.0));
     }
   }
+  p.payloads.place(p.model, s, t);
   p.restart(s, "start from this state");
   p.readBack();
 }
@@ -322,6 +326,12 @@ void SimbodyPlant::step(const Eigen::VectorXd& command, double dt) {
   // dynamics changed discontinuously here.
   p.integrator->updAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
   bool restarted = false;
+  if (p.payloads.due(p.integrator->getTime())) {
+    SimTK::State s = p.integrator->getState();
+    p.payloads.update(p.model, s, s.getTime());
+    p.restart(s, "attach or detach a payload");
+    restarted = true;
+  }
   if (p.elastic()) {
     p.cables.motor_torque.noalias() = p.cables.t_inverse.transpose() * p.command;  // the RAVEN's T^-T
     if (!p.braked) {
@@ -385,6 +395,15 @@ bool SimbodyPlant::rotorStuck(int motor) const {
   return p.elastic() && motor >= 0 && motor < static_cast<int>(p.cables.stuck.size()) && p.cables.stuck[static_cast<std::size_t>(motor)];
 }
 PlantOptions::CableModel SimbodyPlant::cableModel() const { return impl_->cable_model; }
+const std::vector<Attachment>& SimbodyPlant::attachments() const { return impl_->payloads.list(); }
+bool SimbodyPlant::attached(std::size_t k) const { return impl_->payloads.attached(k); }
+int SimbodyPlant::attachmentJoint(std::size_t k) const { return impl_->payloads.joint(k); }
+
+Eigen::VectorXd SimbodyPlant::attachedHoldTorque() const {
+  const SimTK::State& s = impl_->integrator->getState();
+  impl_->model.system.realize(s, SimTK::Stage::Acceleration);
+  return impl_->payloads.holdTorque(impl_->model, s);
+}
 
 void SimbodyPlant::setExternalTorque(const Eigen::VectorXd& torque) {
   if (torque.size() != jointCount()) throw HarnessError("plant: an external torque needs " + std::to_string(jointCount()) + " values");

@@ -145,6 +145,7 @@ void SimbodyModel::addBodies(const urdf::ModelInterface& model, const std::strin
             turnsOrSlides(joint) && position != folded.end() ? origin * jointMotion(joint, position->second, source) : origin;
         mobod = SimTK::MobilizedBody::Weld(pending.parent, placed, body, SimTK::Transform());
       }
+      links[child->name] = mobod;
       stack.push_back({child, mobod, base_body});
     }
   }
@@ -216,6 +217,9 @@ void SimbodyModel::build(const UrdfDocument& document, const BaseTrajectory& bas
   buildBase();
   chain.assign(names.size(), SimTK::MobilizedBody());
   slides.assign(names.size(), false);
+  links.clear();
+  links[own.base] = base;
+  tip = spec.tip_name;  // the tool point is its origin
   addBodies(*model, own.base, own.path, own.folded);
   for (std::size_t i = 0; i < chain.size(); ++i)
     if (chain[i].isEmptyHandle()) fail("joint '" + names[i] + "' of the chain was not found below the base");

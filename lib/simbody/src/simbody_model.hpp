@@ -43,6 +43,8 @@ struct SimbodyModel {
   std::vector<std::string> names;           ///< chain joint names
   std::vector<double> effort;               ///< chain joint effort limits (URDF; infinity where none)
   std::vector<double> lower, upper;         ///< chain joint limits (URDF; infinite where none)
+  std::map<std::string, SimTK::MobilizedBody> links;  ///< every link below the base (and the base's own) by name: its body
+  std::string tip;                          ///< the chain's tip link (the tool point is its origin)
   double gravity_magnitude = kStandardGravity;
 
   /// Builds the base, the chain with what hangs from it, and gravity (not yet realized). The

@@ -22,6 +22,12 @@ inline constexpr int MAX_JOINTS = gravcomp_lcm::lcmt_joint_state::MAX_JOINTS;  /
 
 inline const char* const XYZ[] = {"x", "y", "z"};
 inline const char* const WXYZ[] = {"w", "x", "y", "z"};
+// The truth's attachments: 8 slots, each with a centre of mass.
+inline const char* const SLOTS[] = {"0", "1", "2", "3", "4", "5", "6", "7"};
+inline const char* const SLOT_XYZ[] = {"0_x", "0_y", "0_z", "1_x", "1_y", "1_z", "2_x", "2_y", "2_z", "3_x", "3_y", "3_z",
+                                       "4_x", "4_y", "4_z", "5_x", "5_y", "5_z", "6_x", "6_y", "6_z", "7_x", "7_y", "7_z"};
+inline const char* const ATTACHED_JOINT[] = {"attached_joint_0", "attached_joint_1", "attached_joint_2", "attached_joint_3",
+                                             "attached_joint_4", "attached_joint_5", "attached_joint_6", "attached_joint_7"};
 
 // A visitor V provides:
 //   integer(name, int64_t)                     a plain integer field
@@ -105,6 +111,10 @@ void visit(const gravcomp_lcm::lcmt_plant_truth& m, V& v) {
   v.vec("base_angular_velocity", m.base_angular_velocity, 3, XYZ);
   // Appended fields last: the columns before them keep their places.
   jointArrays(v, m.num_joints, {{"hold_torque", m.hold_torque}, {"external_torque", m.external_torque}, {"link_position", m.link_position}});
+  v.integer("num_attached", m.num_attached);
+  v.vec("attached_mass", m.attached_mass, 8, SLOTS);
+  v.vec("attached_com", m.attached_com, 24, SLOT_XYZ);
+  for (int k = 0; k < 8; ++k) v.integer(ATTACHED_JOINT[k], m.attached_joint[k]);
 }
 
 template <class V>

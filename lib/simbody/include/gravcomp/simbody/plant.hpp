@@ -13,6 +13,7 @@
 // rotor can stick (held by a mobilizer lock until the torque on it exceeds its stiction), and
 // the joints are sensed as the RAVEN software senses them, through the motor encoders.
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +35,19 @@ struct ToolCables {
   double coulomb = 0.0;        ///< N (or N m) on the joint: the cables' friction, smoothed below 1e-3 m/s
   double viscous = 0.0;        ///< N s/m (or N m s/rad) on the joint
 };
+
+/// A payload a tool change puts on the arm: real mass in the multibody, welded to a link from
+/// attach_time until detach_time (each on the step that starts at or after it).
+struct Attachment {
+  double attach_time = 0.0;                                   ///< s
+  double detach_time = std::numeric_limits<double>::infinity();  ///< s
+  std::string where = "tool";                                 ///< a link's name, or "tool" (the chain's tip link)
+  double mass = 0.0;                                          ///< kg, positive
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();              ///< m, the payload's centre of mass in that link's frame
+};
+
+/// The most attachments a plant takes (the truth channel's arrays hold this many).
+inline constexpr int kMaxAttachments = 8;
 
 struct PlantOptions : ChainChoice {
   double gravity = kStandardGravity;  ///< m/s^2 along Ground's -z
@@ -62,6 +76,9 @@ struct PlantOptions : ChainChoice {
   /// angles (the true ones without rotors). 0: exact.
   int encoder_counts = 0;
   ToolCables tool_cables;
+  /// Tool changes: each a point mass (with a token inertia) on its own free body, locked out of
+  /// the way until attached, then welded to its link (docs/design.md §14). At most kMaxAttachments.
+  std::vector<Attachment> attachments;
 };
 
 /// A rectangular external generalized force on one joint (a push by hand): `value` N m or N from
@@ -116,6 +133,14 @@ class SimbodyPlant {
   const Eigen::VectorXd& rotorPositions() const;
   bool rotorStuck(int motor) const;
   PlantOptions::CableModel cableModel() const;
+  /// The options' attachments, and whether each is on the arm now.
+  const std::vector<Attachment>& attachments() const;
+  bool attached(std::size_t k) const;
+  /// The chain joint whose link carries attachment k (its own link, or one fixed below it), from 0.
+  int attachmentJoint(std::size_t k) const;
+  /// What the attached payloads add to the torque that holds the arm still relative to the base
+  /// (SimbodyArm::holdTorque() knows only the URDF's links): per joint, N m or N, now.
+  Eigen::VectorXd attachedHoldTorque() const;
   const Eigen::VectorXd& appliedTorque() const;  ///< the command after saturation
 
   SensorReading sensor(const SensorMount& mount) const;  ///< at the current time
