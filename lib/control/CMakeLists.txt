@@ -3,6 +3,7 @@ gravcomp_add_component(control
   SOURCES
     src/controller.cpp
     src/elastic_joints.cpp
+    src/payload_estimator.cpp
     src/link_accelerometers.cpp
     src/flags.cpp
     src/mode.cpp
