@@ -4,6 +4,7 @@ gravcomp_add_component(control
     src/controller.cpp
     src/elastic_joints.cpp
     src/payload_estimator.cpp
+    src/payload_term.cpp
     src/link_accelerometers.cpp
     src/flags.cpp
     src/mode.cpp

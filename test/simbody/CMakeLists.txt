@@ -1,5 +1,6 @@
 gravcomp_add_test(simbody_signal_test SOURCES signal_test.cpp base_motion_test.cpp LIBS gravcomp::simbody)
 gravcomp_add_test(simbody_plant_test SOURCES plant_test.cpp elastic_plant_test.cpp link_accelerometer_test.cpp attachment_test.cpp
+  payload_closed_loop_test.cpp
   LIBS gravcomp::simbody gravcomp::urdf)
 gravcomp_add_test(simbody_harness_test
   SOURCES harness_sensor_test.cpp harness_vs_library_test.cpp harness_errors_test.cpp chosen_base_test.cpp

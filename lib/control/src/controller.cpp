@@ -95,8 +95,13 @@ Controller::Controller(const Chain<double, Dynamic>& chain, const ControllerConf
   } else if (config_.cable_stiffness.size() > 0 && (config_.cable_stiffness.size() != n || !positiveFinite(config_.cable_stiffness))) {
     throw ConfigError("the cable stiffness needs " + count(n) + " finite, positive values");
   }
+  if (config_.payload.mode != PayloadTermConfig::Mode::Off) {
+    if (config_.mode != Mode::PD_DG && config_.mode != Mode::PD_SG && config_.mode != Mode::PD_EXACT)
+      throw ConfigError("payload estimation needs a mode with a PD term (pd+dg, pd+sg or pd+exact): it estimates from what PD holds");
+    payload_.emplace(chain, config_.payload);
+  }
   for (Eigen::VectorXd* v : {&q_, &qdot_, &unclipped_, &out_.torque, &out_.target, &out_.target_velocity, &out_.position_error,
-                             &out_.velocity_error, &out_.pd, &out_.sg, &out_.dg, &out_.exact, &out_.estimated_position})
+                             &out_.velocity_error, &out_.pd, &out_.sg, &out_.dg, &out_.exact, &out_.estimated_position, &out_.payload})
     *v = Eigen::VectorXd::Zero(n);
   out_.gravity = levelGravity(config_.accel.level_gravity);
 }
@@ -122,6 +127,7 @@ void Controller::restart() noexcept {
   gravity_.reset();
   gyro_.reset();
   target_.reset();
+  if (payload_) payload_->reset();  // a new run: whatever tool it has is unknown again
 }
 
 TickVerdict Controller::checkContent(const JointState& state) noexcept {
@@ -206,6 +212,15 @@ void Controller::computeTerms(const JointState& state) noexcept {
   const bool terms_ok = (compensation(chain_, workspace_, at, levelGravity(config_.accel.level_gravity), out_.sg) == Status::Ok) &
                         (compensation(chain_, workspace_, at, g.gravity, out_.dg) == Status::Ok) &
                         (exactCompensation(chain_, workspace_, at, base, out_.exact) == Status::Ok);
+  if (payload_) {
+    const double rate = w.valid ? w.angular_velocity.norm() : std::nan("");
+    payload_->tick(run_time, q_, qdot_, rate, g.gravity, levelGravity(config_.accel.level_gravity), out_.pd, at, out_.sg, out_.dg, out_.exact);
+    out_.payload = payload_->term();
+    out_.payload_mass = payload_->mass();
+    out_.payload_com = payload_->com();
+    out_.payload_sigma = payload_->sigma();
+    out_.payload_state = payload_->state();
+  }
   out_.gravity = g.gravity;
   out_.sensor_age = g.age;
   if (!terms_ok) tick_flags_ |= flag::kTermFailed;

@@ -14,6 +14,9 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // An eigenvalue of the normal equations this far below the largest is a direction the stretches
 // do not see; a component with more than this share of its weight there is undetermined.
 constexpr double kUnseen = 1e-8, kUndeterminedShare = 0.01;
+// The recent residual: an average over about kRecentTicks ticks, compared once that many are in.
+constexpr long kRecentTicks = 50;
+constexpr double kRecentWeight = 1.0 / kRecentTicks;
 
 bool positiveFinite(double v) { return v > 0 && std::isfinite(v); }
 
@@ -39,6 +42,7 @@ PayloadEstimator::PayloadEstimator(const Chain<double, Dynamic>& chain, const Pa
   scratch_y_.setZero(n, 4);
   scratch_r_.setZero(n);
   scratch_v_.setZero(n);
+  recent_.setZero(n);
   tool_point_ = chain.linkRotation(n - 1).transpose() * chain.toolPointJoint();
 }
 
@@ -59,6 +63,20 @@ void PayloadEstimator::add(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
     const double turned = std::atan2(start_g_.cross(gravity_base).norm(), start_g_.dot(gravity_base));
     if ((q - start_q_).cwiseAbs().maxCoeff() > config_.pose_change || turned > config_.gravity_change) endStretch();
   }
+  // A load that changes while the arm stays still (a tool put on a stiff arm): the recent residual
+  // leaves the stretch's mean. The stretch ends there, and the next one settles first.
+  if (counting_) recent_ += kRecentWeight * (residual - recent_);
+  if (counting_ && count_ > kRecentTicks) {
+    const double count = static_cast<double>(count_);
+    for (Eigen::Index j = 0; j < residual.size(); ++j) {
+      const double mean = sum_r_[j] / count, spread = std::sqrt(std::max(sum_r2_[j] / count - mean * mean, 0.0));
+      if (std::abs(recent_[j] - mean) > std::max(5.0 * config_.torque_floor, 4.0 * spread)) {
+        endStretch();
+        quiet_since_ = t;
+        return;
+      }
+    }
+  }
   // Y' at this tick: the last link's columns, the tool point folded into the mass column, the
   // first moment scaled by the radius (units comparable with the mass).
   if (gravityRegressor(chain_, ws_, q, gravity_base, regressor_) != Status::Ok) {
@@ -71,6 +89,7 @@ void PayloadEstimator::add(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
   columns_.rightCols<3>() = regressor_.middleCols<3>(last + 1) * config_.payload_radius;
   if (!counting_) {
     counting_ = true;
+    recent_ = residual;
     start_q_ = q;
     start_g_ = gravity_base;
     sum_r_.setZero();
@@ -253,6 +272,19 @@ PayloadCheck PayloadEstimator::verify() const noexcept {
     if (std::abs(r[j] - row.dot(prior_)) > 3.0 * std::sqrt(v[j])) return PayloadCheck::Contradicts;
   }
   return PayloadCheck::Agrees;
+}
+
+bool PayloadEstimator::torque(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Vector3d& gravity_base, double mass,
+                              const Eigen::Vector3d& com, Eigen::Ref<Eigen::VectorXd> out) noexcept {
+  const int n = chain_.size();
+  if (out.size() != n) return false;
+  out.setZero();
+  if (q.size() != n || !std::isfinite(mass) || !com.allFinite() || gravityRegressor(chain_, ws_, q, gravity_base, regressor_) != Status::Ok)
+    return false;
+  const int last = kParametersPerLink * (n - 1);
+  out.noalias() = regressor_.col(last) * mass;
+  out.noalias() += regressor_.middleCols<3>(last + 1) * (mass * (tool_point_ + com));
+  return true;
 }
 
 }  // namespace gravcomp::control

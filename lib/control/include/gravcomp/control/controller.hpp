@@ -28,6 +28,7 @@
 #include "gravcomp/control/elastic_joints.hpp"
 #include "gravcomp/control/flags.hpp"
 #include "gravcomp/control/mode.hpp"
+#include "gravcomp/control/payload_term.hpp"
 #include "gravcomp/control/run_clock.hpp"
 #include "gravcomp/control/sensor_estimators.hpp"
 #include "gravcomp/control/targets.hpp"
@@ -69,6 +70,9 @@ struct ControllerConfig {
   /// Where the gravity terms are evaluated: at the joints (measured or estimated), or at the
   /// desired ones, G(q_d, g) (the thesis's constant gravity compensation, after Tomei).
   enum class GravityAt { Measured, Desired } gravity_at = GravityAt::Measured;
+  /// An unknown tool estimated online and added to the gravity terms (PayloadTerm); off by
+  /// default. Needs a mode with a PD term (the residual it estimates from).
+  PayloadTermConfig payload;
 };
 
 /// A joint state: stamp (microseconds on the robot's clock), the robot's run id, positions
@@ -113,6 +117,14 @@ struct Output {
   /// The joint positions the terms used: the state's, or the elastic estimate from them.
   Eigen::VectorXd estimated_position;
   HoldPhase hold;                  ///< the identify target's hold this state falls in (pair -1: none)
+  /// The payload term (ControllerConfig::payload): the term added to sg, dg and exact, the
+  /// payload applied (kg; m from the tool point, last link's axes), the latest estimate's sigma
+  /// (m, c_x, c_y, c_z; -1 before any, infinity where undetermined) and the state.
+  Eigen::VectorXd payload;
+  double payload_mass = 0.0;
+  Eigen::Vector3d payload_com = Eigen::Vector3d::Zero();
+  Eigen::Vector4d payload_sigma = Eigen::Vector4d::Constant(-1.0);
+  PayloadState payload_state = PayloadState::None;
   std::int64_t state_utime = 0, run_id = 0;  ///< the state this answers
   std::uint32_t flags = 0;         ///< flag:: bits of this tick
   Counters counters;               ///< rejections since start
@@ -178,6 +190,7 @@ class Controller {
   RunClock clock_;
   Eigen::MatrixXd motor_from_joint_torque_, joint_from_motor_torque_;  // T^-T and T^T
   std::optional<ElasticJointEstimator> elastic_;
+  std::optional<PayloadTerm> payload_;
   Eigen::VectorXd q_, qdot_, unclipped_;
   Output out_;
   std::uint32_t tick_flags_ = 0;

@@ -10,7 +10,8 @@
 // so the estimate is linear. Only quiet stretches count: every joint slower than quiet_speed and
 // the gyro below quiet_rate for settle_time, at one pose and one gravity; each stretch's mean is
 // one hold of the normal equations. A stretch that misses what the earlier ones predict by more than
-// 3 sigma means the payload changed (a tool change): the earlier ones are dropped. One pose in one gravity cannot see the centre of mass along
+// 3 sigma means the payload changed (a tool change): the earlier ones are dropped; so does a
+// stretch whose recent residual leaves its mean (a tool put on an arm too stiff to move for it). One pose in one gravity cannot see the centre of mass along
 // gravity, nor (with every axis along gravity) the mass: those directions keep the prior.
 //
 // Allocation-free and exception-free per tick (add()); the constructor sizes everything.
@@ -78,8 +79,14 @@ class PayloadEstimator {
   /// Whether the last quiet stretch (the one going on, or the last that ended) contradicts the
   /// payload in use: its residual further than 3 sigma from what that payload predicts on a joint.
   PayloadCheck verify() const noexcept;
+  /// What a payload of `mass` at `com` (as estimate() gives them) needs from the joints at q in
+  /// gravity g_B: Y'(q, g_B) (m, m c). False, and `torque` zero, for a bad input.
+  bool torque(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Vector3d& gravity_base, double mass, const Eigen::Vector3d& com,
+              Eigen::Ref<Eigen::VectorXd> torque) noexcept;
   /// Whether the latest tick was in a counted quiet stretch.
   bool quiet() const noexcept { return counting_; }
+  /// Whether the latest tick was quiet but still within the settling time.
+  bool settling() const noexcept { return quiet_since_ >= 0 && !counting_; }
 
  private:
   void endStretch() noexcept;
@@ -102,7 +109,7 @@ class PayloadEstimator {
   double rr_ = 0.0;  // sum of r^2 / variance, for the misfit
   int ended_ = 0, rows_ = 0;
   // The stretch going on: its start, sums and the last ended one's mean.
-  Eigen::VectorXd start_q_, sum_r_, sum_r2_, last_r_, last_variance_;
+  Eigen::VectorXd start_q_, sum_r_, sum_r2_, last_r_, last_variance_, recent_;
   Eigen::MatrixXd sum_y_, last_y_;
   mutable Eigen::MatrixXd scratch_y_;  // estimate() and verify(): sized once
   mutable Eigen::VectorXd scratch_r_, scratch_v_;
