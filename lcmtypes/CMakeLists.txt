@@ -66,6 +66,10 @@ target_include_directories(gravcomp_lcmtypes INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> ${LCM_INCLUDE_DIR})
 target_link_libraries(gravcomp_lcmtypes INTERFACE ${LCM_LIBRARY})
 target_compile_features(gravcomp_lcmtypes INTERFACE cxx_std_17)
+# LCM's lcm_coretypes.h decodes a double through an int64_t pointer to it. Under strict aliasing
+# GCC may keep the double it had before (seen at -O2: every double of a decoded status read 0),
+# so whatever includes the generated types compiles without that assumption.
+target_compile_options(gravcomp_lcmtypes INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-fno-strict-aliasing>)
 # Installed with gravcomp::logs (lib/logs), which needs it, in that component's targets file. LCM
 # itself is named by its absolute paths (it ships no CMake config): an installed gravcomp::lcmtypes
 # needs LCM where this build found it.

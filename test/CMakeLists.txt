@@ -14,7 +14,9 @@ target_link_libraries(gravcomp_test_main PUBLIC GTest::gtest)
 # A test program whose flags make the header unusable still builds (GCC then reads the text).
 add_library(gravcomp_test_pch OBJECT common/precompiled.cpp)
 target_link_libraries(gravcomp_test_pch PRIVATE GTest::gtest gravcomp::gravcomp)
-target_compile_options(gravcomp_test_pch PRIVATE -Wall -Wextra)
+# -fno-strict-aliasing: as the LCM types need it (lcmtypes/CMakeLists.txt); a precompiled header
+# keeps the optimization flags it was built with, so every test program shares it.
+target_compile_options(gravcomp_test_pch PRIVATE -Wall -Wextra -fno-strict-aliasing)
 # Compiled as the test programs are (position-independent executables), or GCC refuses the header.
 set_target_properties(gravcomp_test_pch PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 if(CMAKE_POSITION_INDEPENDENT_CODE)
@@ -31,7 +33,7 @@ function(gravcomp_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test/common)
   target_compile_definitions(${name} PRIVATE GRAVCOMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              GRAVCOMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -fno-strict-aliasing)
   target_precompile_headers(${name} REUSE_FROM gravcomp_test_pch)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-bin)
   if(ARG_PROPERTIES)

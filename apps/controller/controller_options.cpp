@@ -54,6 +54,12 @@ const char* kUsage =
     "           [--cable-stiffness K,...] per motor at the rotor, N m/rad: the stiffness believed (RAVEN default\n"
     "           the plant's 0.2695,0.04064,0.0008585; another arm's motors are its joints, T = I)\n"
     "           [--gravity-at measured|desired] (measured) desired: G(q_desired, g), constant gravity compensation\n"
+    "  payload: [--payload-estimation off|on|verify] (off) an unknown tool on the tool link, estimated while the\n"
+    "           arm is quiet (every joint below 0.01 rad/s or m/s, the gyro below 0.01 rad/s): on applies an\n"
+    "           estimate within the limits and sure enough (sigma at most 0.02 kg and 0.01 m) through a ramp of at\n"
+    "           most [--payload-rate N_M_PER_S] (1) on any joint; verify applies nothing and flags a quiet stretch\n"
+    "           that contradicts the URDF's payload; [--payload-max KG] (5) [--payload-radius M] (0.3, from the\n"
+    "           tool point) the physical limits; the status says payload_mass, _com, _sigma and _state\n"
     "  other:   [--gap-limit S] [--duration S] [--settle S]\n"
     "           [--rt [--rt-priority P] [--rt-cpu N]] SCHED_FIFO (80), memory locked, pinned to a CPU\n"
     "  Every message is checked (size, finite, limits, stamps); a well-formed one is trusted: LCM has no\n"
@@ -96,6 +102,27 @@ void readJointEstimate(const Options& o, bool raven, int n, ControllerConfig& c)
   const std::string at = o.count("gravity-at") ? o.at("gravity-at") : "measured";
   if (at == "desired") c.gravity_at = ControllerConfig::GravityAt::Desired;
   else if (at != "measured") throw UsageError("--gravity-at takes measured or desired, got '" + at + "'");
+}
+
+// --payload-estimation and its limits.
+void readPayload(const Options& o, ControllerConfig& c) {
+  const std::string mode = o.count("payload-estimation") ? o.at("payload-estimation") : "off";
+  using Estimation = control::PayloadTermConfig::Mode;
+  if (mode == "off") c.payload.mode = Estimation::Off;
+  else if (mode == "on") c.payload.mode = Estimation::On;
+  else if (mode == "verify") c.payload.mode = Estimation::Verify;
+  else throw UsageError("--payload-estimation takes off, on or verify, got '" + printable(mode) + "'");
+  using control::Mode;
+  if (c.payload.mode != Estimation::Off && c.mode != Mode::PD_DG && c.mode != Mode::PD_SG && c.mode != Mode::PD_EXACT)
+    throw UsageError("--payload-estimation needs a mode with a PD term (pd+dg, pd+sg or pd+exact): it estimates from what PD holds");
+  for (const char* name : {"payload-max", "payload-radius", "payload-rate"})
+    if (o.count(name) && c.payload.mode == Estimation::Off) throw UsageError(std::string("--") + name + " needs --payload-estimation on or verify");
+  c.payload.estimator.payload_max = positive(o, "payload-max", c.payload.estimator.payload_max);
+  c.payload.estimator.payload_radius = positive(o, "payload-radius", c.payload.estimator.payload_radius);
+  c.payload.torque_rate = positive(o, "payload-rate", c.payload.torque_rate);
+  if (c.payload.estimator.payload_max > 1000) throw UsageError("--payload-max must be at most 1000 kg");
+  if (c.payload.estimator.payload_radius > 10) throw UsageError("--payload-radius must be at most 10 m");
+  if (c.payload.torque_rate > 1e4) throw UsageError("--payload-rate must be at most 1e4 N m/s");
 }
 
 // A positive number of seconds no larger than `most`.
@@ -247,7 +274,8 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
       {"urdf", "tip", "base", "strict", "folded", "lcm-url", "mode", "kp", "kd", "gains", "target", "home", "period", "cycles", "amplitude", "sine-amp",
        "waypoints", "poses", "move-time", "hold-time", "sensor-pos", "sensor-rpy", "accel-range", "stale-after", "ramp-time", "lowpass-hz", "level-gravity",
        "max-torque", "max-velocity", "limit-margin", "damping", "step-slack", "rate-tolerance", "confirm-states", "takeover-silence", "gap-limit", "duration",
-       "settle", "rt", "rt-priority", "rt-cpu", "joint-estimate", "cable-stiffness", "gravity-at", "accel-sensor-id", "help"},
+       "settle", "rt", "rt-priority", "rt-cpu", "joint-estimate", "cable-stiffness", "gravity-at", "accel-sensor-id",
+       "payload-estimation", "payload-max", "payload-radius", "payload-rate", "help"},
       {"strict", "rt"}, {"folded"});
   ControllerOptions out;
   if (o.count("help")) {
@@ -276,6 +304,7 @@ ControllerOptions parseControllerOptions(int argc, char** argv) {
   readJointEstimate(o, raven, out.chain->size(), out.config);
   readTarget(o, raven, *out.chain, out.config.target);
   readSensors(o, out.config);
+  readPayload(o, out.config);
   out.gap_limit = bounded(o, "gap-limit", 0.05, 60.0);
   out.rt = cli::realtimeRequest(o);
   out.duration = positive(o, "duration", 0.0, true);

@@ -1,6 +1,7 @@
 #include "lcm_adapter.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace gravcomp::controller {
@@ -74,6 +75,11 @@ void fillStatus(const control::Controller& controller, std::int64_t now_utime, S
   copyOut(out.estimated_position, status.estimated_position);
   status.hold_pair = out.hold.pair <= 2147483647L ? static_cast<std::int32_t>(out.hold.pair) : -1;
   status.hold_side = static_cast<std::int8_t>(out.hold.side);
+  status.payload_mass = out.payload_mass;
+  for (int k = 0; k < 3; ++k) status.payload_com[k] = out.payload_com[k];
+  // Infinity (undetermined) would not pass the log tools' finite check: a huge number says it.
+  for (int k = 0; k < 4; ++k) status.payload_sigma[k] = std::isfinite(out.payload_sigma[k]) ? out.payload_sigma[k] : 1e300;
+  status.payload_state = static_cast<std::int8_t>(out.payload_state);
 }
 
 }  // namespace gravcomp::controller

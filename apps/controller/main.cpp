@@ -104,7 +104,8 @@ class ControlLoop {
     warned_size_ = true;
   }
 
-  void printSummary() const { gravcomp::controller::printSummary(gravcomp::control::modeName(options_.config.mode), metrics_, controller_.output()); }
+  void printSummary() const { gravcomp::controller::printSummary(gravcomp::control::modeName(options_.config.mode), metrics_, controller_.output(),
+                                                                   options_.config.payload.mode != gravcomp::control::PayloadTermConfig::Mode::Off); }
 
  private:
   static void onJointState(const lcm_recv_buf_t* buffer, const char*, void* user) { static_cast<ControlLoop*>(user)->answer(buffer); }

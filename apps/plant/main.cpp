@@ -307,6 +307,12 @@ void announce(const plant::PlantAppOptions& o, const simbody::SimbodyPlant& robo
   for (const simbody::JointPush& p : o.pushes)
     std::printf("gravcomp-plant: push on joint %d (%s): %g N m or N from %g s for %g s\n", p.joint + 1,
                 robot.jointNames()[static_cast<std::size_t>(p.joint)].c_str(), p.value, p.start, p.duration);
+  for (std::size_t k = 0; k < robot.attachments().size(); ++k) {
+    const simbody::Attachment& a = robot.attachments()[k];
+    std::printf("gravcomp-plant: attach %g kg on %s (carried by joint %d) at %g s, centre of mass %g,%g,%g m%s\n", a.mass,
+                printable(a.where).c_str(), robot.attachmentJoint(k) + 1, a.attach_time, a.com.x(), a.com.y(), a.com.z(),
+                std::isinf(a.detach_time) ? "" : (", detached at " + std::to_string(a.detach_time) + " s").c_str());
+  }
   std::fflush(stdout);
 }
 

@@ -3,7 +3,7 @@ if(NOT TARGET gravcomp-controller OR NOT TARGET gravcomp-plant)
   return()
 endif()
 gravcomp_add_test(test_tick_allocation SOURCES tick_allocation_test.cpp LIBS gravcomp_controller_lcm gravcomp_allocation_counter)
-gravcomp_add_test(test_apps_e2e SOURCES apps_e2e_test.cpp elastic_plant_e2e_test.cpp link_accelerometer_e2e_test.cpp LIBS gravcomp::lcmtypes gravcomp::lcm_common Eigen3::Eigen)
+gravcomp_add_test(test_apps_e2e SOURCES apps_e2e_test.cpp elastic_plant_e2e_test.cpp link_accelerometer_e2e_test.cpp payload_e2e_test.cpp LIBS gravcomp::lcmtypes gravcomp::lcm_common Eigen3::Eigen)
 target_include_directories(test_apps_e2e PRIVATE ${PROJECT_SOURCE_DIR}/test/lcm)
 target_compile_definitions(test_apps_e2e PRIVATE
   GRAVCOMP_HUB_EXE="$<TARGET_FILE:gravcomp-hub>"

@@ -256,3 +256,25 @@ TEST(LcmTypes, FingerprintsDifferAndCrossDecodingFails) {
 }
 
 }  // namespace
+
+namespace {
+// LCM decodes a double through an int64_t pointer to it; optimized under strict aliasing, a
+// decode into a freshly zeroed message read every double back as 0. The generated types' target
+// turns that assumption off (lcmtypes/CMakeLists.txt): this is the case that failed.
+TEST(LcmTypes, DoublesDecodeIntoAFreshMessageOptimized) {
+  gravcomp_lcm::lcmt_controller_status sent{};
+  sent.num_joints = 3;
+  sent.target[0] = 0.5;
+  sent.total[2] = 3.0;
+  sent.payload_mass = 0.25;
+  sent.payload_state = gravcomp_lcm::lcmt_controller_status::PAYLOAD_APPLIED;
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(sent.getEncodedSize()));
+  ASSERT_EQ(sent.encode(bytes.data(), 0, static_cast<int>(bytes.size())), static_cast<int>(bytes.size()));
+  gravcomp_lcm::lcmt_controller_status got{};
+  ASSERT_EQ(got.decode(bytes.data(), 0, static_cast<int>(bytes.size())), static_cast<int>(bytes.size()));
+  EXPECT_EQ(got.target[0], 0.5);
+  EXPECT_EQ(got.total[2], 3.0);
+  EXPECT_EQ(got.payload_mass, 0.25);
+  EXPECT_EQ(got.payload_state, gravcomp_lcm::lcmt_controller_status::PAYLOAD_APPLIED);
+}
+}  // namespace

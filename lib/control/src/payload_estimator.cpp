@@ -14,9 +14,10 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // An eigenvalue of the normal equations this far below the largest is a direction the stretches
 // do not see; a component with more than this share of its weight there is undetermined.
 constexpr double kUnseen = 1e-8, kUndeterminedShare = 0.01;
-// The recent residual: an average over about kRecentTicks ticks, compared once that many are in.
-constexpr long kRecentTicks = 50;
-constexpr double kRecentWeight = 1.0 / kRecentTicks;
+// The recent residual: an average over about 20 ticks, compared with the stretch's mean once it
+// has kReferenceTicks.
+constexpr long kReferenceTicks = 200;
+constexpr double kRecentWeight = 1.0 / 20;
 
 bool positiveFinite(double v) { return v > 0 && std::isfinite(v); }
 
@@ -43,6 +44,7 @@ PayloadEstimator::PayloadEstimator(const Chain<double, Dynamic>& chain, const Pa
   scratch_r_.setZero(n);
   scratch_v_.setZero(n);
   recent_.setZero(n);
+  reference_spread_.setZero(n);
   tool_point_ = chain.linkRotation(n - 1).transpose() * chain.toolPointJoint();
 }
 
@@ -65,12 +67,17 @@ void PayloadEstimator::add(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
   }
   // A load that changes while the arm stays still (a tool put on a stiff arm): the recent residual
   // leaves the stretch's mean. The stretch ends there, and the next one settles first.
+  // Its noise is the stretch's scatter over its first kReferenceTicks, before any such change.
   if (counting_) recent_ += kRecentWeight * (residual - recent_);
-  if (counting_ && count_ > kRecentTicks) {
+  if (counting_ && count_ == kReferenceTicks) {
+    const double count = static_cast<double>(count_);
+    reference_spread_ = ((sum_r2_ / count - (sum_r_ / count).cwiseAbs2()).cwiseMax(0.0)).cwiseSqrt();
+  }
+  if (counting_ && count_ > kReferenceTicks) {
     const double count = static_cast<double>(count_);
     for (Eigen::Index j = 0; j < residual.size(); ++j) {
-      const double mean = sum_r_[j] / count, spread = std::sqrt(std::max(sum_r2_[j] / count - mean * mean, 0.0));
-      if (std::abs(recent_[j] - mean) > std::max(5.0 * config_.torque_floor, 4.0 * spread)) {
+      const double mean = sum_r_[j] / count;
+      if (std::abs(recent_[j] - mean) > std::max(5.0 * config_.torque_floor, 4.0 * reference_spread_[j])) {
         endStretch();
         quiet_since_ = t;
         return;
@@ -237,7 +244,9 @@ PayloadEstimate PayloadEstimator::estimate() const noexcept {
     const double variance = covariance(i, i) - 2 * ci * covariance(0, i) + ci * ci * covariance(0, 0);
     out.sigma[i] = config_.payload_radius * std::sqrt(std::max(variance, 0.0)) / out.mass;
   }
-  out.within_limits = out.mass >= 0 && out.mass <= config_.payload_max && out.com.norm() <= config_.payload_radius;
+  // No payload, measured, comes out a hair either side of zero: within 2 sigma of 0 is none.
+  const double none_within = std::isfinite(out.sigma[0]) ? 2.0 * out.sigma[0] : 0.0;
+  out.within_limits = out.mass >= -none_within && out.mass <= config_.payload_max && out.com.norm() <= config_.payload_radius;
   return out;
 }
 

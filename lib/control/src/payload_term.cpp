@@ -72,7 +72,7 @@ void PayloadTerm::tick(double t, const Eigen::Ref<const Eigen::VectorXd>& q, con
   }
   if (quiet && latest_.stretches > 0) {
     if (trusted(latest_)) {
-      goal_mass_ = latest_.mass;
+      goal_mass_ = std::max(latest_.mass, 0.0);  // a hair below zero is none
       goal_com_ = latest_.com;
       have_goal_ = true;
       state_ = PayloadState::Applied;

@@ -52,7 +52,7 @@ struct PayloadEstimate {
   int unseen_com_directions = 0;
   Eigen::Vector3d unseen_com = Eigen::Vector3d::Zero();
   int stretches = 0;                              ///< quiet stretches in it (the one going on included)
-  bool within_limits = true;                      ///< 0 <= m <= payload_max and |c| <= payload_radius
+  bool within_limits = true;                      ///< -2 sigma <= m <= payload_max and |c| <= payload_radius
 };
 
 /// Whether the last quiet stretch agrees with the payload in use (set()).
@@ -109,7 +109,7 @@ class PayloadEstimator {
   double rr_ = 0.0;  // sum of r^2 / variance, for the misfit
   int ended_ = 0, rows_ = 0;
   // The stretch going on: its start, sums and the last ended one's mean.
-  Eigen::VectorXd start_q_, sum_r_, sum_r2_, last_r_, last_variance_, recent_;
+  Eigen::VectorXd start_q_, sum_r_, sum_r2_, last_r_, last_variance_, recent_, reference_spread_;
   Eigen::MatrixXd sum_y_, last_y_;
   mutable Eigen::MatrixXd scratch_y_;  // estimate() and verify(): sized once
   mutable Eigen::VectorXd scratch_r_, scratch_v_;

@@ -22,6 +22,7 @@ inline constexpr int MAX_JOINTS = gravcomp_lcm::lcmt_joint_state::MAX_JOINTS;  /
 
 inline const char* const XYZ[] = {"x", "y", "z"};
 inline const char* const WXYZ[] = {"w", "x", "y", "z"};
+inline const char* const MXYZ[] = {"m", "x", "y", "z"};  // a payload's mass, then its centre of mass
 // The truth's attachments: 8 slots, each with a centre of mass.
 inline const char* const SLOTS[] = {"0", "1", "2", "3", "4", "5", "6", "7"};
 inline const char* const SLOT_XYZ[] = {"0_x", "0_y", "0_z", "1_x", "1_y", "1_z", "2_x", "2_y", "2_z", "3_x", "3_y", "3_z",
@@ -100,6 +101,10 @@ void visit(const gravcomp_lcm::lcmt_controller_status& m, V& v) {
   v.joints("estimated_position", m.estimated_position, m.num_joints);  // appended last, as in the type
   v.integer("hold_pair", m.hold_pair);
   v.integer("hold_side", m.hold_side);
+  v.real("payload_mass", m.payload_mass);
+  v.vec("payload_com", m.payload_com, 3, XYZ);
+  v.vec("payload_sigma", m.payload_sigma, 4, MXYZ);
+  v.integer("payload_state", m.payload_state);
 }
 
 template <class V>
