@@ -58,6 +58,26 @@ add_custom_command(OUTPUT ${_hpp_files}
   VERBATIM)
 add_custom_target(gravcomp_lcmtypes_cpp DEPENDS ${_hpp_files})
 
+# Older versions of the types that have since gained fields at their end (legacy/): C++ only, for
+# gravcomp::logs to read logs written with them. LCM's fingerprint does not depend on a struct's
+# name, so each keeps its old fingerprint under a new name.
+file(GLOB GRAVCOMP_LCM_LEGACY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/legacy/*.lcm)
+list(SORT GRAVCOMP_LCM_LEGACY_FILES)
+set(_legacy_dir ${CMAKE_CURRENT_BINARY_DIR}/legacy_cpp)
+set(_legacy_hpp_files)
+foreach(_lcm IN LISTS GRAVCOMP_LCM_LEGACY_FILES)
+  get_filename_component(_type ${_lcm} NAME_WE)
+  list(APPEND _legacy_hpp_files ${_legacy_dir}/gravcomp_lcm/${_type}.hpp)
+endforeach()
+add_custom_command(OUTPUT ${_legacy_hpp_files}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${_legacy_dir}
+  COMMAND ${LCM_GEN_EXECUTABLE} -x --cpp-std c++11 --cpp-hpath ${_legacy_dir} ${GRAVCOMP_LCM_LEGACY_FILES}
+  DEPENDS ${GRAVCOMP_LCM_LEGACY_FILES}
+  COMMENT "lcm-gen: C++ headers of the older gravcomp_lcm types"
+  VERBATIM)
+add_custom_target(gravcomp_lcmtypes_legacy_cpp DEPENDS ${_legacy_hpp_files})
+set(GRAVCOMP_LCM_LEGACY_INCLUDE_DIR ${_legacy_dir} CACHE INTERNAL "")
+
 add_library(gravcomp_lcmtypes INTERFACE)
 add_library(gravcomp::lcmtypes ALIAS gravcomp_lcmtypes)
 add_dependencies(gravcomp_lcmtypes gravcomp_lcmtypes_cpp)

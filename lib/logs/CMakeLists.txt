@@ -9,4 +9,8 @@ gravcomp_add_component(logs
     src/log_scan.cpp
     src/message_columns.cpp
     src/messages.cpp
+    src/older_versions.cpp
   PUBLIC gravcomp gravcomp::lcmtypes)
+# The older versions of the types (lcmtypes/legacy) are this library's own business.
+add_dependencies(gravcomp_logs gravcomp_lcmtypes_legacy_cpp)
+target_include_directories(gravcomp_logs PRIVATE $<BUILD_INTERFACE:${GRAVCOMP_LCM_LEGACY_INCLUDE_DIR}>)

@@ -20,6 +20,12 @@ endforeach()
 # The library gravcomp-log runs (gravcomp::logs), against the command's output.
 target_link_libraries(test_lcm_log PRIVATE gravcomp::logs)
 
+# Logs of the older types (lcmtypes/legacy), through gravcomp-log.
+gravcomp_add_test(test_lcm_older_logs SOURCES older_logs_test.cpp LIBS gravcomp::lcm_common gravcomp::lcmtypes)
+target_include_directories(test_lcm_older_logs PRIVATE ${GRAVCOMP_LCM_LEGACY_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/apps/hub)
+target_compile_definitions(test_lcm_older_logs PRIVATE ${_lcm_tool_definitions})
+add_dependencies(test_lcm_older_logs gravcomp-log gravcomp-hub gravcomp_lcmtypes_legacy_cpp)
+
 # The hub's pattern matcher and request parser, in process.
 gravcomp_add_test(test_hub_core SOURCES channel_pattern_test.cpp LIBS gravcomp_hub_core)
 

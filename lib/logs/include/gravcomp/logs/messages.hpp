@@ -139,12 +139,25 @@ std::int64_t decodeHash(const void* data);
 /// and joint count (a garbage count would make it allocate gigabytes or throw).
 std::string decodeExactly(gravcomp_lcm::lcmt_robot_description& m, const void* data, int size);
 
+/// A message of an older version of the status or the truth (one written before fields were
+/// appended; lcmtypes/legacy), decoded into the current type: the fields it lacks are zero, or
+/// their "none" (no hold pair, no payload estimate). False when `data` is no such version.
+bool fromOlderVersion(gravcomp_lcm::lcmt_controller_status& m, const void* data, int size);
+bool fromOlderVersion(gravcomp_lcm::lcmt_plant_truth& m, const void* data, int size);
+/// The other types have only ever had one version.
+template <class T>
+bool fromOlderVersion(T&, const void*, int) {
+  return false;
+}
+
 template <class T>
 std::string decodeExactly(T& m, const void* data, int size) {
   const int used = m.decode(data, 0, size);
   if (used < 0) {
-    if (size >= 8 && decodeHash(data) != T::getHash())
+    if (size >= 8 && decodeHash(data) != T::getHash()) {
+      if (fromOlderVersion(m, data, size)) return "";
       return "not a " + std::string(T::getTypeName()) + " (fingerprint differs)";
+    }
     return "does not decode as " + std::string(T::getTypeName());
   }
   if (used != size)
