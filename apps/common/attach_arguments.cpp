@@ -8,17 +8,6 @@
 namespace gravcomp::cli {
 namespace {
 
-std::vector<std::string> fields(const std::string& text) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    parts.push_back(text.substr(start, comma - start));
-    start = comma + 1;
-  }
-  return parts;
-}
-
 double time(const char* option, const std::string& text) {
   const double t = parseNumbers(option, text, 1)[0];
   if (!(t >= 0) || t > 1e9) throw UsageError(std::string("--") + option + ": the time must be from 0 to 1e9 s, got '" + printable(text) + "'");
@@ -26,7 +15,7 @@ double time(const char* option, const std::string& text) {
 }
 
 simbody::Attachment attachment(const std::string& text) {
-  const std::vector<std::string> f = fields(text);
+  const std::vector<std::string> f = commaFields(text);
   if ((f.size() != 3 && f.size() != 6) || f[1].empty())
     throw UsageError("--attach takes T,WHERE,KG[,X,Y,Z] (s, a link's name or tool, kg, m in that link's frame), got '" + printable(text) + "'");
   simbody::Attachment a;
@@ -55,7 +44,7 @@ std::vector<simbody::Attachment> parseAttachments(const CommandLine& o) {
   // Detaches in time order, each taking off what is on its link at that time.
   std::vector<std::pair<double, std::string>> detaches;
   for (const std::string& text : o.all("detach")) {
-    const std::vector<std::string> f = fields(text);
+    const std::vector<std::string> f = commaFields(text);
     if (f.size() != 2 || f[1].empty()) throw UsageError("--detach takes T,WHERE (s, a link's name or tool), got '" + printable(text) + "'");
     detaches.emplace_back(time("detach", f[0]), f[1]);
   }

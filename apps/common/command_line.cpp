@@ -70,6 +70,17 @@ double numberOption(const CommandLine& options, const std::string& name, double 
   return v;
 }
 
+std::vector<std::string> commaFields(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    parts.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return parts;
+}
+
 int runReportingErrors(const char* program, int (*run)(int, char**), int argc, char** argv, const char* usage_hint) {
   try {
     return run(argc, argv);

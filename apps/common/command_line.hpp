@@ -42,6 +42,9 @@ CommandLine parseOptions(int argc, char** argv, const std::vector<std::string>& 
 /// such as 1e-320 are finite numbers; values beyond the double range are not.
 std::vector<double> parseNumbers(const std::string& option, const std::string& text, std::size_t count = 0);
 
+/// `text` cut at every comma ("a,,b" is three fields, "" one empty field).
+std::vector<std::string> commaFields(const std::string& text);
+
 /// A single number option: `fallback` when absent; UsageError when negative, or zero and
 /// `positive` is asked for.
 double numberOption(const CommandLine& options, const std::string& name, double fallback, bool positive);

@@ -6,13 +6,7 @@
 namespace gravcomp::cli {
 
 simbody::JointPush parsePush(const std::string& text, const std::vector<std::string>& joints) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    parts.push_back(text.substr(start, comma - start));
-    start = comma + 1;
-  }
+  const std::vector<std::string> parts = commaFields(text);
   if (parts.size() != 4) throw UsageError("--push takes T,JOINT,VALUE,DURATION (s, joint number from 1 or name, N m or N, s), got '" + printable(text) + "'");
   simbody::JointPush push;
   push.start = parseNumbers("push", parts[0], 1)[0];

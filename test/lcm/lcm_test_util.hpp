@@ -5,6 +5,7 @@
 #include "hub_process.hpp"
 
 #include <gtest/gtest.h>
+#include <lcm/eventlog.h>
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
@@ -45,6 +46,31 @@ bool pumpUntil(lcm::LCM& lcm, Pred pred, int timeoutMs = 3000) {
     if (lcm.handleTimeout(20) < 0) return pred();
   }
   return true;
+}
+
+// A message's bytes, as LCM encodes it.
+template <class T>
+std::vector<std::uint8_t> bytesOf(const T& m) {
+  std::vector<std::uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(b.data(), 0, static_cast<int>(b.size()));
+  return b;
+}
+
+// An LCM log of (channel, bytes) events, 1 ms apart from 1.7e15 us.
+inline void writeLog(const std::string& path, const std::vector<std::pair<std::string, std::vector<std::uint8_t>>>& events) {
+  lcm_eventlog_t* log = lcm_eventlog_create(path.c_str(), "w");
+  ASSERT_NE(log, nullptr);
+  std::int64_t t = 1'700'000'000'000'000;
+  for (const auto& [channel, data] : events) {
+    lcm_eventlog_event_t e{};
+    e.timestamp = (t += 1000);
+    e.channellen = static_cast<std::int32_t>(channel.size());
+    e.datalen = static_cast<std::int32_t>(data.size());
+    e.channel = const_cast<char*>(channel.c_str());
+    e.data = const_cast<std::uint8_t*>(data.data());
+    ASSERT_EQ(lcm_eventlog_write_event(log, &e), 0);
+  }
+  lcm_eventlog_destroy(log);
 }
 
 // Handles whatever arrives during `ms` milliseconds.

@@ -89,30 +89,9 @@ std::int64_t countEvents(const std::string& path, const std::string& prefix) {
   return n;
 }
 
-template <class T>
-std::vector<std::uint8_t> bytesOf(const T& m) {
-  std::vector<std::uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
-  return b;
-}
 
 using Event = std::pair<std::string, std::vector<std::uint8_t>>;
 
-void writeLog(const std::string& path, const std::vector<Event>& events) {
-  lcm_eventlog_t* log = lcm_eventlog_create(path.c_str(), "w");
-  ASSERT_NE(log, nullptr);
-  std::int64_t t = 1'700'000'000'000'000;
-  for (const auto& [channel, data] : events) {
-    lcm_eventlog_event_t e{};
-    e.timestamp = (t += 1000);
-    e.channellen = static_cast<std::int32_t>(channel.size());
-    e.datalen = static_cast<std::int32_t>(data.size());
-    e.channel = const_cast<char*>(channel.c_str());
-    e.data = const_cast<std::uint8_t*>(data.data());
-    ASSERT_EQ(lcm_eventlog_write_event(log, &e), 0);
-  }
-  lcm_eventlog_destroy(log);
-}
 
 // One message of every type, sane, with `n` joints.
 lcmt_joint_state joints(int k, int n = 3) {

@@ -44,6 +44,7 @@ PayloadEstimator::PayloadEstimator(const Chain<double, Dynamic>& chain, const Pa
   scratch_r_.setZero(n);
   scratch_v_.setZero(n);
   recent_.setZero(n);
+  regressor_q_.setZero(n);
   reference_spread_.setZero(n);
   tool_point_ = chain.linkRotation(n - 1).transpose() * chain.toolPointJoint();
 }
@@ -86,7 +87,7 @@ void PayloadEstimator::add(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
   }
   // Y' at this tick: the last link's columns, the tool point folded into the mass column, the
   // first moment scaled by the radius (units comparable with the mass).
-  if (gravityRegressor(chain_, ws_, q, gravity_base, regressor_) != Status::Ok) {
+  if (!regressorAt(q, gravity_base)) {
     endStretch();
     return;
   }
@@ -283,13 +284,24 @@ PayloadCheck PayloadEstimator::verify() const noexcept {
   return PayloadCheck::Agrees;
 }
 
+// Y(q, g) in regressor_, computed only when q or g differ from the last call's (a tick asks for
+// the same point several times: the residual, the ramp's goal, the applied term).
+bool PayloadEstimator::regressorAt(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Vector3d& gravity_base) noexcept {
+  if (regressor_valid_ && q == regressor_q_ && gravity_base == regressor_g_) return true;
+  regressor_valid_ = gravityRegressor(chain_, ws_, q, gravity_base, regressor_) == Status::Ok;
+  if (regressor_valid_) {
+    regressor_q_ = q;
+    regressor_g_ = gravity_base;
+  }
+  return regressor_valid_;
+}
+
 bool PayloadEstimator::torque(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Vector3d& gravity_base, double mass,
                               const Eigen::Vector3d& com, Eigen::Ref<Eigen::VectorXd> out) noexcept {
   const int n = chain_.size();
   if (out.size() != n) return false;
   out.setZero();
-  if (q.size() != n || !std::isfinite(mass) || !com.allFinite() || gravityRegressor(chain_, ws_, q, gravity_base, regressor_) != Status::Ok)
-    return false;
+  if (q.size() != n || !std::isfinite(mass) || !com.allFinite() || !regressorAt(q, gravity_base)) return false;
   const int last = kParametersPerLink * (n - 1);
   out.noalias() = regressor_.col(last) * mass;
   out.noalias() += regressor_.middleCols<3>(last + 1) * (mass * (tool_point_ + com));

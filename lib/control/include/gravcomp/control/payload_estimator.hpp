@@ -90,6 +90,7 @@ class PayloadEstimator {
 
  private:
   void endStretch() noexcept;
+  bool regressorAt(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Vector3d& gravity_base) noexcept;
   void stretchMean(Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Eigen::VectorXd> variance) const noexcept;
   int fold(Eigen::Matrix4d& a, Eigen::Vector4d& b) const noexcept;
   void solve(const Eigen::Matrix4d& a, const Eigen::Vector4d& b, Eigen::Vector4d& phi, Eigen::Matrix4d& covariance,
@@ -101,7 +102,10 @@ class PayloadEstimator {
   const Chain<double, Dynamic>& chain_;
   PayloadEstimatorConfig config_;
   Workspace<double, Dynamic> ws_;
-  Eigen::MatrixXd regressor_;          // n x 4n
+  Eigen::MatrixXd regressor_;          // n x 4n, at regressor_q_ and regressor_g_ when regressor_valid_
+  Eigen::VectorXd regressor_q_;
+  Eigen::Vector3d regressor_g_ = Eigen::Vector3d::Zero();
+  bool regressor_valid_ = false;
   Eigen::MatrixXd columns_;            // n x 4: Y'
   // Every ended stretch's mean, as normal equations in scaled units (m, m c / radius).
   Eigen::Matrix4d a_ = Eigen::Matrix4d::Zero();
